@@ -1,0 +1,13 @@
+//! jumpcalc: pseudosteady-state (PSS) prediction of roll-coupling jumps,
+//! after Young, Schy & Johnson (1978), "Prediction of Jump Phenomena in
+//! Aircraft Maneuvers, Including Nonlinear Aerodynamic Effects".
+//!
+//! The crate is a pure numerical core (no I/O, clocks, threads or wasm):
+//! text and structs in, structs out. The only module that names
+//! wasm-bindgen is `wasm`, compiled for `wasm32` only.
+
+pub mod aircraft;
+pub mod error;
+pub mod model;
+
+pub use error::{Error, Result};

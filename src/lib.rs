@@ -9,5 +9,7 @@
 pub mod aircraft;
 pub mod error;
 pub mod model;
+pub mod presets;
 
+pub use aircraft::{parse_aircraft, Aircraft};
 pub use error::{Error, Result};

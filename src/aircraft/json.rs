@@ -1,0 +1,376 @@
+//! A small JSON tree and a walker that gives every error a full field path.
+//!
+//! The tree is built by serde_json (so syntax errors carry its line and
+//! column) but, unlike `serde_json::Value`, it keeps the keys in file order
+//! and refuses duplicate keys: `{"V_fps": 870, "V_fps": 87}` is an error, not
+//! a silent "last one wins".
+
+use std::fmt;
+
+use serde::de::{self, Deserialize, Deserializer, MapAccess, SeqAccess, Visitor};
+
+use crate::{Error, Result};
+
+/// Largest magnitude accepted for any number in an aircraft file.
+pub(crate) const ABSURD: f64 = 1e12;
+
+/// A parsed JSON value.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) enum Json {
+    Null,
+    Bool(bool),
+    Num(f64),
+    Str(String),
+    Arr(Vec<Json>),
+    Obj(Vec<(String, Json)>),
+}
+
+impl Json {
+    /// What the value is, for messages ("a string", "an array", ...).
+    pub(crate) fn describe(&self) -> String {
+        match self {
+            Json::Null => "null".into(),
+            Json::Bool(b) => format!("the boolean {b}"),
+            Json::Num(x) => format!("the number {x}"),
+            Json::Str(s) => format!("the string {:?}", shorten(s)),
+            Json::Arr(_) => "an array".into(),
+            Json::Obj(_) => "an object".into(),
+        }
+    }
+}
+
+/// First 40 characters of `s` (for messages that quote user text).
+pub(crate) fn shorten(s: &str) -> String {
+    let mut out: String = s.chars().take(40).collect();
+    if s.chars().count() > 40 {
+        out.push_str("...");
+    }
+    out
+}
+
+struct JsonVisitor;
+
+impl<'de> Visitor<'de> for JsonVisitor {
+    type Value = Json;
+
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("a JSON value")
+    }
+    fn visit_bool<E>(self, v: bool) -> std::result::Result<Json, E> {
+        Ok(Json::Bool(v))
+    }
+    fn visit_i64<E>(self, v: i64) -> std::result::Result<Json, E> {
+        Ok(Json::Num(v as f64))
+    }
+    fn visit_u64<E>(self, v: u64) -> std::result::Result<Json, E> {
+        Ok(Json::Num(v as f64))
+    }
+    fn visit_f64<E>(self, v: f64) -> std::result::Result<Json, E> {
+        Ok(Json::Num(v))
+    }
+    fn visit_str<E>(self, v: &str) -> std::result::Result<Json, E> {
+        Ok(Json::Str(v.to_owned()))
+    }
+    fn visit_string<E>(self, v: String) -> std::result::Result<Json, E> {
+        Ok(Json::Str(v))
+    }
+    fn visit_unit<E>(self) -> std::result::Result<Json, E> {
+        Ok(Json::Null)
+    }
+    fn visit_none<E>(self) -> std::result::Result<Json, E> {
+        Ok(Json::Null)
+    }
+    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> std::result::Result<Json, A::Error> {
+        let mut v = Vec::new();
+        while let Some(x) = seq.next_element::<Json>()? {
+            v.push(x);
+        }
+        Ok(Json::Arr(v))
+    }
+    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> std::result::Result<Json, A::Error> {
+        let mut v: Vec<(String, Json)> = Vec::new();
+        while let Some(k) = map.next_key::<String>()? {
+            if v.iter().any(|(name, _)| *name == k) {
+                return Err(de::Error::custom(format!(
+                    "duplicate field `{}`",
+                    shorten(&k)
+                )));
+            }
+            let x = map.next_value::<Json>()?;
+            v.push((k, x));
+        }
+        Ok(Json::Obj(v))
+    }
+}
+
+impl<'de> Deserialize<'de> for Json {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> std::result::Result<Json, D::Error> {
+        d.deserialize_any(JsonVisitor)
+    }
+}
+
+/// Parse JSON text (a leading UTF-8 byte-order mark is ignored).
+pub(crate) fn parse(text: &str) -> Result<Json> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    if text.trim().is_empty() {
+        return Err(Error::Syntax {
+            format: "JSON",
+            line: 0,
+            column: 0,
+            message: "the file is empty".into(),
+        });
+    }
+    serde_json::from_str::<Json>(text).map_err(|e| {
+        let full = e.to_string();
+        // serde_json appends " at line L column C"; the line and column have their own fields.
+        let message = match full.rfind(" at line ") {
+            Some(i) => full.get(..i).unwrap_or(&full).to_string(),
+            None => full.clone(),
+        };
+        let message = if message.contains("number out of range") {
+            format!("{message} (a number too large for a 64-bit float)")
+        } else if message.contains("expected value") {
+            format!("{message} (note: JSON has no NaN or Infinity)")
+        } else {
+            message
+        };
+        Error::Syntax {
+            format: "JSON",
+            line: e.line(),
+            column: e.column(),
+            message,
+        }
+    })
+}
+
+/// Join a path and a field name: `model` + `S_ft2` -> `model.S_ft2`.
+pub(crate) fn join(path: &str, name: &str) -> String {
+    if path.is_empty() {
+        name.to_string()
+    } else {
+        format!("{path}.{name}")
+    }
+}
+
+/// A JSON object whose field names have been checked against a list.
+pub(crate) struct Obj<'a> {
+    pub(crate) path: String,
+    fields: &'a [(String, Json)],
+}
+
+impl<'a> Obj<'a> {
+    /// `value` must be an object whose keys are all in `allowed`.
+    pub(crate) fn new(value: &'a Json, path: &str, allowed: &[&str]) -> Result<Obj<'a>> {
+        let fields = match value {
+            Json::Obj(f) => f,
+            other => {
+                return Err(Error::invalid(
+                    if path.is_empty() { "(top level)" } else { path },
+                    None,
+                    format!("expected an object, found {}", other.describe()),
+                ))
+            }
+        };
+        for (k, _) in fields {
+            if !allowed.contains(&k.as_str()) {
+                return Err(Error::UnknownField {
+                    field: join(path, &shorten(k)),
+                    expected: allowed.join(", "),
+                });
+            }
+        }
+        Ok(Obj {
+            path: path.to_string(),
+            fields,
+        })
+    }
+
+    pub(crate) fn path_of(&self, name: &str) -> String {
+        join(&self.path, name)
+    }
+
+    pub(crate) fn get(&self, name: &str) -> Option<&'a Json> {
+        self.fields.iter().find(|(k, _)| k == name).map(|(_, v)| v)
+    }
+
+    pub(crate) fn has(&self, name: &str) -> bool {
+        self.get(name).is_some()
+    }
+
+    pub(crate) fn req(&self, name: &str) -> Result<&'a Json> {
+        self.get(name).ok_or_else(|| Error::MissingField {
+            field: self.path_of(name),
+        })
+    }
+
+    pub(crate) fn num(&self, name: &str) -> Result<Option<f64>> {
+        match self.get(name) {
+            None => Ok(None),
+            Some(v) => number(v, &self.path_of(name), None).map(Some),
+        }
+    }
+
+    pub(crate) fn num_req(&self, name: &str) -> Result<f64> {
+        number(self.req(name)?, &self.path_of(name), None)
+    }
+
+    pub(crate) fn string(&self, name: &str) -> Result<Option<&'a str>> {
+        match self.get(name) {
+            None => Ok(None),
+            Some(Json::Str(s)) => Ok(Some(s.as_str())),
+            Some(other) => Err(Error::invalid(
+                self.path_of(name),
+                None,
+                format!("expected a string, found {}", other.describe()),
+            )),
+        }
+    }
+
+    pub(crate) fn string_req(&self, name: &str) -> Result<&'a str> {
+        self.req(name)?;
+        self.string(name)?.ok_or_else(|| Error::MissingField {
+            field: self.path_of(name),
+        })
+    }
+
+    pub(crate) fn boolean(&self, name: &str) -> Result<Option<bool>> {
+        match self.get(name) {
+            None => Ok(None),
+            Some(Json::Bool(b)) => Ok(Some(*b)),
+            Some(other) => Err(Error::invalid(
+                self.path_of(name),
+                None,
+                format!("expected true or false, found {}", other.describe()),
+            )),
+        }
+    }
+
+    /// A string that must be one of `choices`; returns its index.
+    pub(crate) fn keyword(&self, name: &str, choices: &[&str]) -> Result<Option<usize>> {
+        match self.string(name)? {
+            None => Ok(None),
+            Some(s) => keyword_index(s, choices, &self.path_of(name)).map(Some),
+        }
+    }
+}
+
+/// Index of `s` in `choices`, or an error listing them.
+pub(crate) fn keyword_index(s: &str, choices: &[&str], field: &str) -> Result<usize> {
+    choices.iter().position(|c| *c == s).ok_or_else(|| {
+        let list: Vec<String> = choices.iter().map(|c| format!("\"{c}\"")).collect();
+        Error::invalid(
+            field,
+            None,
+            format!(
+                "unknown keyword {:?}; expected one of {}",
+                shorten(s),
+                list.join(", ")
+            ),
+        )
+    })
+}
+
+/// A finite number of sane magnitude (|x| <= 1e12).
+pub(crate) fn number(v: &Json, field: &str, row: Option<usize>) -> Result<f64> {
+    match v {
+        Json::Num(x) => check_number(*x, field, row),
+        Json::Str(s) if s.trim().parse::<f64>().is_ok() => Err(Error::InvalidValue {
+            field: field.to_string(),
+            row,
+            value: None,
+            reason: format!(
+                "expected a number, found the string {:?} (remove the quotes)",
+                shorten(s)
+            ),
+        }),
+        other => Err(Error::InvalidValue {
+            field: field.to_string(),
+            row,
+            value: None,
+            reason: format!("expected a number, found {}", other.describe()),
+        }),
+    }
+}
+
+/// Finite and not absurdly large.
+pub(crate) fn check_number(x: f64, field: &str, row: Option<usize>) -> Result<f64> {
+    if !x.is_finite() {
+        return Err(Error::InvalidValue {
+            field: field.to_string(),
+            row,
+            value: Some(x),
+            reason: "not a finite number".into(),
+        });
+    }
+    if x.abs() > ABSURD {
+        return Err(Error::InvalidValue {
+            field: field.to_string(),
+            row,
+            value: Some(x),
+            reason: format!("absurd magnitude (more than {ABSURD:e})"),
+        });
+    }
+    Ok(x)
+}
+
+/// An array of numbers, each checked with its row.
+pub(crate) fn number_array(v: &Json, field: &str) -> Result<Vec<f64>> {
+    match v {
+        Json::Arr(items) => items
+            .iter()
+            .enumerate()
+            .map(|(i, x)| number(x, field, Some(i)))
+            .collect(),
+        other => Err(Error::invalid(
+            field,
+            None,
+            format!("expected an array of numbers, found {}", other.describe()),
+        )),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn duplicate_keys_are_syntax_errors_with_position() {
+        let e = parse("{\n \"a\": 1,\n \"a\": 2\n}").unwrap_err();
+        match e {
+            Error::Syntax { line, message, .. } => {
+                assert!(message.contains("duplicate field `a`"), "{message}");
+                assert!(line >= 2, "{line}");
+            }
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn nan_and_overflow_are_syntax_errors() {
+        assert_eq!(parse("[NaN]").unwrap_err().kind(), "SyntaxError");
+        let e = parse("[1e400]").unwrap_err();
+        assert!(e.to_string().contains("out of range"), "{e}");
+        assert_eq!(parse("  \n").unwrap_err().kind(), "SyntaxError");
+    }
+
+    #[test]
+    fn walker_names_paths_and_rejects_unknown_fields() {
+        let v = parse(r#"{"x": {"S_ft2": "530", "b": 1}}"#).unwrap();
+        let top = Obj::new(&v, "", &["x"]).unwrap();
+        let e = Obj::new(top.req("x").unwrap(), "x", &["S_ft2"])
+            .err()
+            .unwrap();
+        assert_eq!(e.kind(), "UnknownField");
+        assert!(e.to_string().contains("`x.b`"), "{e}");
+        let x = Obj::new(top.req("x").unwrap(), "x", &["S_ft2", "b"]).unwrap();
+        let e = x.num_req("S_ft2").unwrap_err();
+        assert!(e.to_string().contains("x.S_ft2") && e.to_string().contains("quotes"));
+        assert_eq!(
+            x.num_req("c").unwrap_err(),
+            Error::MissingField {
+                field: "x.c".into()
+            }
+        );
+        assert!(check_number(1e308, "f", None).is_err());
+    }
+}

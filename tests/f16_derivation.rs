@@ -1170,3 +1170,86 @@ fn preset_uses_format_field_names() {
         }
     }
 }
+
+/// The project's loader reads the committed preset: the aileron sign is converted
+/// to the paper's convention and the axes are rotated to principal axes by
+/// eps = atan2(2 Ixz, Iz - Ix) / 2.
+#[test]
+fn project_loader_reads_preset() {
+    let text = fs::read_to_string(preset_path()).expect("presets/f16.json");
+    let a = jumpcalc::parse_aircraft(&text).unwrap_or_else(|e| panic!("presets/f16.json: {e}"));
+    for n in &a.notes {
+        println!("loader note: {n}");
+    }
+    let f16 = F16::load();
+    let eps = a
+        .principal_axis_rotation_deg
+        .expect("Ixz given: rotation reported");
+    let want = 0.5 * (2.0 * f16.ixz).atan2(f16.izz - f16.ixx).to_degrees();
+    assert!(
+        (eps - want).abs() < 1e-9,
+        "rotation {eps} deg, expected {want}"
+    );
+    assert!(a.notes.iter().any(|n| n.contains("aileron_sign -1")));
+    let m = &a.model;
+    assert!((m.g_over_v - f16.g / 500.0).abs() < 1e-12);
+    // Near 5 deg: paper's signs after conversion (positive aileron, positive roll
+    // acceleration; positive elevator, nose down), and roll damping close to the
+    // body-axis value qbar S b (b/2V) Clp / Ix (the 1-deg rotation mixes in little).
+    let alpha = 5.0_f64.to_radians();
+    let (c, _) = m.coeffs_with_slopes(alpha);
+    assert!(c.l_da > 0.0, "l_da = {}", c.l_da);
+    assert!(c.m_de < 0.0, "m_de = {}", c.m_de);
+    let v = 500.0;
+    let qbar = preset_condition().qbar();
+    let clp = f16.damp.clp.eval(5.0 + eps);
+    let l_p_body = qbar * f16.s * f16.b * (f16.b / (2.0 * v)) * clp / f16.ixx;
+    assert!(
+        (c.l_p / l_p_body - 1.0).abs() < 0.03,
+        "l_p = {}, body-axis estimate {l_p_body}",
+        c.l_p
+    );
+}
+
+/// The generator's parameters (qbar or altitude, V, de0, xcg) work: at another
+/// condition the derived coefficients still reproduce the full build-up, with the
+/// cg terms CZ (xcg_ref - xcg) in Cm and -CY (xcg_ref - xcg) cbar/b in Cn.
+#[test]
+fn generator_parameters() {
+    let f16 = F16::load();
+    let c = Condition {
+        air: Air::QbarPsf(300.0),
+        v_fps: 600.0,
+        de0_deg: Some(-3.0),
+        xcg: 0.30,
+    };
+    let text = generate_preset(&f16, &c);
+    let v: Value = serde_json::from_str(&text).expect("valid JSON");
+    assert_eq!(v["model"]["qbar_psf"].as_f64(), Some(300.0));
+    assert_eq!(v["model"]["V_fps"].as_f64(), Some(600.0));
+    jumpcalc::parse_aircraft(&text).unwrap_or_else(|e| panic!("{e}"));
+    let d = derive(&f16, &c);
+    assert_eq!(d.de0, -3.0);
+    assert_eq!(d.de_seg, (-12.0, 0.0));
+    let dx = f16.xcg_ref - c.xcg;
+    for (k, &a) in d.alpha.iter().enumerate() {
+        let full = f16.aero(&f16.sym_input(&c, a, -7.0));
+        let lin = d.get("Cm")[k] + d.get("Cmde")[k] * -7.0;
+        assert!((lin - full.cm).abs() < 1e-12, "Cm at {a}");
+        let cz = d.get("CZ")[k] + d.get("CZde")[k] * -7.0;
+        assert!((cz - full.cz).abs() < 1e-12, "CZ at {a}");
+        let dm = &f16.damp;
+        let want_cmq = dm.cmq.eval(a) + dm.czq.eval(a) * dx;
+        assert!((d.get("Cmq")[k] - want_cmq).abs() < 1e-12, "Cmq at {a}");
+        let want_cnb = f16.cn.eval(a, 5.0) / 5.0 - f16.cy_beta * dx * f16.cbar / f16.b;
+        assert!((d.get("Cnb")[k] - want_cnb).abs() < 1e-12, "Cnb at {a}");
+        let want_cnr = dm.cnr.eval(a) - dm.cyr.eval(a) * dx * f16.cbar / f16.b;
+        assert!((d.get("Cnr")[k] - want_cnr).abs() < 1e-12, "Cnr at {a}");
+    }
+    // The 1-g trim at this condition balances weight with the given qbar.
+    let t = d.trim;
+    let co = f16.aero(&f16.sym_input(&c, t.alpha_deg, t.de_deg));
+    let lift = -co.cz * 300.0 * f16.s;
+    assert!((lift - f16.weight * t.alpha_deg.to_radians().cos()).abs() < 1e-6);
+    assert!(co.cm.abs() < 1e-9);
+}

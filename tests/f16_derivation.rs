@@ -487,7 +487,7 @@ impl F16 {
         };
         let grid = self.alpha_grid();
         let (a0, a1) = (grid[0], grid[grid.len() - 1]);
-        let n = ((a1 - a0) / 0.01).round() as usize;
+        let n = ((a1 - a0) / 0.05).round() as usize; // 0.05-deg scan
         let mut out = Vec::new();
         let mut prev: Option<(f64, f64)> = None;
         for k in 0..=n {
@@ -1252,4 +1252,85 @@ fn generator_parameters() {
     let lift = -co.cz * 300.0 * f16.s;
     assert!((lift - f16.weight * t.alpha_deg.to_radians().cos()).abs() < 1e-6);
     assert!(co.cm.abs() < 1e-9);
+}
+
+/// Symmetric (p = 0) PSS of the derived (linear-in-de) model at condition `c`,
+/// body axes, theta0 = the 1-g trim alpha: from eqs. (2)-(3), q = -Z0 and
+/// Cm(alpha) + Cmde de + Cmq (cbar/2V) q = 0. Returns (alpha deg, n = 1 + qV/g).
+fn symmetric_pss(f16: &F16, c: &Condition, d: &Derived, de: f64) -> Vec<(f64, f64)> {
+    let (v, qbar) = (c.v_fps, c.qbar());
+    let mass = f16.weight / f16.g;
+    let th0 = d.trim.alpha_deg.to_radians();
+    let curve = |name: &str| Table1 {
+        x: d.alpha.clone(),
+        y: d.get(name).to_vec(),
+    };
+    let (cz, czde, cm, cmde, cmq) = (
+        curve("CZ"),
+        curve("CZde"),
+        curve("Cm"),
+        curve("Cmde"),
+        curve("Cmq"),
+    );
+    let eq = |a: f64| {
+        let z0 =
+            qbar * f16.s / (mass * v) * (cz.eval(a) + czde.eval(a) * de) + f16.g / v * th0.cos();
+        let q = -z0;
+        let res = cm.eval(a) + cmde.eval(a) * de + cmq.eval(a) * f16.cbar / (2.0 * v) * q;
+        (res, 1.0 + q * v / f16.g)
+    };
+    let (lo, hi) = (d.alpha[0], d.alpha[d.alpha.len() - 1]);
+    let n = 5500;
+    let mut out = Vec::new();
+    for k in 0..n {
+        let a0 = lo + (hi - lo) * k as f64 / n as f64;
+        let a1 = lo + (hi - lo) * (k + 1) as f64 / n as f64;
+        if eq(a0).0 * eq(a1).0 <= 0.0 && eq(a0).0 != 0.0 {
+            let a = bisect(a0, a1, |x| eq(x).0);
+            out.push((a, eq(a).1));
+        }
+    }
+    out
+}
+
+/// The elevator values named in DERIVATION.md: at xcg = xcg_ref the airframe is
+/// close to neutrally stable, so the 1-g trim elevator has several symmetric
+/// equilibria and a few degrees of nose-up elevator leave none in the table range.
+/// (Also prints the same at xcg = 0.30 for comparison; nothing is asserted there.)
+#[test]
+fn symmetric_equilibria_of_preset() {
+    let f16 = F16::load();
+    let c = preset_condition();
+    let d = derive(&f16, &c);
+    let show = |c: &Condition, d: &Derived, de: f64| {
+        let s: Vec<String> = symmetric_pss(&f16, c, d, de)
+            .iter()
+            .map(|(a, n)| format!("alpha {a:.2} (n {n:.2})"))
+            .collect();
+        println!("xcg {} de {de:6.3}: {}", c.xcg, s.join(", "));
+    };
+    for de in [2.0, 0.0, d.de0, -1.0, -2.0, -4.0, -6.0, -12.0] {
+        show(&c, &d, de);
+    }
+    let at_trim = symmetric_pss(&f16, &c, &d, d.de0);
+    assert!(at_trim.len() > 1, "{at_trim:?}");
+    assert!(
+        at_trim
+            .iter()
+            .any(|(a, n)| (a - d.trim.alpha_deg).abs() < 1e-6 && (n - 1.0).abs() < 1e-6),
+        "the 1-g trim must be a p = 0 PSS of the derived model: {at_trim:?}"
+    );
+    for de in [-6.0, -8.0, -12.0] {
+        let s = symmetric_pss(&f16, &c, &d, de);
+        assert!(s.is_empty(), "de {de}: {s:?}");
+    }
+    let c30 = Condition { xcg: 0.30, ..c };
+    let d30 = derive(&f16, &c30);
+    println!(
+        "xcg 0.30: 1-g trim alpha {:.3}, de {:.3}",
+        d30.trim.alpha_deg, d30.trim.de_deg
+    );
+    for de in [2.0, 0.0, d30.de0, -2.0, -4.0, -6.0, -8.0, -12.0] {
+        show(&c30, &d30, de);
+    }
 }

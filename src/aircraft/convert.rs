@@ -516,6 +516,7 @@ pub(crate) fn build_form1(common: Common, f: Form1) -> Result<Aircraft> {
     let (mut ix, mut iz) = (ix0, iz0);
     let mut range = range;
     let mut rotation_deg = None;
+    let mut options = common.options;
     let has_cx = co.contains_key("CX");
     if let Some(ixz) = f.ixz {
         check_number(ixz, &p("Ixz_slugft2"), None)?;
@@ -616,8 +617,10 @@ pub(crate) fn build_form1(common: Common, f: Form1) -> Result<Aircraft> {
             if let Some((lo, hi)) = range {
                 range = Some((lo - eps_deg, hi - eps_deg));
             }
+            // theta0 is the pitch attitude of the x axis: the principal x axis is eps lower.
+            options.theta0_deg -= eps_deg;
             notes.push(format!(
-                "rotated to principal axes by {eps_deg:.4} deg (Ixz = {ixz}; principal x axis {} body x): Ix = {ixp:.6}, Iz = {izp:.6} slug-ft^2; every alpha (tables, alpha_range_deg, results) is now principal-axis alpha = body alpha - ({eps_deg:.4}) deg",
+                "rotated to principal axes by {eps_deg:.4} deg (Ixz = {ixz}; principal x axis {} body x): Ix = {ixp:.6}, Iz = {izp:.6} slug-ft^2; every alpha (tables, alpha_range_deg, results) and theta0_deg now refer to the principal x axis: alpha = body alpha - ({eps_deg:.4}) deg",
                 if eps > 0.0 { "below" } else { "above" }
             ));
             if !has_cx {
@@ -773,7 +776,7 @@ pub(crate) fn build_form1(common: Common, f: Form1) -> Result<Aircraft> {
         source: common.source,
         alpha_range_deg,
         model,
-        defaults: common.options,
+        defaults: options,
         notes,
         table_limits_deg,
         principal_axis_rotation_deg: rotation_deg,

@@ -129,8 +129,8 @@ pub(crate) fn parse(text: &str) -> Result<Json> {
         };
         let message = if message.contains("number out of range") {
             format!("{message} (a number too large for a 64-bit float)")
-        } else if message.contains("expected value") {
-            format!("{message} (note: JSON has no NaN or Infinity)")
+        } else if message.contains("expected value") && at_non_finite(text, e.line(), e.column()) {
+            format!("{message}: JSON has no NaN or Infinity; give a finite number")
         } else {
             message
         };
@@ -141,6 +141,18 @@ pub(crate) fn parse(text: &str) -> Result<Json> {
             message,
         }
     })
+}
+
+/// Does the text at (1-based line, column) start with NaN or Infinity?
+fn at_non_finite(text: &str, line: usize, column: usize) -> bool {
+    let rest = text
+        .lines()
+        .nth(line.saturating_sub(1))
+        .and_then(|l| l.get(column.saturating_sub(1)..))
+        .unwrap_or("");
+    ["NaN", "nan", "Infinity", "-Infinity", "inf", "-inf"]
+        .iter()
+        .any(|t| rest.starts_with(t))
 }
 
 /// Join a path and a field name: `model` + `S_ft2` -> `model.S_ft2`.
@@ -306,8 +318,8 @@ pub(crate) fn check_number(x: f64, field: &str, row: Option<usize>) -> Result<f6
         return Err(Error::InvalidValue {
             field: field.to_string(),
             row,
-            value: Some(x),
-            reason: format!("absurd magnitude (more than {ABSURD:e})"),
+            value: None,
+            reason: format!("{x:e} is an absurd magnitude (more than {ABSURD:e})"),
         });
     }
     Ok(x)

@@ -7,12 +7,15 @@
 /// Name of the default preset.
 pub const DEFAULT_PRESET: &str = "paper-fighter";
 
-const PRESETS: &[(&str, &str)] = &[(
-    "paper-fighter",
-    include_str!("../presets/paper-fighter.json"),
-)];
+const PRESETS: &[(&str, &str)] = &[
+    (
+        "paper-fighter",
+        include_str!("../presets/paper-fighter.json"),
+    ),
+    ("f16", include_str!("../presets/f16.json")),
+];
 
-const NAMES: &[&str] = &["paper-fighter"];
+const NAMES: &[&str] = &["paper-fighter", "f16"];
 
 /// The JSON text of a built-in aircraft, or `None` for an unknown name.
 pub fn preset(name: &str) -> Option<&'static str> {

@@ -1126,6 +1126,7 @@ fn preset_uses_format_field_names() {
         "theta0_deg",
     ];
     let m = &v["model"];
+    // The first 15 are required for form 1 with Ixz; the options are optional.
     subset("model", keys(m), &model_allowed, &model_allowed[..15]);
     assert_eq!(m["kind"], "nondimensional");
     assert_eq!(m["angle_unit"], "deg");

@@ -518,3 +518,83 @@ fn the_corpus_base_is_valid() {
         a.notes
     );
 }
+
+mod no_panics {
+    //! Random damage to valid files must give errors or aircraft, never a panic.
+    use super::*;
+    use proptest::prelude::*;
+
+    fn base() -> String {
+        read("tests/fixtures/aircraft/small-form1.json")
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+
+        #[test]
+        fn json_with_a_damaged_byte(pos in 0usize..4000, byte in 32u8..127) {
+            let mut b = base().into_bytes();
+            let n = b.len();
+            if let Some(x) = b.get_mut(pos % n) {
+                *x = byte;
+            }
+            let text = String::from_utf8_lossy(&b).into_owned();
+            let _ = parse_aircraft(&text);
+        }
+
+        #[test]
+        fn json_truncated(cut in 0usize..4000) {
+            let t = base();
+            let cut = cut % (t.len() + 1);
+            let _ = parse_aircraft(t.get(..cut).unwrap_or(""));
+        }
+
+        #[test]
+        fn any_number_anywhere(k in 0usize..200, x in prop_oneof![
+            any::<f64>(), -1e13f64..1e13, Just(0.0), Just(-0.0), Just(1e-300)
+        ]) {
+            // Replace the k-th number of the file by x (as JSON text, if representable).
+            let t = base();
+            let mut count = 0;
+            let mut out = String::new();
+            let mut chars = t.chars().peekable();
+            while let Some(c) = chars.next() {
+                if (c == '-' || c.is_ascii_digit()) && !out.ends_with(|p: char| p.is_ascii_alphanumeric() || p == '_' || p == '/') {
+                    let mut num = c.to_string();
+                    while let Some(&d) = chars.peek() {
+                        if d.is_ascii_digit() || d == '.' || d == 'e' || d == 'E' || d == '-' || d == '+' {
+                            num.push(d);
+                            chars.next();
+                        } else {
+                            break;
+                        }
+                    }
+                    if count == k {
+                        out.push_str(&format!("{x:e}"));
+                    } else {
+                        out.push_str(&num);
+                    }
+                    count += 1;
+                } else {
+                    out.push(c);
+                }
+            }
+            let _ = parse_aircraft(&out);
+            let _ = parse_aircraft(&out.replace("\"rad\"", "\"deg\"").replace("\"linear\"", "\"pchip\""));
+        }
+
+        #[test]
+        fn csv_arbitrary_text(s in "[-0-9a-zA-Z_,.;#\" \t\r\n]{0,200}") {
+            let _ = parse_coefficient_csv(&s, &meta());
+            let _ = parse_coefficient_csv(&format!("alpha_deg,CZ,Clb\n{s}"), &meta());
+        }
+
+        #[test]
+        fn ixz_any_value(ixz in -1e6f64..1e6) {
+            let v = ixz_file(Some(ixz));
+            if let Ok(a) = load_value(&v) {
+                prop_assert!(a.model.jx > 0.0 && a.model.jz > 0.0);
+            }
+        }
+    }
+}

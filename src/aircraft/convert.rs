@@ -928,3 +928,55 @@ pub(crate) fn build_form2(common: Common, f: Form2) -> Result<Aircraft> {
         provenance: common.provenance,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn none(_: usize) -> String {
+        String::new()
+    }
+
+    #[test]
+    fn alpha_grid_checks() {
+        assert!(check_alpha_deg(&[-10.0, 0.0, 10.0], "a", &none).is_ok());
+        let e = check_alpha_deg(&[0.0, 5.0, 5.0], "a", &none).unwrap_err();
+        assert!(
+            matches!(e, Error::InvalidValue { row: Some(2), .. }),
+            "{e:?}"
+        );
+        assert!(e.to_string().contains("duplicate"));
+        let e = check_alpha_deg(&[0.0, 5.0, 4.0], "a", &none).unwrap_err();
+        assert!(e.to_string().contains("decreasing"));
+        let e = check_alpha_deg(&[-0.3, 0.0, 0.3, 0.6], "a", &none).unwrap_err();
+        assert!(e.to_string().contains("looks like radians"));
+        // Three small values are allowed (too few rows to tell).
+        assert!(check_alpha_deg(&[-1.0, 0.0, 1.0], "a", &none).is_ok());
+        assert!(check_alpha_deg(&[1.0], "a", &none).is_err());
+        assert!(check_alpha_deg(&[0.0, f64::NAN], "a", &none).is_err());
+    }
+
+    #[test]
+    fn coef_values_at_grid_rows() {
+        assert_eq!(Coef::Const(2.0).at(5, 1.0), 2.0);
+        assert_eq!(Coef::Poly(vec![1.0, 2.0, 3.0]).at(0, 2.0), 17.0);
+        assert_eq!(Coef::Table(vec![1.0, 2.0]).at(1, 0.0), 2.0);
+        assert_eq!(Coef::Table(vec![1.0]).at(7, 0.0), 0.0);
+    }
+
+    #[test]
+    fn common_checks_sign_and_range() {
+        let mut c = Common::default();
+        assert_eq!(common_checks(&c).ok(), Some((1.0, None)));
+        c.aileron_sign = Some(-1.0);
+        c.alpha_range_deg = Some(vec![-30.0, 60.0]);
+        assert_eq!(common_checks(&c).ok(), Some((-1.0, Some((-30.0, 60.0)))));
+        c.aileron_sign = Some(0.5);
+        assert!(common_checks(&c).is_err());
+        c.aileron_sign = None;
+        c.alpha_range_deg = Some(vec![10.0, 10.0]);
+        assert!(common_checks(&c).is_err());
+        c.alpha_range_deg = Some(vec![f64::NAN, 10.0]);
+        assert!(common_checks(&c).is_err());
+    }
+}

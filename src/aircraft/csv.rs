@@ -380,3 +380,60 @@ pub fn parse_coefficient_csv(text: &str, meta: &CsvMeta) -> Result<Aircraft> {
     };
     build_form1(common, form)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cells_report_start_columns_and_strip_quotes() {
+        let c = cells("alpha_deg, \"CZ\" ,Cm");
+        assert_eq!(c, vec![(1, "alpha_deg"), (12, "CZ"), (18, "Cm")]);
+        assert_eq!(cells(""), vec![(1, "")]);
+    }
+
+    #[test]
+    fn semicolons_are_found_with_their_column() {
+        match semicolon_check("a,b;c", 7) {
+            Err(Error::Syntax { line, column, .. }) => assert_eq!((line, column), (7, 4)),
+            other => panic!("{other:?}"),
+        }
+        assert!(semicolon_check("a,b", 1).is_ok());
+    }
+
+    #[test]
+    fn meta_from_json_reads_every_field() {
+        let m = CsvMeta::from_json(
+            r#"{"name": "n", "S_ft2": 1, "V_fps": 2, "Ix_slugft2": 3, "angle_unit": "deg",
+                "interpolation": "pchip", "extrapolation": "error", "gravity": "none",
+                "kinematics": "small_angle", "qr_term": true, "theta0_deg": 2,
+                "alpha_range_deg": [-5, 5]}"#,
+        )
+        .unwrap();
+        assert_eq!(m.s_ft2, Some(1.0));
+        assert_eq!(m.v_fps, Some(2.0));
+        assert_eq!(m.ix_slugft2, Some(3.0));
+        assert_eq!(m.angle_unit, Some(AngleUnit::Deg));
+        assert_eq!(m.interpolation, Interpolation::Pchip);
+        assert_eq!(m.extrapolation, Extrapolation::Error);
+        assert_eq!(m.gravity, Some(Gravity::None));
+        assert_eq!(m.kinematics, Some(Kinematics::SmallAngle));
+        assert_eq!(m.qr_term, Some(true));
+        assert_eq!(m.alpha_range_deg, Some(vec![-5.0, 5.0]));
+        // serde gives the same struct.
+        let s: CsvMeta = serde_json::from_str(
+            r#"{"name": "n", "S_ft2": 1, "V_fps": 2, "Ix_slugft2": 3, "angle_unit": "deg",
+                "interpolation": "pchip", "extrapolation": "error", "gravity": "none",
+                "kinematics": "small_angle", "qr_term": true, "theta0_deg": 2,
+                "alpha_range_deg": [-5, 5]}"#,
+        )
+        .unwrap();
+        assert_eq!(s, m);
+        assert_eq!(
+            CsvMeta::from_json("{}").unwrap_err(),
+            Error::MissingField {
+                field: "name".into()
+            }
+        );
+    }
+}

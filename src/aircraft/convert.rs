@@ -354,6 +354,9 @@ fn curve(
     Ok(out)
 }
 
+/// An alpha interval in degrees (min, max).
+type Interval = (f64, f64);
+
 /// Alpha range, table limits and their notes (shared by both forms).
 fn range_and_limits(
     range: Option<(f64, f64)>,
@@ -361,7 +364,7 @@ fn range_and_limits(
     grid_deg: Option<&[f64]>,
     extrap: Extrapolation,
     notes: &mut Vec<String>,
-) -> Result<((f64, f64), Option<(f64, f64)>)> {
+) -> Result<(Interval, Option<Interval>)> {
     let limits = match (extrap, grid_deg) {
         (Extrapolation::Error, Some(g)) => match (g.first(), g.last()) {
             (Some(a), Some(b)) => Some((*a, *b)),
@@ -648,7 +651,7 @@ pub(crate) fn build_form1(common: Common, f: Form1) -> Result<Aircraft> {
     } else {
         co.remove("CX");
     }
-    let which = if rotation_deg.map_or(false, |e| e != 0.0) {
+    let which = if rotation_deg.is_some_and(|e| e != 0.0) {
         "principal "
     } else {
         ""

@@ -10,6 +10,7 @@ pub mod aircraft;
 pub mod error;
 pub mod model;
 pub mod presets;
+pub mod pss;
 
 pub use aircraft::{parse_aircraft, Aircraft};
 pub use error::{Error, Result};

@@ -351,7 +351,11 @@ mod tests {
         use Interpolation::Linear as I;
         assert_eq!(
             Table::new(vec![0.0, 0.0], vec![1.0, 2.0], I, L),
-            Err(TableError::NotIncreasing { row: 1, prev: 0.0, value: 0.0 })
+            Err(TableError::NotIncreasing {
+                row: 1,
+                prev: 0.0,
+                value: 0.0
+            })
         );
         assert!(matches!(
             Table::new(vec![0.0, 1.0], vec![1.0], I, L),

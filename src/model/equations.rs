@@ -66,9 +66,7 @@ pub fn rates7(model: &Model, opts: &ModelOptions, x: &State7, u: &Controls) -> S
     let (sp, cp) = phi.sin_cos();
     let phi_dot = p + theta.tan() * (q * sp + r * cp); // (A6)
     let theta_dot = q * cp - r * sp; // (A7)
-    [
-        r_dot, q_dot, alpha_dot, beta_dot, p_dot, phi_dot, theta_dot,
-    ]
+    [r_dot, q_dot, alpha_dot, beta_dot, p_dot, phi_dot, theta_dot]
 }
 
 /// Residuals of the PSS equations (1)-(5), written as the first five rate

@@ -1,0 +1,333 @@
+//! Elimination of (q, r, beta): the linear system (6a), its determinant
+//! (6b), the numerators (7)-(9) and the polynomials (10), (11) and (12) in p,
+//! all built by exact polynomial arithmetic at one alpha.
+//!
+//! Plain (non-caret) derivatives with the J factors are used, so every
+//! polynomial here equals the spec's caret form times a nonzero constant
+//! (Jy Jz, or Jy Jz Jx ...): same roots, no division by inertia differences.
+//! The extra pitch-rate moments roll.q and yaw.q keep the structure.
+
+use super::poly::Poly;
+use crate::model::{Coeffs, Controls, Kinematics, Model, ModelOptions};
+
+/// The polynomials in p at one alpha.
+#[derive(Debug, Clone, Copy)]
+pub struct Elimination {
+    /// det of the (q, r, beta) system, Eq. (6b): p times a quadratic.
+    pub d: Poly,
+    /// Numerators of q, r, beta (Eqs. 7-9): q = nq / d, etc.
+    pub nq: Poly,
+    pub nr: Poly,
+    pub nb: Poly,
+    /// Eq. (4) times d: the quartic (10).
+    pub a: Poly,
+    /// Eq. (5) times d (quartic (11)), or with qr kept times d^2 / p (sextic (12)).
+    pub b: Poly,
+    /// Longitudinal trim function T = (m0 + m_de de) - m_q Z0: the common
+    /// factor of the constant terms, a(0) = T * a0_free, b(0) = T * b0_free.
+    pub t: f64,
+    pub a0_free: f64,
+    pub b0_free: f64,
+}
+
+/// Everything the elimination needs from the coefficients at one alpha.
+pub fn eliminate(
+    model: &Model,
+    opts: &ModelOptions,
+    c: &Coeffs,
+    alpha: f64,
+    u: &Controls,
+) -> Elimination {
+    let (jx, jy, jz) = (model.jx, model.jy, model.jz);
+    let (sa, ca) = match opts.kinematics {
+        Kinematics::Exact => alpha.sin_cos(),
+        Kinematics::SmallAngle => (alpha, 1.0),
+    };
+    let n0 = c.n_da * u.da_rad + c.n_dr * u.dr_rad;
+    let l0 = c.l_da * u.da_rad + c.l_dr * u.dr_rad;
+    let y0 = c.y_da * u.da_rad + c.y_dr * u.dr_rad;
+    let m0 = c.m0 + c.m_de * u.de_rad;
+    let z0 = c.z0 + c.z_de * u.de_rad + opts.pss_gravity(model);
+    let lin = Poly::linear;
+    let k = Poly::constant;
+    // M(p) [q r beta]^T = rhs(p), rows = yaw (1), pitch (2), alpha (3).
+    let m = [
+        [lin(c.n_q, -jz), k(c.n_r), k(c.n_b)],
+        [k(c.m_q), lin(0.0, jy), k(0.0)],
+        [k(1.0), k(0.0), lin(0.0, -1.0)],
+    ];
+    let rhs = [lin(-n0, -c.n_p), k(-m0), k(-z0)];
+    let det3 = |m: &[[Poly; 3]; 3]| -> Poly {
+        let t1 = m[1][1].mul(&m[2][2]).sub(&m[1][2].mul(&m[2][1]));
+        let t2 = m[1][0].mul(&m[2][2]).sub(&m[1][2].mul(&m[2][0]));
+        let t3 = m[1][0].mul(&m[2][1]).sub(&m[1][1].mul(&m[2][0]));
+        m[0][0]
+            .mul(&t1)
+            .sub(&m[0][1].mul(&t2))
+            .add(&m[0][2].mul(&t3))
+    };
+    let with_col = |j: usize| {
+        let mut mm = m;
+        for (i, row) in mm.iter_mut().enumerate() {
+            row[j] = rhs[i];
+        }
+        det3(&mm)
+    };
+    let d = det3(&m);
+    let nq = with_col(0);
+    let nr = with_col(1);
+    let nb = with_col(2);
+    let p = Poly::linear(0.0, 1.0);
+    // (4) x D: (y_r - cos a) r + (sin a + y_p) p + y_b beta + y0 = 0       -> (10)
+    let a = nr
+        .scale(c.y_r - ca)
+        .add(&p.mul(&d).scale(sa + c.y_p))
+        .add(&nb.scale(c.y_b))
+        .add(&d.scale(y0));
+    // (5) x D with qr = 0: l_b beta + l_p p + l_q q + l_r r + l0 = 0      -> (11)
+    let b4 = nb
+        .scale(c.l_b)
+        .add(&p.mul(&d).scale(c.l_p))
+        .add(&nq.scale(c.l_q))
+        .add(&nr.scale(c.l_r))
+        .add(&d.scale(l0));
+    // Constant terms: D(0) = Nq(0) = 0, Nr(0) = n_b T, Nb(0) = -n_r T (see module tests).
+    let t = m0 - c.m_q * z0;
+    let a0_free = (c.y_r - ca) * c.n_b - c.y_b * c.n_r;
+    let b4_free = c.l_r * c.n_b - c.l_b * c.n_r;
+    let (b, b0_free) = if opts.qr_term {
+        // (5) x D^2 / p, with -Jx q r: (D/p) B4 - Jx (Nq/p) Nr                 -> (12)
+        let dp = d.shift_down();
+        let nqp = nq.shift_down();
+        let c6 = dp.mul(&b4).sub(&nqp.mul(&nr).scale(jx));
+        (c6, dp.coef(0) * b4_free - jx * nqp.coef(0) * c.n_b)
+    } else {
+        (b4, b4_free)
+    };
+    Elimination {
+        d,
+        nq,
+        nr,
+        nb,
+        a,
+        b,
+        t,
+        a0_free,
+        b0_free,
+    }
+}
+
+impl Elimination {
+    /// (q, r, beta) at a given p from Eqs. (7)-(9); None where D vanishes.
+    pub fn qrb(&self, p: f64) -> Option<(f64, f64, f64)> {
+        let (dv, ds) = self.d.eval_with_scale(p);
+        if dv == 0.0 || dv.abs() <= 1e-13 * ds {
+            return None;
+        }
+        Some((
+            self.nq.eval(p) / dv,
+            self.nr.eval(p) / dv,
+            self.nb.eval(p) / dv,
+        ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::equations::pss_residual;
+    use crate::model::{Curve, State5};
+
+    fn model() -> Model {
+        let mut m = Model {
+            jx: 0.7057,
+            jy: 0.9399,
+            jz: 0.6955,
+            g_over_v: 0.037,
+            roll: Default::default(),
+            pitch: Default::default(),
+            yaw: Default::default(),
+            alpha: Default::default(),
+            beta: Default::default(),
+        };
+        let c = Curve::Const;
+        m.roll.beta = c(-12.0);
+        m.roll.p = c(-1.3);
+        m.roll.r = c(0.4);
+        m.roll.da = c(9.0);
+        m.roll.dr = c(0.8);
+        m.pitch.constant = c(0.3);
+        m.pitch.alpha = c(-3.0);
+        m.pitch.q = c(-0.45);
+        m.pitch.de = c(-4.0);
+        m.yaw.beta = c(2.5);
+        m.yaw.p = c(-0.03);
+        m.yaw.r = c(-0.25);
+        m.yaw.da = c(-0.2);
+        m.yaw.dr = c(-1.4);
+        m.alpha.constant = c(-0.03);
+        m.alpha.alpha = c(-0.55);
+        m.alpha.de = c(-0.04);
+        m.beta.beta = c(-0.12);
+        m.beta.p = c(0.02);
+        m.beta.r = c(0.06);
+        m.beta.da = c(0.005);
+        m.beta.dr = c(0.03);
+        m
+    }
+
+    /// Caret derivatives and the spec's closed forms (10), (11), (12).
+    struct Caret {
+        nb: f64,
+        np: f64,
+        nr: f64,
+        n0: f64,
+        mq: f64,
+        m0: f64,
+        z0: f64,
+        lb: f64,
+        lp: f64,
+        lr: f64,
+        l0: f64,
+        yb: f64,
+        yp: f64,
+        yr: f64,
+        y0: f64,
+    }
+
+    fn caret(m: &Model, o: &ModelOptions, alpha: f64, u: &Controls) -> Caret {
+        let c = m.coeffs(alpha);
+        Caret {
+            nb: c.n_b / m.jz,
+            np: c.n_p / m.jz,
+            nr: c.n_r / m.jz,
+            n0: (c.n_da * u.da_rad + c.n_dr * u.dr_rad) / m.jz,
+            mq: c.m_q / m.jy,
+            m0: (c.m0 + c.m_de * u.de_rad) / m.jy,
+            z0: c.z0 + c.z_de * u.de_rad + o.pss_gravity(m),
+            lb: c.l_b / m.jx,
+            lp: c.l_p / m.jx,
+            lr: c.l_r / m.jx,
+            l0: (c.l_da * u.da_rad + c.l_dr * u.dr_rad) / m.jx,
+            yb: c.y_b,
+            yp: c.y_p,
+            yr: c.y_r,
+            y0: c.y_da * u.da_rad + c.y_dr * u.dr_rad,
+        }
+    }
+
+    fn assert_proportional(got: &Poly, want: &[f64]) {
+        // find the constant k with got = k want
+        let (i, _) = want
+            .iter()
+            .enumerate()
+            .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
+            .unwrap();
+        let k = got.coef(i) / want[i];
+        let scale = want.iter().map(|x| x.abs()).fold(0.0, f64::max);
+        for (j, w) in want.iter().enumerate() {
+            assert!(
+                (got.coef(j) - k * w).abs() <= 1e-11 * scale * k.abs(),
+                "coefficient {j}: {} vs {} (k = {k})\n got {got:?}\n want {want:?}",
+                got.coef(j),
+                k * w
+            );
+        }
+        assert!(got.deg() + 1 >= want.len());
+    }
+
+    #[test]
+    fn polynomials_match_the_closed_forms_of_the_spec() {
+        let m = model();
+        for qr in [false, true] {
+            let o = ModelOptions {
+                qr_term: qr,
+                ..Default::default()
+            };
+            for (alpha, u) in [
+                (0.1, Controls::from_deg(-2.0, 15.0, 0.0)),
+                (-0.2, Controls::from_deg(4.0, 7.0, 3.0)),
+                (0.6, Controls::from_deg(-10.0, 0.0, -5.0)),
+            ] {
+                let e = eliminate(&m, &o, &m.coeffs(alpha), alpha, &u);
+                let k = caret(&m, &o, alpha, &u);
+                let (s, c) = alpha.sin_cos();
+                let kk = k.mq * k.nr - k.nb;
+                let a_want = [
+                    -(k.m0 - k.z0 * k.mq) * (k.yb * k.nr - k.nb * (k.yr - c)),
+                    k.y0 * kk + k.n0 * (k.yb - k.mq * (k.yr - c)),
+                    k.yb * (k.z0 + k.np) + (k.yp + s) * kk - (k.yr - c) * (k.m0 + k.mq * k.np),
+                    k.y0,
+                    k.yp + s,
+                ];
+                assert_proportional(&e.a, &a_want);
+                let b_want = [
+                    (k.m0 - k.z0 * k.mq) * (k.lr * k.nb - k.lb * k.nr),
+                    k.l0 * kk + k.n0 * (k.lb - k.lr * k.mq),
+                    k.lp * kk + k.lb * (k.z0 + k.np) - k.lr * (k.m0 + k.mq * k.np),
+                    k.l0,
+                    k.lp,
+                ];
+                if !qr {
+                    assert_proportional(&e.b, &b_want);
+                } else {
+                    // The paper's printed C coefficients (spec: they are correct).
+                    let t = k.m0 - k.z0 * k.mq;
+                    let w = k.nb * k.z0 - k.m0 * k.nr;
+                    let c_want = [
+                        t * (kk * (k.lr * k.nb - k.lb * k.nr) - k.nb * w),
+                        kk * (k.l0 * kk + k.n0 * (k.lb - k.lr * k.mq)) - k.n0 * k.nb * t
+                            + k.n0 * k.mq * w,
+                        t * (k.lr * k.nb - k.lb * k.nr - k.nb * k.np)
+                            + w * (k.m0 + k.mq * k.np)
+                            + kk * (k.lp * kk + k.lb * (k.z0 + k.np) - k.lr * (k.m0 + k.mq * k.np))
+                            + k.n0 * k.n0 * k.mq,
+                        k.n0 * (k.m0 + k.lb + k.mq * (2.0 * k.np - k.lr)) + 2.0 * k.l0 * kk,
+                        (k.m0 + k.mq * k.np) * (k.np - k.lr)
+                            + 2.0 * k.lp * kk
+                            + k.lb * (k.z0 + k.np),
+                        k.l0,
+                        k.lp,
+                    ];
+                    assert_proportional(&e.b, &c_want);
+                }
+                // the T-free constants
+                assert!((e.a.coef(0) - e.t * e.a0_free).abs() < 1e-12 * (1.0 + e.a.norm()));
+                assert!((e.b.coef(0) - e.t * e.b0_free).abs() < 1e-12 * (1.0 + e.b.norm()));
+            }
+        }
+    }
+
+    #[test]
+    fn numerators_solve_the_linear_equations_and_roots_satisfy_all_five() {
+        let mut m = model();
+        m.roll.q = Curve::Const(0.07);
+        m.yaw.q = Curve::Const(-0.05);
+        let o = ModelOptions::default();
+        let u = Controls::from_deg(1.0, 12.0, 2.0);
+        let alpha = 0.15;
+        let e = eliminate(&m, &o, &m.coeffs(alpha), alpha, &u);
+        for p in [-1.3, 0.4, 2.2] {
+            let (q, r, b) = e.qrb(p).unwrap();
+            let f = pss_residual(
+                &m,
+                &o,
+                &State5 {
+                    r,
+                    q,
+                    alpha,
+                    beta: b,
+                    p,
+                },
+                &u,
+            );
+            for i in 0..3 {
+                assert!(f[i].abs() < 1e-12, "eq {i}: {}", f[i]);
+            }
+            // (4) x D and (5) x D equal the polynomials
+            let dv = e.d.eval(p);
+            assert!((f[3] * dv - e.a.eval(p)).abs() < 1e-10 * (1.0 + e.a.norm()));
+            assert!((f[4] * dv - e.b.eval(p)).abs() < 1e-10 * (1.0 + e.b.norm()));
+        }
+    }
+}

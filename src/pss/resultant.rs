@@ -1,0 +1,172 @@
+//! The resultant of the two PSS polynomials with the spurious p = 0 root
+//! divided out exactly.
+//!
+//! Res(A, B) (Sylvester) vanishes at every alpha where (10) and (11)/(12)
+//! share a root. Both constant terms carry the longitudinal trim factor T
+//! (spec section 3), so Res = T * R~ and Res has a spurious zero wherever T
+//! does (p = 0 is then a common root for every aileron). In the Sylvester
+//! matrix the constant terms a0, b0 are the only entries of the last column,
+//! so by linearity of the determinant in that column
+//!     Res(A, B) = T * det(S with a0, b0 replaced by a0/T, b0/T),
+//! and the second determinant R~ is computed directly from the T-free
+//! constants: no division, no cancellation, no spurious zero. What is left
+//! vanishes exactly at the alpha of genuine common roots (p != 0), plus the
+//! isolated alpha where a common root is also a root of D, which the caller
+//! rejects.
+
+use super::poly::Poly;
+
+const N: usize = 12;
+
+/// R~(alpha) for polynomials `a`, `b` (formal degrees as given) whose constant
+/// terms are T*a0_free and T*b0_free. Each polynomial is normalised to unit
+/// coefficient norm first: this changes the value by a positive factor only,
+/// so the sign (all the search uses) is unchanged.
+pub fn deflated_resultant(a: &Poly, b: &Poly, a0_free: f64, b0_free: f64) -> f64 {
+    let (m, n) = (a.deg(), b.deg());
+    let size = m + n;
+    if size == 0 || size > N {
+        return f64::NAN;
+    }
+    let na = norm_with_free(a, a0_free);
+    let nb = norm_with_free(b, b0_free);
+    let mut s = [[0.0f64; N]; N];
+    // rows 0..n: shifts of A (descending coefficients); rows n..n+m: shifts of B
+    for i in 0..n {
+        for k in 0..=m {
+            s[i][i + k] = a.coef(m - k) / na;
+        }
+        s[i][size - 1] = 0.0;
+    }
+    for i in 0..m {
+        for k in 0..=n {
+            s[n + i][i + k] = b.coef(n - k) / nb;
+        }
+    }
+    // last column: only the last A-shift row and the last B-shift row have entries
+    for row in s.iter_mut().take(size) {
+        row[size - 1] = 0.0;
+    }
+    s[n - 1][size - 1] = a0_free / na;
+    s[n + m - 1][size - 1] = b0_free / nb;
+    det(&mut s, size)
+}
+
+fn norm_with_free(p: &Poly, free: f64) -> f64 {
+    let mut s = free * free;
+    for k in 1..=p.deg() {
+        s += p.coef(k) * p.coef(k);
+    }
+    let s = s.sqrt();
+    if s > 0.0 && s.is_finite() {
+        s
+    } else {
+        1.0
+    }
+}
+
+/// Determinant by LU with partial pivoting (destroys `m`).
+fn det(m: &mut [[f64; N]; N], n: usize) -> f64 {
+    let mut d = 1.0;
+    for col in 0..n {
+        let mut piv = col;
+        let mut best = m[col][col].abs();
+        for (r, row) in m.iter().enumerate().take(n).skip(col + 1) {
+            if row[col].abs() > best {
+                best = row[col].abs();
+                piv = r;
+            }
+        }
+        if best == 0.0 {
+            return 0.0;
+        }
+        if piv != col {
+            m.swap(piv, col);
+            d = -d;
+        }
+        let pv = m[col][col];
+        d *= pv;
+        for r in col + 1..n {
+            let f = m[r][col] / pv;
+            if f != 0.0 {
+                for c in col..n {
+                    m[r][c] -= f * m[col][c];
+                }
+            }
+        }
+    }
+    d
+}
+
+/// Plain Sylvester resultant (for tests).
+#[cfg(test)]
+pub fn resultant(a: &Poly, b: &Poly) -> f64 {
+    let (m, n) = (a.deg(), b.deg());
+    let size = m + n;
+    let mut s = [[0.0f64; N]; N];
+    for i in 0..n {
+        for k in 0..=m {
+            s[i][i + k] = a.coef(m - k);
+        }
+    }
+    for i in 0..m {
+        for k in 0..=n {
+            s[n + i][i + k] = b.coef(n - k);
+        }
+    }
+    det(&mut s, size)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn from_roots(r: &[f64], lead: f64) -> Poly {
+        let mut p = Poly::constant(lead);
+        for &x in r {
+            p = p.mul(&Poly::linear(-x, 1.0));
+        }
+        p
+    }
+
+    #[test]
+    fn sylvester_resultant_is_the_product_formula() {
+        // Res(A, B) = a_m^n prod B(x_i)
+        let ra = [1.0, -2.0, 0.5, 3.0];
+        let a = from_roots(&ra, 2.0);
+        let b = Poly::new(&[1.0, -1.0, 0.3, 0.2, -0.7]);
+        let want = 2.0f64.powi(4) * ra.iter().map(|x| b.eval(*x)).product::<f64>();
+        let got = resultant(&a, &b);
+        assert!((got - want).abs() < 1e-9 * want.abs(), "{got} {want}");
+    }
+
+    #[test]
+    fn deflation_removes_exactly_the_factor_t() {
+        let a_hi = [0.0, 0.7, -1.1, 0.4, 0.9];
+        let b_hi = [0.0, -0.3, 0.8, 0.2, -1.5];
+        let (af, bf) = (0.6, -0.35);
+        for t in [1.0, 0.3, -2.0, 1e-3] {
+            let mut a = Poly::new(&a_hi);
+            let mut b = Poly::new(&b_hi);
+            let mut ac = a.coeffs().to_vec();
+            ac[0] = t * af;
+            a = Poly::new(&ac);
+            let mut bc = b.coeffs().to_vec();
+            bc[0] = t * bf;
+            b = Poly::new(&bc);
+            let full = resultant(&a, &b);
+            let defl = deflated_resultant(&a, &b, af, bf)
+                * norm_with_free(&a, af).powi(4)
+                * norm_with_free(&b, bf).powi(4);
+            assert!(
+                (full - t * defl).abs() < 1e-12 * (1.0 + full.abs()),
+                "{t}: {full} {defl}"
+            );
+        }
+        // at T = 0 the deflated resultant is not zero (no spurious root)
+        let a = Poly::new(&a_hi);
+        let b = Poly::new(&b_hi);
+        let r = deflated_resultant(&a, &b, af, bf);
+        assert!(r.abs() > 1e-6, "{r}");
+    }
+}

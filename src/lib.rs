@@ -10,6 +10,9 @@ pub mod aircraft;
 pub mod error;
 pub mod model;
 pub mod presets;
+pub mod plot;
+#[cfg(target_arch = "wasm32")]
+pub mod wasm;
 pub mod pss;
 
 pub use aircraft::{parse_aircraft, Aircraft};

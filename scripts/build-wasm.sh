@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Build the browser module: www/pkg/{jumpcalc.js, jumpcalc_bg.wasm}.
+# Needs the wasm32 target and the pinned wasm-bindgen CLI (see README "Quick start").
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+want=$(awk '/^name = "wasm-bindgen"$/{getline; gsub(/version = |"/, ""); print; exit}' Cargo.lock)
+have=$(wasm-bindgen --version 2>/dev/null | awk '{print $2}' || true)
+if [[ -z "$have" ]]; then
+  echo "build-wasm: wasm-bindgen CLI not found; install it with:" >&2
+  echo "  cargo install --locked --path tools/wasm-bindgen-cli" >&2
+  exit 1
+fi
+if [[ "$have" != "$want" ]]; then
+  echo "build-wasm: wasm-bindgen CLI is $have but Cargo.lock has $want; reinstall with:" >&2
+  echo "  cargo install --locked --force --path tools/wasm-bindgen-cli" >&2
+  exit 1
+fi
+
+cargo build --lib --target wasm32-unknown-unknown --profile wasm
+target_dir=$(cargo metadata --format-version 1 --no-deps | python3 -c 'import json,sys; print(json.load(sys.stdin)["target_directory"])')
+wasm="$target_dir/wasm32-unknown-unknown/wasm/jumpcalc.wasm"
+
+rm -rf www/pkg
+wasm-bindgen --target web --no-typescript --remove-name-section --out-dir www/pkg "$wasm"
+
+# Optional: wasm-opt from npm's binaryen only (Debian's binaryen breaks the module).
+npm_wasm_opt=node_modules/.bin/wasm-opt
+if [[ -x "$npm_wasm_opt" ]]; then
+  "$npm_wasm_opt" -Oz --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext --enable-mutable-globals \
+    www/pkg/jumpcalc_bg.wasm -o www/pkg/jumpcalc_bg.opt.wasm
+  mv www/pkg/jumpcalc_bg.opt.wasm www/pkg/jumpcalc_bg.wasm
+fi
+echo "build-wasm: www/pkg/jumpcalc_bg.wasm $(wc -c < www/pkg/jumpcalc_bg.wasm) bytes"

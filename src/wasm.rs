@@ -1,0 +1,279 @@
+//! The browser binding (wasm32 only): the one module that names
+//! wasm-bindgen, js-sys and serde-wasm-bindgen.
+//!
+//! Conventions, for every exported function:
+//! - inputs are plain JS values (strings, numbers, plain objects), decoded
+//!   with serde-wasm-bindgen; outputs are plain JS objects or strings;
+//! - every failure is thrown as a JS `Error` whose `name` is
+//!   [`Error::kind`] and whose `message` is the error's `Display`;
+//! - nothing here unwraps: no input can cause a panic.
+//!
+//! Adding a solver entry point is one function: decode the options with
+//! [`from_js`], call the core, return [`to_js`] of the result.
+
+use serde::{de::DeserializeOwned, Serialize};
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+
+use crate::plot::{line_plot_svg, PlotSpec};
+use crate::{presets, Error};
+
+/// A `jumpcalc::Error` as a JS `Error` (name = kind, message = Display).
+fn js_error(e: &Error) -> JsValue {
+    let err = js_sys::Error::new(&e.to_string());
+    err.set_name(e.kind());
+    err.into()
+}
+
+/// Decode a JS value into a Rust type; a shape mismatch is an `InvalidOption`.
+fn from_js<T: DeserializeOwned>(what: &str, value: JsValue) -> Result<T, JsValue> {
+    serde_wasm_bindgen::from_value(value).map_err(|e| js_error(&Error::option(what, e.to_string())))
+}
+
+/// serde-wasm-bindgen ignores `deny_unknown_fields`, so typos in option
+/// objects are caught here: every own key of `value` (when it is a plain
+/// object) must be in `allowed`.
+fn check_keys(value: &JsValue, path: &str, allowed: &[&str]) -> Result<(), JsValue> {
+    let Some(obj) = value.dyn_ref::<js_sys::Object>() else {
+        return Ok(()); // not an object: the decoder reports the type error
+    };
+    if js_sys::Array::is_array(value) {
+        return Ok(());
+    }
+    for key in js_sys::Object::keys(obj).iter() {
+        let key = key.as_string().unwrap_or_default();
+        if !allowed.contains(&key.as_str()) {
+            return Err(js_error(&Error::UnknownField {
+                field: format!("{path}.{key}"),
+                expected: allowed.join(", "),
+            }));
+        }
+    }
+    Ok(())
+}
+
+/// [`check_keys`] on every element of the array `obj[field]`, if it is one.
+fn check_array_keys(
+    obj: &JsValue,
+    path: &str,
+    field: &str,
+    allowed: &[&str],
+) -> Result<(), JsValue> {
+    let Ok(items) = js_sys::Reflect::get(obj, &JsValue::from_str(field)) else {
+        return Ok(());
+    };
+    if !js_sys::Array::is_array(&items) {
+        return Ok(());
+    }
+    for (i, item) in js_sys::Array::from(&items).iter().enumerate() {
+        check_keys(&item, &format!("{path}.{field}[{i}]"), allowed)?;
+    }
+    Ok(())
+}
+
+/// Encode a Rust value as a plain JS object (maps as objects, not `Map`).
+fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsValue> {
+    let ser = serde_wasm_bindgen::Serializer::json_compatible();
+    value
+        .serialize(&ser)
+        .map_err(|e| js_error(&Error::option("result", e.to_string())))
+}
+
+/// The crate version, e.g. "0.1.0".
+#[wasm_bindgen]
+pub fn version() -> String {
+    env!("CARGO_PKG_VERSION").to_string()
+}
+
+/// Names of the built-in aircraft, the default first.
+#[wasm_bindgen(js_name = presetNames)]
+pub fn preset_names() -> Vec<String> {
+    presets::preset_names()
+        .iter()
+        .map(|s| s.to_string())
+        .collect()
+}
+
+/// Name of the default built-in aircraft.
+#[wasm_bindgen(js_name = defaultPreset)]
+pub fn default_preset() -> String {
+    presets::DEFAULT_PRESET.to_string()
+}
+
+/// The JSON text of a built-in aircraft (throws `InvalidOption` for an unknown name).
+#[wasm_bindgen(js_name = presetText)]
+pub fn preset_text(name: &str) -> Result<String, JsValue> {
+    presets::preset(name).map(str::to_string).ok_or_else(|| {
+        js_error(&Error::option(
+            "preset",
+            format!(
+                "no built-in aircraft named {name:?} (known: {})",
+                presets::preset_names().join(", ")
+            ),
+        ))
+    })
+}
+
+/// What the page shows about a loaded aircraft.
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+struct AircraftSummary<'a> {
+    name: &'a str,
+    source: &'a str,
+    alpha_range_deg: (f64, f64),
+    table_limits_deg: Option<(f64, f64)>,
+    principal_axis_rotation_deg: Option<f64>,
+    /// What the loader assumed or converted, in words.
+    notes: &'a [String],
+    file_notes: Option<&'a str>,
+    provenance: Option<&'a str>,
+}
+
+/// A parsed, validated aircraft, kept on the Rust side. Solver entry points
+/// are methods of this class (one binding each).
+#[wasm_bindgen(js_name = Aircraft)]
+pub struct JsAircraft {
+    inner: crate::Aircraft,
+}
+
+#[wasm_bindgen(js_class = Aircraft)]
+impl JsAircraft {
+    /// Parse and validate a `jumpcalc-aircraft/1` JSON text (throws on any error).
+    pub fn parse(text: &str) -> Result<JsAircraft, JsValue> {
+        crate::parse_aircraft(text)
+            .map(|inner| JsAircraft { inner })
+            .map_err(|e| js_error(&e))
+    }
+
+    /// Load a built-in aircraft by name.
+    pub fn preset(name: &str) -> Result<JsAircraft, JsValue> {
+        JsAircraft::parse(&preset_text(name)?)
+    }
+
+    /// The aircraft's name.
+    #[wasm_bindgen(getter)]
+    pub fn name(&self) -> String {
+        self.inner.name.clone()
+    }
+
+    /// `{ name, source, alphaRangeDeg: [min, max], tableLimitsDeg, principalAxisRotationDeg,
+    /// notes: [...], fileNotes, provenance }`.
+    pub fn summary(&self) -> Result<JsValue, JsValue> {
+        let a = &self.inner;
+        to_js(&AircraftSummary {
+            name: &a.name,
+            source: &a.source,
+            alpha_range_deg: a.alpha_range_deg,
+            table_limits_deg: a.table_limits_deg,
+            principal_axis_rotation_deg: a.principal_axis_rotation_deg,
+            notes: &a.notes,
+            file_notes: a.file_notes.as_deref(),
+            provenance: a.provenance.as_deref(),
+        })
+    }
+}
+
+/// Most samples [`JsAircraft::derivatives`] returns.
+pub const MAX_DERIVATIVE_SAMPLES: usize = 2001;
+
+/// Derivatives sampled across the alpha range, one array per name.
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+struct DerivativeSamples {
+    alpha_deg: Vec<f64>,
+    #[serde(flatten)]
+    values: std::collections::BTreeMap<&'static str, Vec<f64>>,
+}
+
+#[wasm_bindgen(js_class = Aircraft)]
+impl JsAircraft {
+    /// `samples` points (2..=2001) across the alpha range:
+    /// `{ alphaDeg: [...], l_b: [...], n_b: [...], ... }` with every plain dimensional
+    /// derivative of the model (1/s^2 for moments, 1/s for forces; per radian).
+    pub fn derivatives(&self, samples: usize) -> Result<JsValue, JsValue> {
+        if !(2..=MAX_DERIVATIVE_SAMPLES).contains(&samples) {
+            return Err(js_error(&Error::option(
+                "samples",
+                format!("{samples} is outside 2..={MAX_DERIVATIVE_SAMPLES}"),
+            )));
+        }
+        let (lo, hi) = self.inner.alpha_range_deg;
+        let mut out = DerivativeSamples {
+            alpha_deg: Vec::with_capacity(samples),
+            values: Default::default(),
+        };
+        for i in 0..samples {
+            let a = lo + (hi - lo) * i as f64 / (samples - 1) as f64;
+            let c = self.inner.model.coeffs(a * crate::model::DEG);
+            out.alpha_deg.push(a);
+            for (name, v) in [
+                ("l_b", c.l_b),
+                ("l_p", c.l_p),
+                ("l_q", c.l_q),
+                ("l_r", c.l_r),
+                ("l_da", c.l_da),
+                ("l_dr", c.l_dr),
+                ("m0", c.m0),
+                ("m_q", c.m_q),
+                ("m_ad", c.m_ad),
+                ("m_de", c.m_de),
+                ("n_b", c.n_b),
+                ("n_p", c.n_p),
+                ("n_q", c.n_q),
+                ("n_r", c.n_r),
+                ("n_da", c.n_da),
+                ("n_dr", c.n_dr),
+                ("z0", c.z0),
+                ("z_de", c.z_de),
+                ("y_b", c.y_b),
+                ("y_p", c.y_p),
+                ("y_r", c.y_r),
+                ("y_da", c.y_da),
+                ("y_dr", c.y_dr),
+            ] {
+                out.values.entry(name).or_default().push(v);
+            }
+        }
+        to_js(&out)
+    }
+}
+
+/// Parse and validate an aircraft text and return its summary (see
+/// `Aircraft.summary`) without keeping it.
+#[wasm_bindgen(js_name = aircraftSummary)]
+pub fn aircraft_summary(text: &str) -> Result<JsValue, JsValue> {
+    JsAircraft::parse(text)?.summary()
+}
+
+/// Draw a line plot (a `PlotSpec` object: title, x_label, y_label, width,
+/// height, series [{name, points: [[x, y], ...], style, colour, label}],
+/// ref_lines [{y, label}], x_range, y_range) as an SVG string.
+///
+/// Text is measured through the DOM: call it on the page's main thread.
+#[wasm_bindgen(js_name = plotSvg)]
+pub fn plot_svg(spec: JsValue) -> Result<String, JsValue> {
+    check_keys(
+        &spec,
+        "plot",
+        &[
+            "title",
+            "x_label",
+            "y_label",
+            "width",
+            "height",
+            "series",
+            "ref_lines",
+            "x_range",
+            "y_range",
+        ],
+    )?;
+    check_array_keys(
+        &spec,
+        "plot",
+        "series",
+        &["name", "points", "style", "colour", "label"],
+    )?;
+    check_array_keys(&spec, "plot", "ref_lines", &["y", "label"])?;
+    let spec: PlotSpec = from_js("plot", spec)?;
+    line_plot_svg(&spec).map_err(|e| js_error(&e))
+}

@@ -10,10 +10,8 @@ pub mod aircraft;
 pub mod error;
 pub mod model;
 pub mod presets;
-pub mod plot;
-#[cfg(target_arch = "wasm32")]
-pub mod wasm;
 pub mod pss;
+pub mod report;
 
 pub use aircraft::{parse_aircraft, Aircraft};
 pub use error::{Error, Result};

@@ -1,0 +1,45 @@
+//! The `jumpcalc` command line: the only place (with `main.rs`) that reads
+//! files and writes to the terminal. Every subcommand returns its output as
+//! text so that tests can call it without a process.
+
+pub mod args;
+mod common;
+mod pss_cmd;
+mod simulate;
+
+use jumpcalc::{Error, Result};
+
+pub const USAGE: &str = "\
+jumpcalc: pseudosteady-state prediction of roll-coupling jumps (Young, Schy & Johnson 1978)
+
+USAGE:
+  jumpcalc pss      --aircraft A --de DEG --da DEG [--dr DEG] [--qr] [--json]
+  jumpcalc sweep    --aircraft A --de DEG --da FROM:TO:STEP [--dr DEG] [--qr] [--json]
+  jumpcalc simulate --aircraft A --de DEG --schedule \"0:da=18;5:da=24\" [--t-end S] [--dt S]
+                    [--gravity varying|constant|none] [--qr] [--theta0 DEG] [--csv|--json]
+  jumpcalc check    --aircraft A
+  jumpcalc presets
+
+A is a file path or a preset name (paper-fighter, f16). Angles and controls in degrees,
+rates in rad/s. Common options: --alpha-min DEG --alpha-max DEG --alpha-step DEG
+--p-max RADPS --kinematics exact|small_angle --paper-matrix.
+";
+
+/// Run a command line (without the program name); returns stdout text.
+pub fn run(argv: &[String]) -> Result<String> {
+    let Some((cmd, rest)) = argv.split_first() else {
+        return Err(Error::option("command", format!("missing\n\n{USAGE}")));
+    };
+    match cmd.as_str() {
+        "pss" => pss_cmd::pss(rest),
+        "sweep" => pss_cmd::sweep(rest),
+        "check" => pss_cmd::check(rest),
+        "simulate" => simulate::run(rest),
+        "presets" => Ok(jumpcalc::presets::preset_names().join("\n") + "\n"),
+        "help" | "--help" | "-h" => Ok(USAGE.to_string()),
+        other => Err(Error::option(
+            "command",
+            format!("unknown command `{other}`\n\n{USAGE}"),
+        )),
+    }
+}

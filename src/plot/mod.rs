@@ -3,10 +3,12 @@
 //! The page inserts the strings as images, so every figure (branch diagrams,
 //! time histories) is one call of [`line_plot_svg`] on a [`PlotSpec`].
 //!
-//! On wasm32 plotters measures text through the browser's DOM: call this on
-//! the page's main thread only (never in Node or a Web Worker, where a chart
-//! with text traps). Natively, without the `ttf` feature, plotters estimates
-//! text widths, which is fine for SVG.
+//! plotters draws the shapes; the text (title, axis labels, ticks, legend,
+//! curve labels) is written by this module as SVG `<text>` elements, because
+//! on wasm32 plotters measures every text through the DOM with an inline
+//! `style` attribute: that traps in Node and Web Workers and is blocked by
+//! the page's CSP (`style-src 'self'`). So this works the same natively, in
+//! Node, in a Worker and on the page, with identical output.
 //!
 //! Nothing here panics on input: non-finite points split a curve into
 //! separate pieces (use `NaN` to break a branch), empty or degenerate data
@@ -240,24 +242,239 @@ fn plot_error(e: impl std::fmt::Display) -> Error {
     Error::option("plot", format!("drawing failed: {e}"))
 }
 
+/// Ticks at 1-2-5 steps covering `(lo, hi)`, about `target` of them, and the step.
+pub fn nice_ticks(lo: f64, hi: f64, target: usize) -> (Vec<f64>, f64) {
+    let span = hi - lo;
+    if !(span.is_finite() && span > 0.0) || target == 0 {
+        return (Vec::new(), 0.0);
+    }
+    let raw = span / target as f64;
+    let mag = 10f64.powf(raw.log10().floor());
+    let step = [1.0, 2.0, 2.5, 5.0, 10.0]
+        .iter()
+        .map(|m| m * mag)
+        .find(|st| span / st <= target as f64 + 0.5)
+        .unwrap_or(10.0 * mag);
+    let first = (lo / step).ceil();
+    let mut ticks = Vec::new();
+    let mut k = first;
+    while ticks.len() < 4 * target + 4 {
+        let v = k * step;
+        if v > hi + step * 1e-9 {
+            break;
+        }
+        // Snap values that are zero up to rounding.
+        ticks.push(if v.abs() < step * 1e-9 { 0.0 } else { v });
+        k += 1.0;
+    }
+    (ticks, step)
+}
+
+/// Tick label text for `v` on an axis with tick spacing `step`.
+pub fn tick_label(v: f64, step: f64) -> String {
+    let big = v.abs().max(step.abs());
+    if big >= 1e6 || (step.abs() < 1e-4 && step != 0.0) {
+        let s = format!("{v:.2e}");
+        return s.replace("e0", "").replace(".00e", "e");
+    }
+    let decimals = if step > 0.0 {
+        (-(step.log10().floor()) as i64).clamp(0, 6) as usize + usize::from(is_quarter(step))
+    } else {
+        0
+    };
+    format!("{v:.decimals$}")
+}
+
+fn is_quarter(step: f64) -> bool {
+    let mag = 10f64.powf(step.log10().floor());
+    ((step / mag) - 2.5).abs() < 1e-9
+}
+
+/// Escape text for SVG character data and attribute values.
+fn xml_escape(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        match c {
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '&' => out.push_str("&amp;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&apos;"),
+            c if (c as u32) < 0x20 && c != '\t' => out.push(' '),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// Text drawn by this module (not by plotters: on wasm32 plotters measures
+/// text through the DOM with inline styles, which traps outside a page and
+/// breaks under a strict CSP). Widths are estimated; anchors do the aligning.
+struct TextItem {
+    x: i32,
+    y: i32,
+    text: String,
+    size: u32,
+    anchor: &'static str,
+    colour: RGBColor,
+    bold: bool,
+    rotate: bool,
+    halo: bool,
+}
+
+impl TextItem {
+    fn new(x: i32, y: i32, text: &str, size: u32, anchor: &'static str) -> Self {
+        TextItem {
+            x,
+            y,
+            text: text.to_string(),
+            size,
+            anchor,
+            colour: RGBColor(0x22, 0x22, 0x22),
+            bold: false,
+            rotate: false,
+            halo: false,
+        }
+    }
+
+    fn svg(&self) -> String {
+        let RGBColor(r, g, b) = self.colour;
+        let mut s = format!(
+            "<text x=\"{}\" y=\"{}\" font-family=\"sans-serif\" font-size=\"{}\" text-anchor=\"{}\" fill=\"#{r:02X}{g:02X}{b:02X}\"",
+            self.x, self.y, self.size, self.anchor
+        );
+        if self.bold {
+            s.push_str(" font-weight=\"bold\"");
+        }
+        if self.rotate {
+            s.push_str(&format!(
+                " transform=\"rotate(-90, {}, {})\"",
+                self.x, self.y
+            ));
+        }
+        if self.halo {
+            s.push_str(" stroke=\"#FFFFFF\" stroke-width=\"3\" paint-order=\"stroke\"");
+        }
+        s.push('>');
+        s.push_str(&xml_escape(&self.text));
+        s.push_str("</text>\n");
+        s
+    }
+}
+
+/// Rough width of `text` at `size` px in a sans-serif font.
+fn text_width(text: &str, size: u32) -> i32 {
+    (text.chars().count() as f64 * size as f64 * 0.56).ceil() as i32
+}
+
+/// Clip the segment a-b to the box; `None` when it lies outside (Liang-Barsky).
+fn clip_segment(
+    a: (f64, f64),
+    b: (f64, f64),
+    xr: (f64, f64),
+    yr: (f64, f64),
+) -> Option<((f64, f64), (f64, f64))> {
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let (mut t0, mut t1) = (0.0f64, 1.0f64);
+    for (p, q) in [
+        (-dx, a.0 - xr.0),
+        (dx, xr.1 - a.0),
+        (-dy, a.1 - yr.0),
+        (dy, yr.1 - a.1),
+    ] {
+        if p == 0.0 {
+            if q < 0.0 {
+                return None;
+            }
+        } else {
+            let t = q / p;
+            if p < 0.0 {
+                t0 = t0.max(t);
+            } else {
+                t1 = t1.min(t);
+            }
+            if t0 > t1 {
+                return None;
+            }
+        }
+    }
+    Some((
+        (a.0 + t0 * dx, a.1 + t0 * dy),
+        (a.0 + t1 * dx, a.1 + t1 * dy),
+    ))
+}
+
+/// The visible pieces of a piece of curve inside the axis box.
+fn clip_piece(piece: &[(f64, f64)], xr: (f64, f64), yr: (f64, f64)) -> Vec<Vec<(f64, f64)>> {
+    let inside = |p: (f64, f64)| p.0 >= xr.0 && p.0 <= xr.1 && p.1 >= yr.0 && p.1 <= yr.1;
+    if piece.iter().all(|&p| inside(p)) {
+        return vec![piece.to_vec()];
+    }
+    let mut out: Vec<Vec<(f64, f64)>> = Vec::new();
+    let mut cur: Vec<(f64, f64)> = Vec::new();
+    if piece.len() == 1 && inside(piece[0]) {
+        return vec![piece.to_vec()];
+    }
+    for w in piece.windows(2) {
+        match clip_segment(w[0], w[1], xr, yr) {
+            Some((p, q)) => {
+                if cur.last() != Some(&p) {
+                    if !cur.is_empty() {
+                        out.push(std::mem::take(&mut cur));
+                    }
+                    cur.push(p);
+                }
+                cur.push(q);
+            }
+            None => {
+                if !cur.is_empty() {
+                    out.push(std::mem::take(&mut cur));
+                }
+            }
+        }
+    }
+    if !cur.is_empty() {
+        out.push(cur);
+    }
+    out
+}
+
 /// Draw `spec` as a standalone SVG document.
 pub fn line_plot_svg(spec: &PlotSpec) -> Result<String, Error> {
     spec.validate()?;
     let mut svg = String::new();
-    {
+    let texts = {
         let root = SVGBackend::with_string(&mut svg, (spec.width, spec.height)).into_drawing_area();
-        draw(spec, &root)?;
+        let texts = draw(spec, &root)?;
         root.present().map_err(plot_error)?;
+        texts
+    };
+    let Some(end) = svg.rfind("</svg>") else {
+        return Err(plot_error("the SVG backend wrote no closing tag"));
+    };
+    let mut layer = String::from("<g class=\"text\">\n");
+    for t in &texts {
+        layer.push_str(&t.svg());
     }
+    layer.push_str("</g>\n");
+    svg.insert_str(end, &layer);
     Ok(svg)
 }
 
-fn draw(spec: &PlotSpec, root: &DrawingArea<SVGBackend<'_>, Shift>) -> Result<(), Error> {
+const GRID: RGBColor = RGBColor(0xE4, 0xE4, 0xE4);
+const AXIS: RGBColor = RGBColor(0x44, 0x44, 0x44);
+const REF: RGBColor = RGBColor(0x77, 0x77, 0x77);
+
+fn draw(
+    spec: &PlotSpec,
+    root: &DrawingArea<SVGBackend<'_>, Shift>,
+) -> Result<Vec<TextItem>, Error> {
+    let mut texts = Vec::new();
     root.fill(&WHITE).map_err(plot_error)?;
     let all = || spec.series.iter().flat_map(|s| s.points.iter());
     let x_range = spec
         .x_range
-        .unwrap_or_else(|| auto_range(all().map(|p| p.0)));
+        .unwrap_or_else(|| auto_range(all().filter(|p| usable(p.1)).map(|p| p.0)));
     let y_range = spec.y_range.unwrap_or_else(|| {
         auto_range(
             all()
@@ -266,115 +483,192 @@ fn draw(spec: &PlotSpec, root: &DrawingArea<SVGBackend<'_>, Shift>) -> Result<()
                 .chain(spec.ref_lines.iter().map(|r| r.y)),
         )
     });
-
-    let mut chart = ChartBuilder::on(root)
-        .caption(&spec.title, ("sans-serif", 18))
-        .margin(12)
+    let (w, h) = (spec.width as i32, spec.height as i32);
+    let title_h = if spec.title.is_empty() { 12 } else { 34 };
+    let chart = ChartBuilder::on(root)
+        .margin_top(title_h)
+        .margin_right(18)
+        .margin_left(6)
+        .margin_bottom(6)
         .x_label_area_size(42)
-        .y_label_area_size(60)
+        .y_label_area_size(64)
         .build_cartesian_2d(x_range.0..x_range.1, y_range.0..y_range.1)
         .map_err(plot_error)?;
-    chart
-        .configure_mesh()
-        .x_desc(spec.x_label.as_str())
-        .y_desc(spec.y_label.as_str())
-        .label_style(("sans-serif", 12))
-        .axis_desc_style(("sans-serif", 14))
-        .light_line_style(RGBColor(0xEE, 0xEE, 0xEE))
-        .draw()
-        .map_err(plot_error)?;
+    let area = chart.plotting_area();
+    let (px, py) = area.get_pixel_range();
+    let at = |x: f64, y: f64| chart.backend_coord(&(x, y));
 
+    // Grid, ticks and tick labels.
+    let (xt, xstep) = nice_ticks(x_range.0, x_range.1, ((w - 90) / 80).clamp(2, 10) as usize);
+    let (yt, ystep) = nice_ticks(y_range.0, y_range.1, ((h - 90) / 45).clamp(2, 10) as usize);
+    for &x in &xt {
+        let (bx, _) = at(x, y_range.0);
+        root.draw(&PathElement::new(vec![(bx, py.start), (bx, py.end)], GRID))
+            .map_err(plot_error)?;
+        root.draw(&PathElement::new(
+            vec![(bx, py.end), (bx, py.end + 5)],
+            AXIS,
+        ))
+        .map_err(plot_error)?;
+        texts.push(TextItem::new(
+            bx,
+            py.end + 18,
+            &tick_label(x, xstep),
+            12,
+            "middle",
+        ));
+    }
+    for &y in &yt {
+        let (_, by) = at(x_range.0, y);
+        root.draw(&PathElement::new(vec![(px.start, by), (px.end, by)], GRID))
+            .map_err(plot_error)?;
+        root.draw(&PathElement::new(
+            vec![(px.start - 5, by), (px.start, by)],
+            AXIS,
+        ))
+        .map_err(plot_error)?;
+        texts.push(TextItem::new(
+            px.start - 8,
+            by + 4,
+            &tick_label(y, ystep),
+            12,
+            "end",
+        ));
+    }
+    root.draw(&Rectangle::new(
+        [(px.start, py.start), (px.end, py.end)],
+        AXIS.stroke_width(1),
+    ))
+    .map_err(plot_error)?;
+
+    // Title and axis labels.
+    if !spec.title.is_empty() {
+        let mut t = TextItem::new(w / 2, 22, &spec.title, 16, "middle");
+        t.bold = true;
+        texts.push(t);
+    }
+    texts.push(TextItem::new(
+        (px.start + px.end) / 2,
+        h - 10,
+        &spec.x_label,
+        14,
+        "middle",
+    ));
+    let mut yl = TextItem::new(18, (py.start + py.end) / 2, &spec.y_label, 14, "middle");
+    yl.rotate = true;
+    texts.push(yl);
+
+    // Reference lines.
     for r in &spec.ref_lines {
         if !(usable(r.y) && r.y >= y_range.0 && r.y <= y_range.1) {
             continue;
         }
-        let grey = RGBColor(0x77, 0x77, 0x77);
-        chart
-            .draw_series(DashedLineSeries::new(
-                [(x_range.0, r.y), (x_range.1, r.y)],
-                6,
-                4,
-                grey.stroke_width(1),
-            ))
-            .map_err(plot_error)?;
+        let (_, by) = at(x_range.0, r.y);
+        root.draw(&DashedPathElement::new(
+            vec![(px.start, by), (px.end, by)].into_iter(),
+            6,
+            4,
+            REF.stroke_width(1),
+        ))
+        .map_err(plot_error)?;
         if let Some(label) = &r.label {
-            chart
-                .draw_series(std::iter::once(Text::new(
-                    label.clone(),
-                    (x_range.0, r.y),
-                    ("sans-serif", 12).into_font().color(&grey),
-                )))
-                .map_err(plot_error)?;
+            let mut t = TextItem::new(px.start + 6, by - 4, label, 12, "start");
+            t.colour = REF;
+            t.halo = true;
+            texts.push(t);
         }
     }
 
-    let mut any_legend = false;
+    // Series.
+    let mut legend = Vec::new();
     for (i, s) in spec.series.iter().enumerate() {
         let colour = series_colour(i, s.colour);
         let style = colour.stroke_width(2);
-        let parts = pieces(&s.points);
-        for (k, piece) in parts.iter().enumerate() {
-            let anno = match s.style {
-                LineStyle::Solid => {
-                    chart.draw_series(LineSeries::new(piece.iter().copied(), style))
-                }
+        let visible: Vec<Vec<(f64, f64)>> = pieces(&s.points)
+            .iter()
+            .flat_map(|p| clip_piece(p, x_range, y_range))
+            .collect();
+        for piece in &visible {
+            let path: Vec<(i32, i32)> = piece.iter().map(|&(x, y)| at(x, y)).collect();
+            if path.len() == 1 {
+                root.draw(&Circle::new(path[0], 2, colour.filled()))
+                    .map_err(plot_error)?;
+                continue;
+            }
+            match s.style {
+                LineStyle::Solid => root.draw(&PathElement::new(path, style)),
                 LineStyle::Dashed => {
-                    chart.draw_series(DashedLineSeries::new(piece.iter().copied(), 8, 5, style))
+                    root.draw(&DashedPathElement::new(path.into_iter(), 8, 5, style))
                 }
-                LineStyle::Dotted => chart.draw_series(DottedLineSeries::new(
-                    piece.iter().copied(),
-                    0,
-                    6,
-                    move |c| Circle::new(c, 1.5, colour.filled()),
-                )),
+                LineStyle::Dotted => {
+                    root.draw(&DottedPathElement::new(path.into_iter(), 0, 6, move |c| {
+                        Circle::new(c, 1.5, colour.filled())
+                    }))
+                }
             }
             .map_err(plot_error)?;
-            if k == 0 && !s.name.is_empty() {
-                any_legend = true;
-                let kind = s.style;
-                anno.label(s.name.as_str()).legend(move |(x, y)| {
-                    let seg = vec![(x, y), (x + 22, y)];
-                    match kind {
-                        LineStyle::Solid => PathElement::new(seg, style).into_dyn(),
-                        LineStyle::Dashed => {
-                            DashedPathElement::new(seg.into_iter(), 6, 4, style).into_dyn()
-                        }
-                        LineStyle::Dotted => {
-                            DottedPathElement::new(seg.into_iter(), 0, 6, move |c| {
-                                Circle::new(c, 1.5, colour.filled())
-                            })
-                            .into_dyn()
-                        }
-                    }
-                });
-            }
+        }
+        if !s.name.is_empty() {
+            legend.push((s.name.as_str(), s.style, colour));
         }
         if let Some(label) = &s.label {
-            // Put the curve label at the middle point of the longest piece.
-            if let Some(piece) = parts.iter().max_by_key(|p| p.len()) {
-                if let Some(&at) = piece.get(piece.len() / 2) {
-                    chart
-                        .draw_series(std::iter::once(Text::new(
-                            label.clone(),
-                            at,
-                            ("sans-serif", 13).into_font().color(&colour),
-                        )))
-                        .map_err(plot_error)?;
+            // At the middle point of the longest visible piece.
+            if let Some(piece) = visible.iter().max_by_key(|p| p.len()) {
+                if let Some(&(x, y)) = piece.get(piece.len() / 2) {
+                    let (bx, by) = at(x, y);
+                    let mut t = TextItem::new(bx + 4, by - 5, label, 13, "start");
+                    t.colour = colour;
+                    t.bold = true;
+                    t.halo = true;
+                    texts.push(t);
                 }
             }
         }
     }
-    if any_legend {
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(RGBColor(0xBB, 0xBB, 0xBB))
-            .label_font(("sans-serif", 12))
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()
+
+    // Legend, upper right inside the plot area.
+    if !legend.is_empty() {
+        let row = 18;
+        let text_w = legend
+            .iter()
+            .map(|(n, _, _)| text_width(n, 12))
+            .max()
+            .unwrap_or(0);
+        let box_w = (text_w + 44).min(px.end - px.start - 8).max(40);
+        let x1 = px.end - 8;
+        let x0 = x1 - box_w;
+        let y0 = py.start + 8;
+        let y1 = y0 + 8 + row * legend.len() as i32;
+        root.draw(&Rectangle::new(
+            [(x0, y0), (x1, y1)],
+            WHITE.mix(0.9).filled(),
+        ))
+        .map_err(plot_error)?;
+        root.draw(&Rectangle::new(
+            [(x0, y0), (x1, y1)],
+            RGBColor(0xBB, 0xBB, 0xBB),
+        ))
+        .map_err(plot_error)?;
+        for (k, (name, kind, colour)) in legend.into_iter().enumerate() {
+            let y = y0 + 4 + row / 2 + row * k as i32;
+            let seg = vec![(x0 + 8, y), (x0 + 32, y)];
+            let style = colour.stroke_width(2);
+            match kind {
+                LineStyle::Solid => root.draw(&PathElement::new(seg, style)),
+                LineStyle::Dashed => {
+                    root.draw(&DashedPathElement::new(seg.into_iter(), 6, 4, style))
+                }
+                LineStyle::Dotted => {
+                    root.draw(&DottedPathElement::new(seg.into_iter(), 0, 6, move |c| {
+                        Circle::new(c, 1.5, colour.filled())
+                    }))
+                }
+            }
             .map_err(plot_error)?;
+            texts.push(TextItem::new(x0 + 38, y + 4, name, 12, "start"));
+        }
     }
-    Ok(())
+    Ok(texts)
 }
 
 #[cfg(test)]
@@ -388,7 +682,7 @@ mod tests {
             points: (0..20).map(|i| (i as f64, (i as f64).sin())).collect(),
             style: LineStyle::Solid,
             colour: None,
-            label: Some("1".into()),
+            label: Some("C1".into()),
         });
         s.series.push(Series {
             name: "unstable branch".into(),
@@ -429,7 +723,7 @@ mod tests {
             "unstable branch",
             "dotted",
             "zero",
-            "fill=\"#0072B2\">\n1\n</text>",
+            ">C1</text>",
         ] {
             assert!(svg.contains(text), "missing {text:?}");
         }
@@ -437,6 +731,52 @@ mod tests {
         assert!(svg.contains("#D55E00"), "palette colour of series 1");
         // Dotted series are drawn as circles.
         assert!(svg.contains("<circle"));
+        // The curve label is in its series' colour; all text is in the text layer.
+        let label = svg
+            .lines()
+            .find(|l| l.ends_with(">C1</text>"))
+            .expect("label");
+        assert!(label.contains("fill=\"#0072B2\""), "{label}");
+        let layer = svg.find("<g class=\"text\">").expect("text layer");
+        assert!(!svg[..layer].contains("<text"), "plotters drew text itself");
+        assert!(svg.trim_end().ends_with("</svg>"));
+        // Tick labels of the x axis (0..19 with a 4 % margin).
+        for t in [">0</text>", ">5</text>", ">10</text>", ">15</text>"] {
+            assert!(svg.contains(t), "missing tick {t}");
+        }
+    }
+
+    #[test]
+    fn ticks_are_nice() {
+        let (t, step) = nice_ticks(-0.3, 10.2, 5);
+        assert_eq!(step, 2.0);
+        assert_eq!(t, vec![0.0, 2.0, 4.0, 6.0, 8.0, 10.0]);
+        let (t, step) = nice_ticks(0.0, 1.0, 4);
+        assert_eq!(step, 0.25);
+        assert_eq!(tick_label(t[1], step), "0.25");
+        assert_eq!(tick_label(-0.0000001, 0.5), "-0.0");
+        assert_eq!(tick_label(3.0, 1.0), "3");
+        assert_eq!(tick_label(2.5e7, 1e7), "2.50e7");
+        assert!(nice_ticks(1.0, 1.0, 5).0.is_empty());
+        assert!(nice_ticks(f64::NAN, 1.0, 5).0.is_empty());
+        let (t, _) = nice_ticks(-1e15, 1e15, 10);
+        assert!(t.len() <= 44);
+    }
+
+    #[test]
+    fn curves_are_clipped_to_fixed_ranges() {
+        let xr = (0.0, 1.0);
+        let yr = (0.0, 1.0);
+        assert_eq!(
+            clip_segment((-1.0, 0.5), (2.0, 0.5), xr, yr),
+            Some(((0.0, 0.5), (1.0, 0.5)))
+        );
+        assert_eq!(clip_segment((-1.0, 2.0), (-0.5, 3.0), xr, yr), None);
+        let p = clip_piece(&[(0.5, 0.5), (0.5, 2.0), (0.6, 2.0), (0.6, 0.5)], xr, yr);
+        assert_eq!(
+            p,
+            vec![vec![(0.5, 0.5), (0.5, 1.0)], vec![(0.6, 1.0), (0.6, 0.5)]]
+        );
     }
 
     #[test]

@@ -124,3 +124,28 @@ test("plotSvg rejects bad specs with named errors (before any text is drawn)", (
   throwsKind(() => jc.plotSvg("not an object"), "InvalidOption");
   throwsKind(() => jc.plotSvg({ title: "t", x_label: "x", y_label: "y", x_range: [2, 1] }), "InvalidOption");
 });
+
+test("plotSvg draws text-bearing plots in Node too (text is laid out in Rust)", () => {
+  const svg = jc.plotSvg({
+    title: "Roll rate <p>",
+    x_label: "aileron (deg)",
+    y_label: "p (deg/s)",
+    width: 500,
+    height: 300,
+    series: [
+      { name: "stable", points: [[0, 0], [5, 40], [10, 80]], style: "solid", label: "1" },
+      { name: "unstable", points: [[0, 100], [NaN, NaN], [5, 60], [10, 20]], style: "dashed", colour: 1 },
+      { name: "other", points: [[0, -10], [10, -20]], style: "dotted" },
+    ],
+    ref_lines: [{ y: 0, label: "p = 0" }],
+  });
+  assert.ok(svg.startsWith("<svg"));
+  for (const t of ["Roll rate &lt;p&gt;", "aileron (deg)", "p (deg/s)", "stable", "unstable", "other", "p = 0"]) {
+    assert.ok(svg.includes(t), t);
+  }
+  assert.ok(!svg.includes("<p>"), "text is escaped");
+  assert.ok(svg.includes("#0072B2") && svg.includes("#D55E00"), "Okabe-Ito colours");
+  assert.ok(svg.includes("<circle"), "dotted series drawn as dots");
+  // The module keeps working afterwards.
+  assert.equal(typeof jc.version(), "string");
+});

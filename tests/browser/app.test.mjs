@@ -1,0 +1,179 @@
+// Headless-Chromium tests of the page, served (http://127.0.0.1) and offline (file://).
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { readFile, stat } from "node:fs/promises";
+import path from "node:path";
+import { pathToFileURL } from "node:url";
+import { ROOT, WWW, serve, launch, openPage, waitReady, screenshot, plotSvgText } from "./harness.mjs";
+
+let server;
+let browser;
+const OFFLINE = path.join(WWW, "dist", "jumpcalc.html");
+
+before(async () => {
+  server = await serve();
+  browser = await launch();
+});
+
+after(async () => {
+  if (browser) await browser.close();
+  if (server) await server.stop();
+});
+
+const sameOrigin = (origin) => (u) => u.startsWith(origin) || u.startsWith("data:") || u.startsWith("blob:");
+
+function assertClean(problems) {
+  assert.deepEqual(problems.pageErrors, [], "uncaught page errors");
+  assert.deepEqual(problems.console, [], "console errors/warnings");
+  assert.deepEqual(problems.csp, [], "CSP violations");
+  assert.deepEqual(problems.foreign, [], "requests to another origin");
+  assert.deepEqual(problems.failed, [], "failed requests");
+}
+
+async function presetText(name) {
+  return readFile(path.join(ROOT, "presets", `${name}.json`), "utf8");
+}
+
+/** Choose a file through the page's <input type=file>. */
+async function chooseFile(page, name, text) {
+  await page.setInputFiles("#file", { name, mimeType: "application/json", buffer: Buffer.from(text) });
+}
+
+/** Drop a file onto the page as a drag-and-drop would. */
+async function dropFile(page, name, text) {
+  await page.evaluate(
+    ([n, t]) => {
+      const dt = new DataTransfer();
+      dt.items.add(new File([t], n, { type: "application/json" }));
+      for (const type of ["dragenter", "dragover", "drop"]) {
+        document.body.dispatchEvent(new DragEvent(type, { dataTransfer: dt, bubbles: true, cancelable: true }));
+      }
+    },
+    [name, text],
+  );
+}
+
+async function statusOf(page) {
+  return page.evaluate(() => ({
+    state: document.getElementById("status").dataset.state,
+    text: document.getElementById("status").textContent,
+    errName: document.querySelector("#status .err-name")?.textContent ?? null,
+    aircraft: document.getElementById("ac-name").textContent,
+    ready: document.body.dataset.ready,
+  }));
+}
+
+/** Checks shared by the served and the offline page. */
+async function checkDefaultAircraft(page, problems) {
+  assert.equal(await waitReady(page), "1", "app started");
+  const s = await statusOf(page);
+  assert.equal(s.state, "ok", s.text);
+  assert.match(s.aircraft, /Young-Schy-Johnson/, "default aircraft is the paper fighter");
+  assert.equal(await page.inputValue("#preset"), "paper-fighter");
+  assert.match(await page.textContent("#version"), /^v\d+\.\d+\.\d+/);
+  const options = await page.$$eval("#preset option", (os) => os.map((o) => o.value));
+  assert.ok(options.includes("f16"), String(options));
+  // A text-bearing plot drawn by plotters on the main thread.
+  const svg = await plotSvgText(page, "derivs-plot");
+  assert.ok(svg && svg.startsWith("<svg"), `derivative plot SVG: ${svg && svg.slice(0, 60)}`);
+  for (const t of ["angle of attack (deg)", "l_beta (dihedral effect)", "n_beta (weathercock)"]) {
+    assert.ok(svg.includes(t), `plot text ${t}`);
+  }
+  assertClean(problems);
+}
+
+async function checkBadFileKeepsAircraft(page, load, problems) {
+  const before = (await statusOf(page)).aircraft;
+  await load(page, "broken.json", '{ "format": "jumpcalc-aircraft/1", "name": ');
+  await page.waitForFunction(() => document.getElementById("status").dataset.state === "error");
+  let s = await statusOf(page);
+  assert.equal(s.errName, "SyntaxError", s.text);
+  assert.match(s.text, /broken\.json/, "names the file");
+  assert.match(s.text, /line \d+, column \d+/, "says where");
+  assert.match(s.text, /Still using the previous aircraft/);
+  assert.equal(s.aircraft, before, "previous aircraft still shown");
+
+  const good = JSON.parse(await presetText("paper-fighter"));
+  good.wingspan_typo = 1;
+  await load(page, "typo.json", JSON.stringify(good));
+  await page.waitForFunction(() => /typo\.json/.test(document.getElementById("status").textContent));
+  s = await statusOf(page);
+  assert.equal(s.state, "error");
+  assert.equal(s.errName, "UnknownField", s.text);
+  assert.match(s.text, /wingspan_typo/);
+  assert.equal(s.aircraft, before);
+  // Errors are expected output, not console errors.
+  assertClean(problems);
+}
+
+test("served page: default aircraft, plot, no foreign requests, clean console", async () => {
+  const origin = server.url.replace(/\/$/, "");
+  const { page, problems } = await openPage(browser.context, server.url, sameOrigin(origin));
+  await checkDefaultAircraft(page, problems);
+  const csp = await page.getAttribute('meta[http-equiv="Content-Security-Policy"]', "content");
+  assert.match(csp, /script-src 'self' 'wasm-unsafe-eval'/);
+  assert.doesNotMatch(csp, /'unsafe-eval'|'unsafe-inline'/);
+  await screenshot(page, "served-default");
+  await page.close();
+});
+
+test("served page: preset switch, file open, drag-and-drop, bad files keep the aircraft", async () => {
+  const origin = server.url.replace(/\/$/, "");
+  const { page, problems } = await openPage(browser.context, server.url, sameOrigin(origin));
+  assert.equal(await waitReady(page), "1");
+
+  await page.selectOption("#preset", "f16");
+  await page.waitForFunction(() => /F-16/i.test(document.getElementById("ac-name").textContent));
+  assert.equal((await statusOf(page)).state, "ok");
+
+  const custom = JSON.parse(await presetText("paper-fighter"));
+  custom.name = "Custom <b>test</b> aircraft";
+  await chooseFile(page, "custom.json", JSON.stringify(custom));
+  await page.waitForFunction(() => /Custom/.test(document.getElementById("ac-name").textContent));
+  const s = await statusOf(page);
+  assert.equal(s.state, "ok", s.text);
+  assert.equal(s.aircraft, "Custom <b>test</b> aircraft", "shown as text, not markup");
+  assert.equal(await page.$$eval("#ac-name b", (b) => b.length), 0);
+
+  await checkBadFileKeepsAircraft(page, chooseFile, problems);
+  await screenshot(page, "served-error");
+
+  custom.name = "Dropped aircraft";
+  await dropFile(page, "dropped.json", JSON.stringify(custom));
+  await page.waitForFunction(() => document.getElementById("ac-name").textContent === "Dropped aircraft");
+  assert.equal((await statusOf(page)).state, "ok");
+  await checkBadFileKeepsAircraft(page, dropFile, problems);
+  assertClean(problems);
+  await page.close();
+});
+
+test("offline single file works from file:// with no network", async () => {
+  const st = await stat(OFFLINE);
+  assert.ok(st.size > 100000, "offline file built");
+  const html = await readFile(OFFLINE, "utf8");
+  assert.doesNotMatch(html, /'unsafe-eval'|'unsafe-inline'/);
+  const url = pathToFileURL(OFFLINE).href;
+  const { page, problems } = await openPage(browser.context, url, (u) => u === url || u.startsWith("data:") || u.startsWith("blob:"));
+  await checkDefaultAircraft(page, problems);
+  await page.selectOption("#preset", "f16");
+  await page.waitForFunction(() => /F-16/i.test(document.getElementById("ac-name").textContent));
+  await checkBadFileKeepsAircraft(page, chooseFile, problems);
+  await screenshot(page, "offline");
+  await page.close();
+});
+
+test("negative control: the detectors catch foreign requests and console errors", async () => {
+  const origin = server.url.replace(/\/$/, "");
+  const { page, problems } = await openPage(browser.context, server.url, sameOrigin(origin));
+  assert.equal(await waitReady(page), "1");
+  await page.evaluate(() => {
+    console.error("deliberate error");
+    const img = new Image();
+    img.src = "http://192.0.2.1/pixel.png"; // TEST-NET-1: blocked by CSP before any connection
+  });
+  await page.waitForTimeout(300);
+  assert.ok(problems.console.some((m) => m.includes("deliberate error")), JSON.stringify(problems.console));
+  assert.ok(problems.csp.length > 0 || problems.foreign.length > 0, JSON.stringify(problems));
+  assert.throws(() => assertClean(problems));
+  await page.close();
+});

@@ -1,0 +1,128 @@
+// Shared helpers for the browser tests: a static server on 127.0.0.1 and a
+// headless Debian Chromium driven by playwright-core (no downloaded browsers).
+import { spawn } from "node:child_process";
+import { mkdtemp, rm, mkdir } from "node:fs/promises";
+import { tmpdir } from "node:os";
+import path from "node:path";
+import { fileURLToPath } from "node:url";
+import { chromium } from "playwright-core";
+
+export const ROOT = fileURLToPath(new URL("../../", import.meta.url));
+export const WWW = path.join(ROOT, "www");
+export const SCREENSHOTS = path.join(ROOT, "tests", "browser", "screenshots");
+
+export const CHROMIUM = process.env.CHROMIUM || "/usr/bin/chromium";
+export const CHROMIUM_FLAGS = [
+  "--headless",
+  "--no-sandbox",
+  "--disable-gpu",
+  "--disable-quic",
+  "--disable-background-networking",
+  "--disable-component-update",
+  "--disable-sync",
+  "--no-first-run",
+];
+
+/** Serve `dir` with python3 -m http.server on a free port; resolves to { url, stop }. */
+export function serve(dir = WWW) {
+  return new Promise((resolve, reject) => {
+    const child = spawn("python3", ["-u", "-m", "http.server", "--bind", "127.0.0.1", "0", "-d", dir], {
+      stdio: ["ignore", "pipe", "pipe"],
+    });
+    let out = "";
+    const timer = setTimeout(() => {
+      child.kill();
+      reject(new Error(`http.server did not start: ${out}`));
+    }, 10000);
+    child.on("error", (e) => {
+      clearTimeout(timer);
+      reject(e);
+    });
+    child.on("exit", (code) => {
+      clearTimeout(timer);
+      reject(new Error(`http.server exited (${code}): ${out}`));
+    });
+    child.stdout.on("data", (d) => {
+      out += d;
+      const m = out.match(/port (\d+)/);
+      if (m) {
+        clearTimeout(timer);
+        resolve({
+          url: `http://127.0.0.1:${m[1]}/`,
+          stop: () =>
+            new Promise((res) => {
+              if (child.exitCode !== null) return res();
+              child.once("exit", () => res());
+              child.kill();
+            }),
+        });
+      }
+    });
+    child.stderr.on("data", () => {}); // request log
+  });
+}
+
+/** Launch Chromium with a fresh user-data dir; resolves to { context, close }. */
+export async function launch() {
+  const userDataDir = await mkdtemp(path.join(tmpdir(), "jumpcalc-chromium-"));
+  const context = await chromium.launchPersistentContext(userDataDir, {
+    executablePath: CHROMIUM,
+    headless: true,
+    args: CHROMIUM_FLAGS,
+    viewport: { width: 1200, height: 900 },
+  });
+  return {
+    context,
+    close: async () => {
+      await context.close();
+      await rm(userDataDir, { recursive: true, force: true });
+    },
+  };
+}
+
+/**
+ * Open `url` in a new page that records console errors, page errors, CSP
+ * violations and every request. `allowed(url)` decides which requests are fine.
+ */
+export async function openPage(context, url, allowed) {
+  const page = await context.newPage();
+  const problems = { console: [], pageErrors: [], foreign: [], csp: [], failed: [] };
+  page.on("console", (m) => {
+    if (m.type() === "error" || m.type() === "warning") problems.console.push(`${m.type()}: ${m.text()}`);
+  });
+  page.on("pageerror", (e) => problems.pageErrors.push(String(e)));
+  page.on("request", (r) => {
+    if (!allowed(r.url())) problems.foreign.push(r.url());
+  });
+  page.on("requestfailed", (r) => problems.failed.push(`${r.url()}: ${r.failure() && r.failure().errorText}`));
+  await page.exposeFunction("__cspViolation", (s) => problems.csp.push(s));
+  await page.addInitScript(() => {
+    document.addEventListener("securitypolicyviolation", (e) =>
+      window.__cspViolation(`${e.violatedDirective} ${e.blockedURI}`),
+    );
+  });
+  await page.goto(url);
+  return { page, problems };
+}
+
+/** Wait until the app has started (or failed to). */
+export async function waitReady(page) {
+  await page.waitForFunction(() => document.body.dataset.ready, null, { timeout: 20000 });
+  return page.evaluate(() => document.body.dataset.ready);
+}
+
+export async function screenshot(page, name) {
+  await mkdir(SCREENSHOTS, { recursive: true });
+  await page.screenshot({ path: path.join(SCREENSHOTS, `${name}.png`), fullPage: true });
+}
+
+/** The SVG shown in a plot panel (after its <img> has loaded), or null. */
+export function plotSvgText(page, panelId) {
+  return page.evaluate(async (id) => {
+    const img = document.querySelector(`#${id} img`);
+    if (!img) return null;
+    if (!img.complete) await new Promise((r) => img.addEventListener("load", r, { once: true }));
+    if (img.naturalWidth === 0) return "";
+    return window.jumpcalc.svgOf(id) ?? null;
+  }, panelId);
+}

@@ -7,11 +7,15 @@
 //! wasm-bindgen is `wasm`, compiled for `wasm32` only.
 
 pub mod aircraft;
+pub mod branch;
 pub mod error;
 pub mod model;
+pub mod plot;
 pub mod presets;
 pub mod pss;
 pub mod report;
+#[cfg(target_arch = "wasm32")]
+pub mod wasm;
 
 pub use aircraft::{parse_aircraft, Aircraft};
 pub use error::{Error, Result};

@@ -66,8 +66,122 @@ pub fn pss(argv: &[String]) -> Result<String> {
     Ok(s)
 }
 
-pub fn sweep(_argv: &[String]) -> Result<String> {
-    Err(Error::option("sweep", "not available yet"))
+pub fn sweep(argv: &[String]) -> Result<String> {
+    use jumpcalc::branch::{SweepOptions, Swept};
+    let args = Args::parse(argv, FLAGS)?;
+    let ac = load_aircraft(&args)?;
+    let mo = model_options(&args, &ac)?;
+    let po = pss_options(&args, &ac)?;
+    let json = args.flag("json");
+    // exactly one control is a range FROM:TO:STEP
+    let mut fixed = [0.0f64; 3];
+    let mut swept = None;
+    for (i, name) in ["de", "da", "dr"].iter().enumerate() {
+        let Some(v) = args.get(name) else { continue };
+        if v.contains(':') {
+            if swept.is_some() {
+                return Err(Error::option(
+                    format!("--{name}"),
+                    "only one control may be swept",
+                ));
+            }
+            swept = Some((i, super::args::parse_range(name, v)?));
+        } else {
+            fixed[i] = super::args::parse_number(name, v)?;
+        }
+    }
+    if args.get("de").is_none() {
+        return Err(Error::option("--de", "is required"));
+    }
+    let (which, (a, b, h)) = swept.unwrap_or((1, (0.0, 30.0, 0.5)));
+    args.finish()?;
+    let (from, to) = if a < b { (a, b) } else { (b, a) };
+    let so = SweepOptions {
+        swept: [Swept::Elevator, Swept::Aileron, Swept::Rudder][which],
+        from_deg: from,
+        to_deg: to,
+        step_deg: h,
+        pss: po,
+        ..Default::default()
+    };
+    let base = Controls::from_deg(fixed[0], fixed[1], fixed[2]);
+    let r = jumpcalc::branch::sweep(&ac.model, &mo, &base, &so)?;
+    let rep = jumpcalc::report::SweepReport::new(&base, &r);
+    if json {
+        return to_json(&rep);
+    }
+    let mut s = String::new();
+    let c = rep.swept_control;
+    let _ = writeln!(
+        s,
+        "{}: {c} from {from} to {to} step {h} deg; {} curves",
+        ac.name,
+        rep.curves.len()
+    );
+    for b in &rep.curves {
+        if let (Some(f), Some(l)) = (b.points.first(), b.points.last()) {
+            let _ = writeln!(
+                s,
+                "  curve {}{}: {c} {:.3} -> {:.3} deg, p {:.3} -> {:.3} rad/s, alpha {:.2} -> {:.2} deg",
+                b.number,
+                if b.basic { " (basic)" } else { "" },
+                f.control_deg,
+                l.control_deg,
+                f.p_radps,
+                l.p_radps,
+                f.alpha_deg,
+                l.alpha_deg
+            );
+        }
+    }
+    for j in &rep.critical.jumps {
+        let _ = writeln!(
+            s,
+            "JUMP: the basic solution ends at {c} = {:.6} deg (p {:.3} rad/s, alpha {:.2} deg)",
+            j.control_deg, j.basic_at_fold.p_radps, j.basic_at_fold.alpha_deg
+        );
+        if j.destinations.is_empty() {
+            let _ = writeln!(
+                s,
+                "  no stable or slightly unstable PSS beyond it: irregular motion expected"
+            );
+        }
+        for (n, d) in &j.destinations {
+            let _ = writeln!(
+                s,
+                "  candidate destination: curve {n}, p {:.3} rad/s, alpha {:.2} deg, beta {:.2} deg ({:?})",
+                d.p_radps, d.alpha_deg, d.beta_deg, d.stability
+            );
+        }
+    }
+    if rep.critical.jumps.is_empty() {
+        let _ = writeln!(s, "no fold of the basic solution in the range");
+    }
+    for f in &rep.critical.folds {
+        let _ = writeln!(
+            s,
+            "fold at {c} = {:.6} deg between curves {} and {} ({:?})",
+            f.control_deg, f.curves.0, f.curves.1, f.kind
+        );
+    }
+    for t in &rep.critical.stability_changes {
+        let _ = writeln!(
+            s,
+            "stability change on curve {} at {c} = {:.4} deg: {:?} -> {:?} ({:?})",
+            t.curve, t.control_deg, t.from, t.to, t.kind
+        );
+    }
+    if let Some(ca) = &rep.critical.closest_approach {
+        let _ = writeln!(
+            s,
+            "closest approach of the basic solution: {:.3} (normalised) to curve {} at {c} = {:.2} deg",
+            ca.distance, ca.other_curve, ca.control_deg
+        );
+    }
+    for w in &rep.warnings {
+        let _ = writeln!(s, "warning: {w}");
+    }
+    Ok(s)
 }
 
 pub fn check(argv: &[String]) -> Result<String> {

@@ -1,0 +1,331 @@
+//! Pseudo-arclength continuation of PSS in one control (Keller's method).
+//!
+//! Unknowns y = (r, q, alpha, beta, p, lambda) with lambda the swept control
+//! (rad). The curve F(y) = 0 (the five PSS equations) is followed in scaled
+//! coordinates z = y / SCALE so that a unit step means about one degree of
+//! alpha, beta or control, or 0.1 rad/s of a rate. Turning points (folds) in
+//! lambda are passed without special treatment: that is the point of
+//! arclength parametrisation.
+
+use crate::model::equations::{jacobian, pss_residual, JacobianKind};
+use crate::model::{Controls, Model, ModelOptions, State5, DEG};
+use crate::pss::solve::scaled_residual;
+use nalgebra::{Matrix5, Matrix6, SMatrix, Vector5, Vector6};
+use serde::{Deserialize, Serialize};
+
+/// Which control is swept.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Swept {
+    #[default]
+    Aileron,
+    Elevator,
+    Rudder,
+}
+
+/// Scale of each unknown (r, q, alpha, beta, p, lambda).
+pub const SCALE: [f64; 6] = [0.1, 0.1, DEG, DEG, 0.1, DEG];
+
+/// The problem: model, options, fixed controls and the swept one.
+#[derive(Clone, Copy)]
+pub struct Problem<'a> {
+    pub model: &'a Model,
+    pub opts: &'a ModelOptions,
+    pub base: Controls,
+    pub swept: Swept,
+}
+
+/// Why a traced path ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PathEnd {
+    /// Reached the end of the swept range.
+    ControlLimit,
+    /// Left the alpha range.
+    AlphaLimit,
+    /// |p| exceeded the search limit.
+    RollRateLimit,
+    /// Came back to its start: a closed curve.
+    Closed,
+    /// The corrector failed even at the smallest step.
+    StepTooSmall,
+    /// The step budget ran out.
+    MaxSteps,
+}
+
+/// A traced path: points and unit tangents (scaled coordinates).
+#[derive(Debug, Clone)]
+pub struct Path {
+    pub points: Vec<Vector6<f64>>,
+    pub tangents: Vec<Vector6<f64>>,
+    pub end: PathEnd,
+}
+
+/// Limits of a trace.
+#[derive(Debug, Clone, Copy)]
+pub struct Bounds {
+    pub lambda: (f64, f64),
+    pub alpha: (f64, f64),
+    pub p_max: f64,
+    /// Largest step (scaled units).
+    pub h_max: f64,
+    pub max_steps: usize,
+}
+
+impl<'a> Problem<'a> {
+    pub fn controls(&self, lambda: f64) -> Controls {
+        let mut u = self.base;
+        match self.swept {
+            Swept::Aileron => u.da_rad = lambda,
+            Swept::Elevator => u.de_rad = lambda,
+            Swept::Rudder => u.dr_rad = lambda,
+        }
+        u
+    }
+
+    pub fn lambda_of(&self, u: &Controls) -> f64 {
+        match self.swept {
+            Swept::Aileron => u.da_rad,
+            Swept::Elevator => u.de_rad,
+            Swept::Rudder => u.dr_rad,
+        }
+    }
+
+    pub fn state(y: &Vector6<f64>) -> (State5, f64) {
+        (State5::from_array([y[0], y[1], y[2], y[3], y[4]]), y[5])
+    }
+
+    pub fn pack(x: &State5, lambda: f64) -> Vector6<f64> {
+        let a = x.to_array();
+        Vector6::new(a[0], a[1], a[2], a[3], a[4], lambda)
+    }
+
+    fn f(&self, y: &Vector6<f64>) -> Vector5<f64> {
+        let (x, l) = Self::state(y);
+        Vector5::from(pss_residual(self.model, self.opts, &x, &self.controls(l)))
+    }
+
+    pub fn residual(&self, y: &Vector6<f64>) -> f64 {
+        let (x, l) = Self::state(y);
+        scaled_residual(self.model, self.opts, &x, &self.controls(l))
+    }
+
+    /// dF/dy (5 x 6): the PSS Jacobian and the control column.
+    pub fn jac(&self, y: &Vector6<f64>) -> SMatrix<f64, 5, 6> {
+        let (x, l) = Self::state(y);
+        let u = self.controls(l);
+        let j = jacobian(self.model, self.opts, &x, &u, JacobianKind::Pss);
+        let c = self.model.coeffs(x.alpha);
+        let col = match self.swept {
+            Swept::Aileron => [c.n_da, 0.0, 0.0, c.y_da, c.l_da],
+            Swept::Elevator => [0.0, c.m_de, c.z_de, 0.0, 0.0],
+            Swept::Rudder => [c.n_dr, 0.0, 0.0, c.y_dr, c.l_dr],
+        };
+        SMatrix::<f64, 5, 6>::from_fn(|i, k| if k < 5 { j[i][k] } else { col[i] })
+    }
+
+    /// The Jacobian in scaled coordinates.
+    fn jac_z(&self, y: &Vector6<f64>) -> SMatrix<f64, 5, 6> {
+        let mut j = self.jac(y);
+        for k in 0..6 {
+            for i in 0..5 {
+                j[(i, k)] *= SCALE[k];
+            }
+        }
+        j
+    }
+
+    /// Unit tangent (scaled) at y, oriented along `prev`.
+    pub fn tangent(&self, y: &Vector6<f64>, prev: &Vector6<f64>) -> Option<Vector6<f64>> {
+        let j = self.jac_z(y);
+        let mut m = Matrix6::zeros();
+        m.fixed_view_mut::<5, 6>(0, 0).copy_from(&j);
+        m.fixed_view_mut::<1, 6>(5, 0).copy_from(&prev.transpose());
+        let mut rhs = Vector6::zeros();
+        rhs[5] = 1.0;
+        let t = m.lu().solve(&rhs)?;
+        let n = t.norm();
+        if !(n.is_finite() && n > 0.0) {
+            return None;
+        }
+        let t = t / n;
+        Some(if t.dot(prev) < 0.0 { -t } else { t })
+    }
+
+    /// A tangent with no previous direction: the null vector of the 5x6 Jacobian (via SVD).
+    pub fn initial_tangent(&self, y: &Vector6<f64>, lambda_dir: f64) -> Option<Vector6<f64>> {
+        let j = self.jac_z(y);
+        // null space of J (5x6): the eigenvector of J^T J with the smallest eigenvalue
+        let jtj = j.transpose() * j;
+        let eig = nalgebra::linalg::SymmetricEigen::try_new(jtj, f64::EPSILON, 10_000)?;
+        let (imin, _) = eig
+            .eigenvalues
+            .iter()
+            .enumerate()
+            .min_by(|a, b| a.1.total_cmp(b.1))?;
+        let t: Vector6<f64> = eig.eigenvectors.column(imin).into_owned();
+        let t = t / t.norm();
+        Some(if t[5] * lambda_dir < 0.0 { -t } else { t })
+    }
+
+    /// Newton corrector from `zp` on F = 0 and t . (z - zp) = c. Returns y.
+    pub fn correct(&self, zp: &Vector6<f64>, t: &Vector6<f64>) -> Option<(Vector6<f64>, usize)> {
+        let mut z = *zp;
+        for it in 0..10 {
+            let y = unscale(&z);
+            let f = self.f(&y);
+            if f.iter().any(|v| !v.is_finite()) {
+                return None;
+            }
+            let j = self.jac_z(&y);
+            let mut m = Matrix6::zeros();
+            m.fixed_view_mut::<5, 6>(0, 0).copy_from(&j);
+            m.fixed_view_mut::<1, 6>(5, 0).copy_from(&t.transpose());
+            let mut rhs = Vector6::zeros();
+            for i in 0..5 {
+                rhs[i] = -f[i];
+            }
+            rhs[5] = -t.dot(&(z - zp));
+            let dz = m.lu().solve(&rhs)?;
+            z += dz;
+            if dz.norm() < 1e-11 {
+                let y = unscale(&z);
+                if self.residual(&y) < 1e-10 {
+                    return Some((y, it + 1));
+                }
+            }
+        }
+        let y = unscale(&z);
+        if self.residual(&y) < 1e-10 {
+            Some((y, 10))
+        } else {
+            None
+        }
+    }
+
+    /// Solve F(x, lambda) = 0 for x at fixed lambda (Newton, 5x5), from `y0`.
+    pub fn solve_at_lambda(&self, y0: &Vector6<f64>, lambda: f64) -> Option<Vector6<f64>> {
+        let mut y = *y0;
+        y[5] = lambda;
+        for _ in 0..30 {
+            let f = self.f(&y);
+            if self.residual(&y) < 1e-12 {
+                return Some(y);
+            }
+            let (x, l) = Self::state(&y);
+            let j = jacobian(
+                self.model,
+                self.opts,
+                &x,
+                &self.controls(l),
+                JacobianKind::Pss,
+            );
+            let jm = Matrix5::from_fn(|i, k| j[i][k]);
+            let dx = jm.lu().solve(&(-f))?;
+            if dx.iter().any(|v| !v.is_finite()) {
+                return None;
+            }
+            for k in 0..5 {
+                y[k] += dx[k];
+            }
+            if dx.amax() < 1e-15 {
+                break;
+            }
+        }
+        (self.residual(&y) < 1e-9).then_some(y)
+    }
+
+    /// Follow the curve from `y0` with initial tangent `t0` until a bound is hit.
+    pub fn trace(&self, y0: Vector6<f64>, t0: Vector6<f64>, b: &Bounds) -> Path {
+        let mut pts = vec![y0];
+        let mut tans = vec![t0];
+        let h_min = 1e-7;
+        let mut h = (0.25 * b.h_max).min(b.h_max);
+        let mut end = PathEnd::MaxSteps;
+        let z0 = scale(&y0);
+        let mut travelled = 0.0;
+        for _ in 0..b.max_steps {
+            let (y, t) = match (pts.last(), tans.last()) {
+                (Some(y), Some(t)) => (*y, *t),
+                _ => break,
+            };
+            let z = scale(&y);
+            let zp = z + t * h;
+            let step = self.correct(&zp, &t).and_then(|(yn, it)| {
+                let tn = self.tangent(&yn, &t)?;
+                // A sharp turn means the corrector jumped to another branch: refuse.
+                // With small steps a turn is a kink of the interpolant at a table
+                // breakpoint (possibly a turning point there): orient by the secant.
+                let sec = scale(&yn) - z;
+                let small = h < 2e-2;
+                let tn = if small && tn.dot(&sec) < 0.0 { -tn } else { tn };
+                let turn_ok = tn.dot(&t) > 0.94 || (small && tn.dot(&sec) > 0.0);
+                (turn_ok && (scale(&yn) - z).norm() < 2.0 * h + 1e-12).then_some((yn, tn, it))
+            });
+            let Some((yn, tn, it)) = step else {
+                h *= 0.5;
+                if h < h_min {
+                    end = PathEnd::StepTooSmall;
+                    break;
+                }
+                continue;
+            };
+            // bounds
+            let (lo, hi) = b.lambda;
+            if yn[5] < lo || yn[5] > hi {
+                let lb = if yn[5] < lo { lo } else { hi };
+                let w = (lb - y[5]) / (yn[5] - y[5]);
+                let guess = y + (yn - y) * w;
+                if let Some(ye) = self.solve_at_lambda(&guess, lb) {
+                    if let Some(te) = self.tangent(&ye, &t) {
+                        pts.push(ye);
+                        tans.push(te);
+                    }
+                }
+                end = PathEnd::ControlLimit;
+                break;
+            }
+            if yn[2] < b.alpha.0 || yn[2] > b.alpha.1 {
+                end = PathEnd::AlphaLimit;
+                break;
+            }
+            if yn[4].abs() > b.p_max {
+                end = PathEnd::RollRateLimit;
+                break;
+            }
+            travelled += (scale(&yn) - z).norm();
+            pts.push(yn);
+            tans.push(tn);
+            if travelled > 4.0 * b.h_max && (scale(&yn) - z0).norm() < 0.75 * h {
+                end = PathEnd::Closed;
+                break;
+            }
+            h = if it <= 2 {
+                (h * 1.6).min(b.h_max)
+            } else if it >= 5 {
+                h * 0.6
+            } else {
+                h
+            };
+        }
+        Path {
+            points: pts,
+            tangents: tans,
+            end,
+        }
+    }
+
+    /// The point at arclength `sigma` from `y` along `t` (scaled), on the curve.
+    pub fn point_at(&self, y: &Vector6<f64>, t: &Vector6<f64>, sigma: f64) -> Option<Vector6<f64>> {
+        let zp = scale(y) + t * sigma;
+        self.correct(&zp, t).map(|r| r.0)
+    }
+}
+
+pub fn scale(y: &Vector6<f64>) -> Vector6<f64> {
+    Vector6::from_fn(|i, _| y[i] / SCALE[i])
+}
+
+pub fn unscale(z: &Vector6<f64>) -> Vector6<f64> {
+    Vector6::from_fn(|i, _| z[i] * SCALE[i])
+}

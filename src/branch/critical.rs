@@ -1,0 +1,482 @@
+//! Critical inputs along the traced paths: folds located exactly (bisection
+//! on the sign of the control component of the tangent, each trial point
+//! corrected onto the curve), stability changes (bisection on the counts of
+//! unstable real and complex eigenvalues), the jump where the basic solution
+//! ends and its candidate destinations, and the closest approach of the basic
+//! solution to any other PSS.
+
+use super::continuation::{scale, Path, Problem};
+use super::{swept_name, Branch, BranchPoint, SweepOptions};
+use crate::model::{State5, DEG};
+use crate::pss::stability::eigenvalues;
+use crate::pss::{self, Stability};
+use crate::report::PssReport;
+use crate::Result;
+use nalgebra::Vector6;
+use serde::Serialize;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FoldKind {
+    /// Two solutions exist below the fold's control value and none above.
+    DisappearAbove,
+    /// Two solutions exist above it.
+    AppearAbove,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FoldPoint {
+    pub control_deg: f64,
+    pub kind: FoldKind,
+    /// Numbers of the two curves that meet here.
+    pub curves: (usize, usize),
+    pub state: PssReport,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StabilityChangeKind {
+    /// A real eigenvalue crosses zero.
+    RealEigenvalue,
+    /// A complex pair crosses the imaginary axis.
+    Hopf,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StabilityChange {
+    pub curve: usize,
+    pub control_deg: f64,
+    pub kind: StabilityChangeKind,
+    pub from: Stability,
+    pub to: Stability,
+    /// For a Hopf crossing: the frequency of the pair, rad/s.
+    pub frequency_radps: Option<f64>,
+    pub state: PssReport,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Jump {
+    /// The critical value of the swept control where the basic solution ends.
+    pub control_deg: f64,
+    /// The basic solution at the fold.
+    pub basic_at_fold: PssReport,
+    /// PSS just beyond the fold that could attract the response (stable, or
+    /// slightly unstable oscillatory), with their curve numbers (0 = not on a traced curve).
+    pub destinations: Vec<(usize, PssReport)>,
+    pub probe_control_deg: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ClosestApproach {
+    pub control_deg: f64,
+    /// sqrt((dp/p_scale)^2 + (dalpha/alpha_scale)^2 + (dbeta/beta_scale)^2).
+    pub distance: f64,
+    pub other_curve: usize,
+    pub basic: PssReport,
+    pub other: PssReport,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+pub struct Critical {
+    pub folds: Vec<FoldPoint>,
+    pub stability_changes: Vec<StabilityChange>,
+    /// Where the basic solution disappears (at most one per direction).
+    pub jumps: Vec<Jump>,
+    /// Closest approach of the basic solution to a PSS of another curve (fold partners excluded).
+    pub closest_approach: Option<ClosestApproach>,
+}
+
+struct Seg {
+    pts: Vec<Vector6<f64>>,
+    tans: Vec<Vector6<f64>>,
+    basic_path: bool,
+    /// indices into `folds` of the folds at its start and end
+    start_fold: Option<usize>,
+    end_fold: Option<usize>,
+}
+
+fn report_of(pb: &Problem, so: &SweepOptions, y: &Vector6<f64>) -> (PssReport, BranchPoint) {
+    let (x, l) = Problem::state(y);
+    let u = pb.controls(l);
+    let p = pss::solve::make_pss(pb.model, pb.opts, &u, x, pb.residual(y), &so.pss.stability);
+    let bp = BranchPoint {
+        control_deg: l / DEG,
+        state: x,
+        stability: p.stability,
+        potential_attractor: p.potential_attractor,
+        max_real_part: p.max_real_part,
+        eigenvalues: p.eigenvalues.clone(),
+        residual: p.residual,
+    };
+    ((&p).into(), bp)
+}
+
+/// (unstable real count, unstable complex count) at y.
+fn counts(pb: &Problem, so: &SweepOptions, y: &Vector6<f64>) -> Option<(usize, usize)> {
+    let (x, l) = Problem::state(y);
+    let ev = eigenvalues(pb.model, pb.opts, &x, &pb.controls(l), &so.pss.stability)?;
+    let tol = so.pss.stability.real_tol_per_s;
+    let real = ev
+        .iter()
+        .filter(|z| z.1.abs() <= tol * (1.0 + z.0.abs()) && z.0 >= 0.0)
+        .count();
+    let cplx = ev
+        .iter()
+        .filter(|z| z.1.abs() > tol * (1.0 + z.0.abs()) && z.0 >= 0.0)
+        .count();
+    Some((real, cplx))
+}
+
+/// Bisection along the curve from `y` (tangent `t`) over arclength (0, len]
+/// for the first point where `pred` differs from its value at 0.
+fn bisect_along(
+    pb: &Problem,
+    y: &Vector6<f64>,
+    t: &Vector6<f64>,
+    len: f64,
+    pred: &mut dyn FnMut(&Vector6<f64>) -> Option<bool>,
+) -> Option<Vector6<f64>> {
+    let (mut a, mut b) = (0.0, len);
+    let mut best = None;
+    for _ in 0..60 {
+        if b - a < 1e-10 {
+            break;
+        }
+        let m = 0.5 * (a + b);
+        let ym = pb.point_at(y, t, m)?;
+        if pred(&ym)? {
+            b = m;
+            best = Some(ym);
+        } else {
+            a = m;
+        }
+    }
+    best.or_else(|| pb.point_at(y, t, b))
+}
+
+pub(super) fn analyse(
+    pb: &Problem,
+    so: &SweepOptions,
+    paths: Vec<(Path, bool)>,
+    basic_seed: Option<Vector6<f64>>,
+    (lo, hi): (f64, f64),
+) -> Result<(Vec<Branch>, Critical)> {
+    let mut crit = Critical::default();
+    let mut fold_pts: Vec<(Vector6<f64>, FoldKind)> = Vec::new();
+    let mut segs: Vec<Seg> = Vec::new();
+    for (path, basic) in paths {
+        let mut cur = Seg {
+            pts: Vec::new(),
+            tans: Vec::new(),
+            basic_path: basic,
+            start_fold: None,
+            end_fold: None,
+        };
+        let n = path.points.len();
+        for i in 0..n {
+            cur.pts.push(path.points[i]);
+            cur.tans.push(path.tangents[i]);
+            if i + 1 < n && path.tangents[i][5] * path.tangents[i + 1][5] < 0.0 {
+                let (y, t) = (path.points[i], path.tangents[i]);
+                let len = (scale(&path.points[i + 1]) - scale(&y)).norm();
+                let s0 = t[5].signum();
+                let yf = bisect_along(pb, &y, &t, len, &mut |ym| {
+                    let tm = pb.tangent(ym, &t)?;
+                    Some(tm[5].signum() != s0)
+                })
+                .unwrap_or(path.points[i + 1]);
+                let tf = pb.tangent(&yf, &t).unwrap_or(t);
+                let kind = if s0 > 0.0 {
+                    FoldKind::DisappearAbove
+                } else {
+                    FoldKind::AppearAbove
+                };
+                let fi = fold_pts.len();
+                fold_pts.push((yf, kind));
+                cur.pts.push(yf);
+                cur.tans.push(tf);
+                cur.end_fold = Some(fi);
+                let next = Seg {
+                    pts: vec![yf],
+                    tans: vec![tf],
+                    basic_path: basic,
+                    start_fold: Some(fi),
+                    end_fold: None,
+                };
+                segs.push(std::mem::replace(&mut cur, next));
+            }
+        }
+        segs.push(cur);
+    }
+    // clip to the swept range
+    for s in segs.iter_mut() {
+        let keep: Vec<usize> = (0..s.pts.len())
+            .filter(|&i| s.pts[i][5] >= lo - 1e-12 && s.pts[i][5] <= hi + 1e-12)
+            .collect();
+        if keep.len() != s.pts.len() {
+            if keep.first() != Some(&0) {
+                s.start_fold = None;
+            }
+            if keep.last() != Some(&(s.pts.len().saturating_sub(1))) {
+                s.end_fold = None;
+            }
+            s.pts = keep.iter().map(|&i| s.pts[i]).collect();
+            s.tans = keep.iter().map(|&i| s.tans[i]).collect();
+        }
+    }
+    segs.retain(|s| s.pts.len() >= 2);
+    // every curve runs in increasing control (they are single-valued between folds)
+    for s in segs.iter_mut() {
+        if s.pts[0][5] > s.pts[s.pts.len() - 1][5] {
+            s.pts.reverse();
+            s.tans.reverse();
+            for t in s.tans.iter_mut() {
+                *t = -*t;
+            }
+            std::mem::swap(&mut s.start_fold, &mut s.end_fold);
+        }
+    }
+    // which segment is the basic one
+    let basic_idx = basic_seed.and_then(|b| {
+        segs.iter().position(|s| {
+            s.basic_path && s.pts.iter().any(|y| (scale(y) - scale(&b)).norm() < 1e-6)
+        })
+    });
+    // numbering: basic first, then by start control value and p
+    let mut order: Vec<usize> = (0..segs.len()).filter(|i| Some(*i) != basic_idx).collect();
+    order.sort_by(|&a, &b| {
+        let ka = segs[a]
+            .pts
+            .iter()
+            .map(|y| y[5])
+            .fold(f64::INFINITY, f64::min);
+        let kb = segs[b]
+            .pts
+            .iter()
+            .map(|y| y[5])
+            .fold(f64::INFINITY, f64::min);
+        ka.total_cmp(&kb)
+            .then(segs[a].pts[0][4].total_cmp(&segs[b].pts[0][4]))
+    });
+    if let Some(b) = basic_idx {
+        order.insert(0, b);
+    }
+    let mut number_of = vec![0usize; segs.len()];
+    for (k, &i) in order.iter().enumerate() {
+        number_of[i] = k + 1;
+    }
+
+    // points with stability, transitions refined
+    let mut branches = Vec::new();
+    for &i in &order {
+        let s = &segs[i];
+        let num = number_of[i];
+        let mut pts: Vec<BranchPoint> = Vec::new();
+        let mut prev: Option<(Vector6<f64>, Vector6<f64>, (usize, usize), BranchPoint)> = None;
+        for (y, t) in s.pts.iter().zip(&s.tans) {
+            let (_, bp) = report_of(pb, so, y);
+            let c = counts(pb, so, y).unwrap_or((5, 0));
+            if let Some((yp, tp, cp, bpp)) = &prev {
+                if *cp != c {
+                    let len = (scale(y) - scale(yp)).norm();
+                    let c0 = *cp;
+                    if let Some(ym) = bisect_along(pb, yp, tp, len, &mut |ym| {
+                        counts(pb, so, ym).map(|cm| cm != c0)
+                    }) {
+                        let (rep, mut bpm) = report_of(pb, so, &ym);
+                        let kind = if counts(pb, so, &ym)
+                            .map(|cm| cm.0 != c0.0)
+                            .unwrap_or(c.0 != c0.0)
+                        {
+                            StabilityChangeKind::RealEigenvalue
+                        } else {
+                            StabilityChangeKind::Hopf
+                        };
+                        let freq = (kind == StabilityChangeKind::Hopf).then(|| {
+                            bpm.eigenvalues
+                                .iter()
+                                .filter(|z| z.1.abs() > 1e-9)
+                                .min_by(|a, b| a.0.abs().total_cmp(&b.0.abs()))
+                                .map(|z| z.1.abs())
+                                .unwrap_or(f64::NAN)
+                        });
+                        bpm.stability = bp.stability;
+                        crit.stability_changes.push(StabilityChange {
+                            curve: num,
+                            control_deg: ym[5] / DEG,
+                            kind,
+                            from: bpp.stability,
+                            to: bp.stability,
+                            frequency_radps: freq,
+                            state: rep,
+                        });
+                        pts.push(bpm);
+                    }
+                }
+            }
+            prev = Some((*y, *t, c, bp.clone()));
+            pts.push(bp);
+        }
+        branches.push(Branch {
+            number: num,
+            basic: Some(i) == basic_idx,
+            points: pts,
+        });
+    }
+
+    // folds with the curves that meet there
+    for (fi, (yf, kind)) in fold_pts.iter().enumerate() {
+        let at = |s: &Seg| s.end_fold == Some(fi) || s.start_fold == Some(fi);
+        let a = segs.iter().position(at);
+        let b = segs.iter().rposition(at).filter(|j| Some(*j) != a);
+        if a.is_none() && b.is_none() {
+            continue; // outside the swept range
+        }
+        let (rep, _) = report_of(pb, so, yf);
+        crit.folds.push(FoldPoint {
+            control_deg: yf[5] / DEG,
+            kind: *kind,
+            curves: (
+                a.map(|i| number_of[i]).unwrap_or(0),
+                b.map(|i| number_of[i]).unwrap_or(0),
+            ),
+            state: rep,
+        });
+    }
+    crit.folds
+        .sort_by(|a, b| a.control_deg.total_cmp(&b.control_deg));
+    crit.stability_changes.sort_by(|a, b| {
+        a.curve
+            .cmp(&b.curve)
+            .then(a.control_deg.total_cmp(&b.control_deg))
+    });
+
+    // the jump: where the basic segment ends at a fold
+    if let Some(bi) = basic_idx {
+        let s = &segs[bi];
+        let mut partners = Vec::new();
+        for (fold, end_is_start) in [(s.start_fold, true), (s.end_fold, false)] {
+            let Some(fi) = fold else { continue };
+            let (yf, _) = fold_pts[fi];
+            for (j, o) in segs.iter().enumerate() {
+                if j != bi && (o.start_fold == Some(fi) || o.end_fold == Some(fi)) {
+                    partners.push(j);
+                }
+            }
+            // direction away from the curve: the side where the basic solution is gone
+            let inner = if end_is_start {
+                s.pts.get(1)
+            } else {
+                s.pts.iter().rev().nth(1)
+            };
+            let dir = inner.map(|y| (yf[5] - y[5]).signum()).unwrap_or(1.0);
+            let probe = yf[5] + dir * (0.02 * so.step_deg).max(1e-3) * DEG;
+            let set = pss::find_all(pb.model, pb.opts, &pb.controls(probe), &so.pss)?;
+            let destinations = set
+                .states
+                .iter()
+                .filter(|p| p.potential_attractor)
+                .map(|p| {
+                    let y = Problem::pack(&p.state, probe);
+                    let curve = nearest_curve(&branches, &y).unwrap_or(0);
+                    (curve, p.into())
+                })
+                .collect();
+            let (rep, _) = report_of(pb, so, &yf);
+            crit.jumps.push(Jump {
+                control_deg: yf[5] / DEG,
+                basic_at_fold: rep,
+                destinations,
+                probe_control_deg: probe / DEG,
+            });
+        }
+        crit.closest_approach = closest(
+            so,
+            &branches,
+            number_of[bi],
+            &partners.iter().map(|&j| number_of[j]).collect::<Vec<_>>(),
+        );
+    }
+    let _ = swept_name;
+    Ok((branches, crit))
+}
+
+fn nearest_curve(branches: &[Branch], y: &Vector6<f64>) -> Option<usize> {
+    let mut best = (f64::INFINITY, None);
+    for b in branches {
+        for p in &b.points {
+            let d = (scale(&Problem::pack(&p.state, p.control_deg * DEG)) - scale(y)).norm();
+            if d < best.0 {
+                best = (d, Some(b.number));
+            }
+        }
+    }
+    (best.0 < 3.0).then_some(best.1).flatten()
+}
+
+fn distance(so: &SweepOptions, a: &State5, b: &State5) -> f64 {
+    let dp = (a.p - b.p) / so.p_scale_radps;
+    let da = (a.alpha - b.alpha) / (so.alpha_scale_deg * DEG);
+    let db = (a.beta - b.beta) / (so.beta_scale_deg * DEG);
+    (dp * dp + da * da + db * db).sqrt()
+}
+
+fn closest(
+    so: &SweepOptions,
+    branches: &[Branch],
+    basic: usize,
+    exclude: &[usize],
+) -> Option<ClosestApproach> {
+    let b = branches.iter().find(|b| b.number == basic)?;
+    let mut best: Option<(f64, f64, State5, State5, usize, &BranchPoint)> = None;
+    for o in branches
+        .iter()
+        .filter(|o| o.number != basic && !exclude.contains(&o.number))
+    {
+        for bp in &b.points {
+            let l = bp.control_deg;
+            for w in o.points.windows(2) {
+                let (p0, p1) = (&w[0], &w[1]);
+                if (p0.control_deg - l) * (p1.control_deg - l) > 0.0 {
+                    continue;
+                }
+                let span = p1.control_deg - p0.control_deg;
+                let s = if span.abs() > 0.0 {
+                    (l - p0.control_deg) / span
+                } else {
+                    0.0
+                };
+                let a0 = p0.state.to_array();
+                let a1 = p1.state.to_array();
+                let xo = State5::from_array(std::array::from_fn(|k| a0[k] + s * (a1[k] - a0[k])));
+                let d = distance(so, &bp.state, &xo);
+                if best.as_ref().map(|x| d < x.0).unwrap_or(true) {
+                    best = Some((d, l, bp.state, xo, o.number, bp));
+                }
+            }
+        }
+    }
+    let (d, l, xb, xo, num, bp) = best?;
+    let rep = |x: State5, bp: &BranchPoint| PssReport {
+        p_radps: x.p,
+        q_radps: x.q,
+        r_radps: x.r,
+        alpha_deg: x.alpha / DEG,
+        beta_deg: x.beta / DEG,
+        residual: bp.residual,
+        stability: bp.stability,
+        potential_attractor: bp.potential_attractor,
+        max_real_part_per_s: bp.max_real_part,
+        eigenvalues: Vec::new(),
+    };
+    Some(ClosestApproach {
+        control_deg: l,
+        distance: d,
+        other_curve: num,
+        basic: rep(xb, bp),
+        other: PssReport {
+            residual: f64::NAN,
+            ..rep(xo, bp)
+        },
+    })
+}

@@ -1,0 +1,323 @@
+//! Branch diagrams: PSS against one swept control, connected into numbered
+//! curves by pseudo-arclength continuation seeded by complete PSS sets (so
+//! disconnected branches are never missed), with the critical inputs: folds
+//! (where solutions appear or vanish, in particular where the basic solution
+//! ends: the jump), stability changes, and the closest approach of the basic
+//! solution to any other PSS.
+
+pub mod continuation;
+mod critical;
+
+pub use continuation::Swept;
+pub use critical::{
+    ClosestApproach, Critical, FoldKind, FoldPoint, Jump, StabilityChange, StabilityChangeKind,
+};
+
+use crate::model::{Controls, Model, ModelOptions, State5, DEG};
+use crate::pss::{self, PssOptions, Stability};
+use crate::{Error, Result};
+use continuation::{scale, Bounds, Path, Problem};
+use nalgebra::Vector6;
+use serde::{Deserialize, Serialize};
+
+/// Options of a sweep.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SweepOptions {
+    /// The swept control. Default aileron.
+    pub swept: Swept,
+    /// Swept range and the spacing of the complete PSS sets that seed the curves, degrees.
+    /// Default 0..30 step 0.5 (the paper's aileron range).
+    pub from_deg: f64,
+    pub to_deg: f64,
+    pub step_deg: f64,
+    pub pss: PssOptions,
+    /// Normalisation of the closest-approach distance: rad/s for p, degrees for alpha and beta.
+    /// Defaults 1 rad/s, 10 deg, 10 deg.
+    pub p_scale_radps: f64,
+    pub alpha_scale_deg: f64,
+    pub beta_scale_deg: f64,
+    /// Step budget per traced path. Default 20000.
+    pub max_steps_per_path: usize,
+}
+
+impl Default for SweepOptions {
+    fn default() -> Self {
+        SweepOptions {
+            swept: Swept::Aileron,
+            from_deg: 0.0,
+            to_deg: 30.0,
+            step_deg: 0.5,
+            pss: PssOptions::default(),
+            p_scale_radps: 1.0,
+            alpha_scale_deg: 10.0,
+            beta_scale_deg: 10.0,
+            max_steps_per_path: 20_000,
+        }
+    }
+}
+
+/// Most seed sets one sweep may compute.
+pub const MAX_SWEEP_POINTS: usize = 20_000;
+
+/// One point of a curve.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BranchPoint {
+    /// Value of the swept control, degrees.
+    pub control_deg: f64,
+    #[serde(skip)]
+    pub state: State5,
+    pub stability: Stability,
+    pub potential_attractor: bool,
+    pub max_real_part: f64,
+    #[serde(skip)]
+    pub eigenvalues: Vec<(f64, f64)>,
+    pub residual: f64,
+}
+
+/// A numbered curve, single-valued in the swept control (paths are split at folds).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Branch {
+    pub number: usize,
+    /// Curve 1: the basic solution (smallest roll rate at zero swept control, stable preferred).
+    pub basic: bool,
+    pub points: Vec<BranchPoint>,
+}
+
+/// Size of one complete PSS set of the seeding grid.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SeedSet {
+    pub control_deg: f64,
+    pub count: usize,
+    pub stable_count: usize,
+}
+
+/// The result of a sweep.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SweepResult {
+    pub swept: Swept,
+    pub branches: Vec<Branch>,
+    pub critical: Critical,
+    pub seeds: Vec<SeedSet>,
+    /// Things the user should know (e.g. a path that could not be continued).
+    pub warnings: Vec<String>,
+}
+
+impl SweepOptions {
+    pub fn validate(&self) -> Result<usize> {
+        self.pss.validate()?;
+        let (a, b, h) = (self.from_deg, self.to_deg, self.step_deg);
+        if !(a.is_finite() && b.is_finite() && a < b) {
+            return Err(Error::option(
+                "sweep range",
+                format!("need FROM < TO, got {a}..{b}"),
+            ));
+        }
+        if a < -90.0 || b > 90.0 {
+            return Err(Error::option(
+                "sweep range",
+                format!("{a}..{b} deg goes beyond +-90 deg"),
+            ));
+        }
+        if !(h.is_finite() && h > 0.0) {
+            return Err(Error::option(
+                "sweep step",
+                format!("must be positive, got {h}"),
+            ));
+        }
+        let n = ((b - a) / h).floor() + 1.0;
+        if n > MAX_SWEEP_POINTS as f64 {
+            return Err(Error::LimitExceeded {
+                what: "sweep points",
+                limit: MAX_SWEEP_POINTS,
+                requested: n.min(1e15) as usize,
+            });
+        }
+        for (name, v) in [
+            ("p_scale_radps", self.p_scale_radps),
+            ("alpha_scale_deg", self.alpha_scale_deg),
+            ("beta_scale_deg", self.beta_scale_deg),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(Error::option(name, "must be positive"));
+            }
+        }
+        Ok(n as usize)
+    }
+}
+
+/// Sweep one control with the others fixed at `base` (the swept field of `base` is ignored).
+pub fn sweep(
+    model: &Model,
+    mopts: &ModelOptions,
+    base: &Controls,
+    so: &SweepOptions,
+) -> Result<SweepResult> {
+    let n = so.validate()?;
+    let pb = Problem {
+        model,
+        opts: mopts,
+        base: *base,
+        swept: so.swept,
+    };
+    let lam: Vec<f64> = (0..n)
+        .map(|k| (so.from_deg + so.step_deg * k as f64).min(so.to_deg) * DEG)
+        .chain(
+            ((so.to_deg - so.from_deg) / so.step_deg)
+                .fract()
+                .abs()
+                .gt(&1e-9)
+                .then_some(so.to_deg * DEG),
+        )
+        .collect();
+    let mut warnings = Vec::new();
+    // complete PSS sets
+    let mut sets = Vec::with_capacity(lam.len());
+    for &l in &lam {
+        sets.push(pss::find_all(model, mopts, &pb.controls(l), &so.pss)?.states);
+    }
+    let seeds: Vec<SeedSet> = lam
+        .iter()
+        .zip(&sets)
+        .map(|(l, s)| SeedSet {
+            control_deg: l / DEG,
+            count: s.len(),
+            stable_count: s
+                .iter()
+                .filter(|p| p.stability == Stability::Stable)
+                .count(),
+        })
+        .collect();
+
+    let lo = so.from_deg * DEG;
+    let hi = so.to_deg * DEG;
+    let alpha = (
+        so.pss.alpha_range_deg.0 * DEG,
+        so.pss.alpha_range_deg.1 * DEG,
+    );
+    let h_max = (so.step_deg.min(1.0)).max(0.05) * 2.0;
+    let bounds = |lam_range: (f64, f64)| Bounds {
+        lambda: lam_range,
+        alpha,
+        p_max: so.pss.p_max_radps,
+        h_max,
+        max_steps: so.max_steps_per_path,
+    };
+
+    // the basic solution: at zero swept control, the smallest |p|, stable preferred
+    let zero_set = pss::find_all(model, mopts, &pb.controls(0.0), &so.pss)?.states;
+    let basic_seed = zero_set
+        .iter()
+        .min_by(|a, b| {
+            let ka = (a.stability != Stability::Stable, a.state.p.abs());
+            let kb = (b.stability != Stability::Stable, b.state.p.abs());
+            ka.0.cmp(&kb.0).then(ka.1.total_cmp(&kb.1))
+        })
+        .map(|p| Problem::pack(&p.state, 0.0));
+
+    let mut paths: Vec<(Path, bool)> = Vec::new();
+    let mut covered: Vec<Vec<bool>> = sets.iter().map(|s| vec![false; s.len()]).collect();
+    let trace_both =
+        |y0: Vector6<f64>, lr: (f64, f64), warnings: &mut Vec<String>| -> Option<Path> {
+            let tp = pb.initial_tangent(&y0, 1.0)?;
+            let fwd = pb.trace(y0, tp, &bounds(lr));
+            let bwd = pb.trace(y0, -tp, &bounds(lr));
+            for (p, d) in [(&fwd, "forward"), (&bwd, "backward")] {
+                if matches!(
+                    p.end,
+                    continuation::PathEnd::StepTooSmall | continuation::PathEnd::MaxSteps
+                ) {
+                    warnings.push(format!(
+                        "a curve could not be continued {d} beyond {} = {:.4} deg ({:?})",
+                        swept_name(so.swept),
+                        p.points.last().map(|y| y[5] / DEG).unwrap_or(f64::NAN),
+                        p.end
+                    ));
+                }
+            }
+            if fwd.end == continuation::PathEnd::Closed {
+                return Some(fwd);
+            }
+            let mut points: Vec<_> = bwd.points.iter().rev().copied().collect();
+            let mut tangents: Vec<_> = bwd.tangents.iter().rev().map(|t| -t).collect();
+            points.pop();
+            tangents.pop();
+            points.extend(fwd.points.iter().copied());
+            tangents.extend(fwd.tangents.iter().copied());
+            Some(Path {
+                points,
+                tangents,
+                end: fwd.end,
+            })
+        };
+    if let Some(y0) = basic_seed {
+        let lr = (lo.min(0.0), hi.max(0.0));
+        if let Some(p) = trace_both(y0, lr, &mut warnings) {
+            mark_covered(&pb, &p, &lam, &sets, &mut covered);
+            paths.push((p, true));
+        }
+    }
+    for k in 0..sets.len() {
+        for j in 0..sets[k].len() {
+            if covered[k][j] {
+                continue;
+            }
+            covered[k][j] = true;
+            let y0 = Problem::pack(&sets[k][j].state, lam[k]);
+            if let Some(p) = trace_both(y0, (lo, hi), &mut warnings) {
+                mark_covered(&pb, &p, &lam, &sets, &mut covered);
+                paths.push((p, false));
+            }
+        }
+    }
+
+    let (branches, critical) = critical::analyse(&pb, so, paths, basic_seed, (lo, hi))?;
+    Ok(SweepResult {
+        swept: so.swept,
+        branches,
+        critical,
+        seeds,
+        warnings,
+    })
+}
+
+pub(crate) fn swept_name(s: Swept) -> &'static str {
+    match s {
+        Swept::Aileron => "da",
+        Swept::Elevator => "de",
+        Swept::Rudder => "dr",
+    }
+}
+
+/// Mark every seed that lies on `path`.
+fn mark_covered(
+    pb: &Problem,
+    path: &Path,
+    lam: &[f64],
+    sets: &[Vec<pss::Pss>],
+    covered: &mut [Vec<bool>],
+) {
+    for (k, &l) in lam.iter().enumerate() {
+        for w in path.points.windows(2) {
+            let (a, b) = (w[0], w[1]);
+            if !((a[5] - l) * (b[5] - l) <= 0.0) {
+                continue;
+            }
+            let s = if (b[5] - a[5]).abs() > 0.0 {
+                (l - a[5]) / (b[5] - a[5])
+            } else {
+                0.0
+            };
+            let guess = a + (b - a) * s;
+            let Some(y) = pb.solve_at_lambda(&guess, l) else {
+                continue;
+            };
+            for (j, p) in sets[k].iter().enumerate() {
+                if !covered[k][j] && (scale(&Problem::pack(&p.state, l)) - scale(&y)).norm() < 1e-5
+                {
+                    covered[k][j] = true;
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,232 @@
+//! Branch diagrams and critical inputs on the shipped presets.
+
+use jumpcalc::branch::{sweep, SweepOptions, SweepResult};
+use jumpcalc::model::equations::{jacobian, pss_residual, JacobianKind};
+use jumpcalc::model::{Controls, ModelOptions, State5, DEG};
+use jumpcalc::pss::{find_all, PssOptions, Stability};
+use jumpcalc::Aircraft;
+use nalgebra::{Matrix5, Matrix6, Vector6};
+
+fn paper() -> Aircraft {
+    jumpcalc::parse_aircraft(jumpcalc::presets::preset("paper-fighter").unwrap()).unwrap()
+}
+
+fn run(ac: &Aircraft, de: f64) -> SweepResult {
+    let so = SweepOptions {
+        pss: PssOptions {
+            alpha_range_deg: ac.alpha_range_deg,
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    sweep(
+        &ac.model,
+        &ModelOptions::default(),
+        &Controls::from_deg(de, 0.0, 0.0),
+        &so,
+    )
+    .unwrap()
+}
+
+/// Independent fold solve: Newton on F(x, da) = 0, det(dF/dx) = 0 with a
+/// finite-difference Jacobian of the extended system.
+fn direct_fold(ac: &Aircraft, de: f64, x0: State5, da0: f64) -> (State5, f64) {
+    let m = &ac.model;
+    let o = ModelOptions::default();
+    let g = |y: &Vector6<f64>| -> Vector6<f64> {
+        let x = State5::from_array([y[0], y[1], y[2], y[3], y[4]]);
+        let u = Controls {
+            de_rad: de * DEG,
+            da_rad: y[5],
+            dr_rad: 0.0,
+        };
+        let f = pss_residual(m, &o, &x, &u);
+        let j = jacobian(m, &o, &x, &u, JacobianKind::Pss);
+        let d = Matrix5::from_fn(|i, k| j[i][k]).determinant();
+        Vector6::new(f[0], f[1], f[2], f[3], f[4], d)
+    };
+    let a = x0.to_array();
+    let mut y = Vector6::new(a[0], a[1], a[2], a[3], a[4], da0);
+    for _ in 0..50 {
+        let gy = g(&y);
+        let h = 1e-7;
+        let jm = Matrix6::from_fn(|i, k| {
+            let mut yp = y;
+            let mut ym = y;
+            yp[k] += h;
+            ym[k] -= h;
+            (g(&yp)[i] - g(&ym)[i]) / (2.0 * h)
+        });
+        let dy = jm.lu().solve(&(-gy)).unwrap();
+        y += dy;
+        if dy.norm() < 1e-13 {
+            break;
+        }
+    }
+    (State5::from_array([y[0], y[1], y[2], y[3], y[4]]), y[5])
+}
+
+#[test]
+fn negative_g_basic_solution_folds_near_20_deg_and_jumps_to_a_stable_high_roll_rate_state() {
+    let ac = paper();
+    let r = run(&ac, 4.0);
+    let basic = r.branches.iter().find(|b| b.basic).unwrap();
+    assert_eq!(basic.number, 1);
+    assert_eq!(r.critical.jumps.len(), 1, "{:?}", r.critical.jumps);
+    let j = &r.critical.jumps[0];
+    // The paper: "for aileron levels greater than about 20 deg, the basic solution
+    // disappears". The reconstruction puts the fold at 20.8 (data README, target 3b).
+    assert!(
+        (j.control_deg - 20.0).abs() < 1.5,
+        "fold at {}",
+        j.control_deg
+    );
+    // basic curve stable up to the fold
+    assert!(basic
+        .points
+        .iter()
+        .filter(|p| p.control_deg < j.control_deg - 0.5)
+        .all(|p| p.stability == Stability::Stable));
+    // destination: the stable high-roll-rate branch (README 3c: p about 3.2-3.6, alpha +4 to +6 deg)
+    let stable: Vec<_> = j
+        .destinations
+        .iter()
+        .filter(|d| d.1.stability == Stability::Stable)
+        .collect();
+    assert_eq!(stable.len(), 1, "{:?}", j.destinations);
+    let d = &stable[0].1;
+    assert!(
+        d.p_radps > 2.8 && d.p_radps < 3.8 && d.alpha_deg > 3.0 && d.alpha_deg < 8.0,
+        "{d:?}"
+    );
+    assert!(stable[0].0 > 1, "destination must lie on a traced curve");
+
+    // the fold agrees with a direct solve of F = 0, det(F_x) = 0 to 1e-6 deg
+    let f = r
+        .critical
+        .folds
+        .iter()
+        .find(|f| f.curves.0 == 1 || f.curves.1 == 1)
+        .unwrap();
+    let x0 = State5 {
+        r: f.state.r_radps,
+        q: f.state.q_radps,
+        alpha: f.state.alpha_deg * DEG,
+        beta: f.state.beta_deg * DEG,
+        p: f.state.p_radps,
+    };
+    let (_, da) = direct_fold(&ac, 4.0, x0, f.control_deg * DEG);
+    assert!(
+        (da / DEG - f.control_deg).abs() < 1e-6,
+        "sweep {} direct {}",
+        f.control_deg,
+        da / DEG
+    );
+}
+
+#[test]
+fn one_g_basic_solution_persists_and_is_the_only_stable_one() {
+    let ac = paper();
+    let r = run(&ac, -2.8);
+    assert!(r.critical.jumps.is_empty(), "{:?}", r.critical.jumps);
+    let basic = r.branches.iter().find(|b| b.basic).unwrap();
+    let last = basic.points.last().unwrap();
+    assert!((last.control_deg - 30.0).abs() < 1e-9);
+    // README target 2: p = 1.69 rad/s, alpha 7.8 deg, beta 6.8 deg at 30
+    assert!((last.state.p - 1.69).abs() < 0.05 && (last.state.alpha / DEG - 7.8).abs() < 0.3);
+    assert!(basic
+        .points
+        .iter()
+        .all(|p| p.stability == Stability::Stable));
+    for b in r.branches.iter().filter(|b| !b.basic) {
+        assert!(
+            b.points.iter().all(|p| p.stability != Stability::Stable),
+            "curve {} has a stable point",
+            b.number
+        );
+    }
+    // five PSS for da >= 2 (the reconstruction has 7 at 0 and 1: README target 2)
+    for s in r.seeds.iter().filter(|s| s.control_deg >= 2.0) {
+        assert_eq!(s.count, 5, "da {}", s.control_deg);
+        assert_eq!(s.stable_count, 1);
+    }
+    // far apart in alpha: closeness in p alone is not closeness
+    let ca = r.critical.closest_approach.as_ref().unwrap();
+    assert!(ca.distance > 1.0, "{ca:?}");
+}
+
+#[test]
+fn positive_g_roll_reversal_then_fold_with_no_stable_state_beyond() {
+    let ac = paper();
+    let r = run(&ac, -10.8);
+    let basic = r.branches.iter().find(|b| b.basic).unwrap();
+    // roll reversal: positive aileron, negative roll rate on the basic curve
+    assert!(basic
+        .points
+        .iter()
+        .filter(|p| p.control_deg > 0.5)
+        .all(|p| p.state.p < 0.0));
+    let j = r.critical.jumps.first().expect("basic solution must end");
+    // The paper: near 4 deg; the reconstruction is 1.7 deg late (README target 4).
+    assert!(
+        j.control_deg > 3.5 && j.control_deg < 6.5,
+        "{}",
+        j.control_deg
+    );
+    assert!(
+        j.destinations
+            .iter()
+            .all(|d| d.1.stability != Stability::Stable),
+        "{:?}",
+        j.destinations
+    );
+}
+
+#[test]
+fn every_curve_point_solves_the_pss_equations_and_every_seed_lies_on_a_curve() {
+    let ac = paper();
+    let o = ModelOptions::default();
+    let po = PssOptions {
+        alpha_range_deg: ac.alpha_range_deg,
+        ..Default::default()
+    };
+    let r = run(&ac, 4.0);
+    for b in &r.branches {
+        for p in &b.points {
+            assert!(
+                p.residual < 1e-9,
+                "curve {} da {} residual {}",
+                b.number,
+                p.control_deg,
+                p.residual
+            );
+        }
+    }
+    for da in [0.0, 7.5, 16.0, 20.5, 25.0] {
+        let set = find_all(&ac.model, &o, &Controls::from_deg(4.0, da, 0.0), &po).unwrap();
+        for s in &set.states {
+            let on = r.branches.iter().any(|b| {
+                b.points.windows(2).any(|w| {
+                    let (a, c) = (&w[0], &w[1]);
+                    if (a.control_deg - da) * (c.control_deg - da) > 0.0 {
+                        return false;
+                    }
+                    let t = if c.control_deg != a.control_deg {
+                        (da - a.control_deg) / (c.control_deg - a.control_deg)
+                    } else {
+                        0.0
+                    };
+                    let pa = a.state.p + t * (c.state.p - a.state.p);
+                    let al = a.state.alpha + t * (c.state.alpha - a.state.alpha);
+                    (pa - s.state.p).abs() < 0.02 && (al - s.state.alpha).abs() < 0.3 * DEG
+                })
+            });
+            assert!(
+                on,
+                "PSS at da {da} (p {}, alpha {} deg) is on no curve",
+                s.state.p,
+                s.state.alpha / DEG
+            );
+        }
+    }
+}

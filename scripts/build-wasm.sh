@@ -24,6 +24,12 @@ wasm="$target_dir/wasm32-unknown-unknown/wasm/jumpcalc.wasm"
 rm -rf www/pkg
 wasm-bindgen --target web --no-typescript --remove-name-section --out-dir www/pkg "$wasm"
 
+# A module without the binding (e.g. `pub mod wasm;` missing from src/lib.rs) builds fine but is empty.
+if ! grep -q '^export function version' www/pkg/jumpcalc.js; then
+  echo "build-wasm: www/pkg/jumpcalc.js exports no version(): is \`#[cfg(target_arch = \"wasm32\")] pub mod wasm;\` in src/lib.rs?" >&2
+  exit 1
+fi
+
 # Optional: wasm-opt from npm's binaryen only (Debian's binaryen breaks the module).
 npm_wasm_opt=node_modules/.bin/wasm-opt
 if [[ -x "$npm_wasm_opt" ]]; then

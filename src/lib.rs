@@ -14,6 +14,7 @@ pub mod plot;
 pub mod presets;
 pub mod pss;
 pub mod report;
+pub mod sim;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 

@@ -33,7 +33,7 @@ run() {
 }
 
 node_summary='^# (tests|pass|fail|cancelled|skipped) |^not ok '
-run cargo-test '^ +(Running|Doc-tests) |^test result:|^failures:|^    [a-z_:]+$|panicked at' cargo test || true
+run cargo-test '^ +(Running|Doc-tests) |^test result:|^failures:|^    [a-z_:]+$|panicked at' cargo test --no-fail-fast || true
 if run build-wasm 'build-wasm:' ./scripts/build-wasm.sh; then
   run node-tests "$node_summary" node --test tests/node/ || true
   if run build-offline 'build-offline:' env SKIP_WASM_BUILD=1 ./scripts/build-offline.sh; then

@@ -15,7 +15,13 @@ use serde::{de::DeserializeOwned, Serialize};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
+use serde::Deserialize;
+
+use crate::branch::{SweepOptions, Swept};
+use crate::model::{Controls, ModelOptions};
 use crate::plot::{line_plot_svg, PlotSpec};
+use crate::pss::PssOptions;
+use crate::report::{PssSetReport, SweepReport};
 use crate::{presets, Error};
 
 /// A `jumpcalc::Error` as a JS `Error` (name = kind, message = Display).
@@ -235,6 +241,138 @@ impl JsAircraft {
             }
         }
         to_js(&out)
+    }
+}
+
+/// Controls and analysis settings shared by `findAll` and `sweep` (degrees;
+/// absent settings take the aircraft file's defaults).
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct AnalysisArgs {
+    de_deg: f64,
+    #[serde(default)]
+    da_deg: f64,
+    #[serde(default)]
+    dr_deg: f64,
+    #[serde(default)]
+    qr_term: Option<bool>,
+    #[serde(default)]
+    theta0_deg: Option<f64>,
+    #[serde(default)]
+    alpha_step_deg: Option<f64>,
+    #[serde(default)]
+    p_max_radps: Option<f64>,
+    #[serde(default)]
+    paper_matrix: Option<bool>,
+    // sweep only
+    #[serde(default)]
+    swept: Option<Swept>,
+    #[serde(default)]
+    from_deg: Option<f64>,
+    #[serde(default)]
+    to_deg: Option<f64>,
+    #[serde(default)]
+    step_deg: Option<f64>,
+}
+
+const PSS_KEYS: &[&str] = &[
+    "de_deg",
+    "da_deg",
+    "dr_deg",
+    "qr_term",
+    "theta0_deg",
+    "alpha_step_deg",
+    "p_max_radps",
+    "paper_matrix",
+];
+const SWEEP_KEYS: &[&str] = &["swept", "from_deg", "to_deg", "step_deg"];
+
+impl JsAircraft {
+    fn analysis_args(
+        &self,
+        what: &str,
+        args: JsValue,
+        sweep: bool,
+    ) -> Result<AnalysisArgs, JsValue> {
+        let mut allowed = PSS_KEYS.to_vec();
+        if sweep {
+            allowed.extend_from_slice(SWEEP_KEYS);
+        }
+        check_keys(&args, what, &allowed)?;
+        from_js(what, args)
+    }
+
+    fn options(&self, a: &AnalysisArgs) -> Result<(ModelOptions, PssOptions, Controls), JsValue> {
+        let ac = &self.inner;
+        let mut mo = ac.defaults;
+        if let Some(q) = a.qr_term {
+            mo.qr_term = q;
+        }
+        if let Some(t) = a.theta0_deg {
+            mo.theta0_deg = t;
+        }
+        let mut po = PssOptions {
+            alpha_range_deg: ac.alpha_range_deg,
+            ..Default::default()
+        };
+        if let Some(v) = a.alpha_step_deg {
+            po.alpha_step_deg = v;
+        }
+        if let Some(v) = a.p_max_radps {
+            po.p_max_radps = v;
+        }
+        if let Some(v) = a.paper_matrix {
+            po.stability.paper_matrix = v;
+        }
+        po.validate().map_err(|e| js_error(&e))?;
+        for (name, v) in [
+            ("de_deg", a.de_deg),
+            ("da_deg", a.da_deg),
+            ("dr_deg", a.dr_deg),
+        ] {
+            if !(v.is_finite() && v.abs() <= 90.0) {
+                return Err(js_error(&Error::option(
+                    name,
+                    format!("{v} is not within +-90 deg"),
+                )));
+            }
+        }
+        Ok((mo, po, Controls::from_deg(a.de_deg, a.da_deg, a.dr_deg)))
+    }
+}
+
+#[wasm_bindgen(js_class = Aircraft)]
+impl JsAircraft {
+    /// Every PSS at fixed controls: `findAll({ de_deg, da_deg, dr_deg, qr_term,
+    /// theta0_deg, alpha_step_deg, p_max_radps, paper_matrix })` (only `de_deg`
+    /// is required) -> `{ controls, count, stable_count, states: [...], alpha_samples }`.
+    #[wasm_bindgen(js_name = findAll)]
+    pub fn find_all(&self, args: JsValue) -> Result<JsValue, JsValue> {
+        let a = self.analysis_args("findAll", args, false)?;
+        let (mo, po, u) = self.options(&a)?;
+        let set =
+            crate::pss::find_all(&self.inner.model, &mo, &u, &po).map_err(|e| js_error(&e))?;
+        to_js(&PssSetReport::new(&u, &set))
+    }
+
+    /// A branch diagram: the `findAll` settings plus `swept` ("aileron",
+    /// "elevator" or "rudder"; default aileron), `from_deg`, `to_deg`, `step_deg`
+    /// (default 0..30 step 0.5) -> `{ swept_control, fixed_controls, curves:
+    /// [{ number, basic, points: [...] }], critical, seeds, warnings }`.
+    pub fn sweep(&self, args: JsValue) -> Result<JsValue, JsValue> {
+        let a = self.analysis_args("sweep", args, true)?;
+        let (mo, po, u) = self.options(&a)?;
+        let d = SweepOptions::default();
+        let so = SweepOptions {
+            swept: a.swept.unwrap_or(d.swept),
+            from_deg: a.from_deg.unwrap_or(d.from_deg),
+            to_deg: a.to_deg.unwrap_or(d.to_deg),
+            step_deg: a.step_deg.unwrap_or(d.step_deg),
+            pss: po,
+            ..d
+        };
+        let r = crate::branch::sweep(&self.inner.model, &mo, &u, &so).map_err(|e| js_error(&e))?;
+        to_js(&SweepReport::new(&u, &r))
     }
 }
 

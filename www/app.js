@@ -92,7 +92,7 @@ function renderDerivatives(aircraft, summary) {
   const d = aircraft.derivatives(121);
   const pts = (ys) => d.alphaDeg.map((a, i) => [a, ys[i]]);
   renderPlot("derivs-plot", {
-    title: `${summary.name}: lateral-directional stability`,
+    title: `${shorten(summary.name, 40)}: lateral-directional`,
     x_label: "angle of attack (deg)",
     y_label: "derivative (1/s^2)",
     width: 520,
@@ -105,14 +105,167 @@ function renderDerivatives(aircraft, summary) {
   });
 }
 
+// ---------------------------------------------------------------- branch diagram
+
+const STYLE_OF = { stable: "solid", oscillatory: "dashed", divergent: "dotted" };
+const LEGEND_OF = {
+  stable: "stable",
+  oscillatory: "oscillatory (unstable)",
+  divergent: "divergent (unstable)",
+};
+const CONTROL_NAME = { da: "aileron", de: "elevator", dr: "rudder" };
+
+/**
+ * Split each curve into runs of equal stability, one plot series per run
+ * (colour = curve, line style = stability), plus point-less black series
+ * that only make the legend of the three styles.
+ */
+function branchSeries(report) {
+  const series = [];
+  const seen = new Set();
+  report.curves.forEach((curve, ci) => {
+    let run = null;
+    const runs = [];
+    for (const pt of curve.points) {
+      const xy = [pt.control_deg, pt.p_radps];
+      seen.add(pt.stability);
+      if (!run || run.stability !== pt.stability) {
+        if (run) run.points.push(xy); // join the runs at the change
+        run = { stability: pt.stability, points: [xy] };
+        runs.push(run);
+      } else {
+        run.points.push(xy);
+      }
+    }
+    const longest = runs.reduce((a, b) => (!a || b.points.length > a.points.length ? b : a), null);
+    for (const r of runs) {
+      series.push({
+        name: "",
+        points: r.points,
+        style: STYLE_OF[r.stability] ?? "solid",
+        colour: ci,
+        label: r === longest ? String(curve.number) : null,
+      });
+    }
+  });
+  for (const st of ["stable", "oscillatory", "divergent"]) {
+    if (seen.has(st)) series.push({ name: LEGEND_OF[st], points: [], style: STYLE_OF[st], colour: 6 });
+  }
+  return series;
+}
+
+function branchStatus(kind, parts) {
+  const el = $("branch-status");
+  el.hidden = false;
+  el.className = `status ${kind}`;
+  el.dataset.state = kind;
+  el.replaceChildren();
+  for (const p of parts) {
+    if (typeof p === "string") el.append(p);
+    else {
+      const span = document.createElement("span");
+      span.className = p.cls;
+      span.textContent = p.text;
+      el.append(span);
+    }
+  }
+}
+
+function shorten(text, n) {
+  return text.length > n ? `${text.slice(0, n - 1)}\u2026` : text;
+}
+
+function fmt(v, digits = 2) {
+  return Number.isFinite(v) ? v.toFixed(digits) : String(v);
+}
+
+function renderCritical(report) {
+  const c = CONTROL_NAME[report.swept_control] ?? report.swept_control;
+  const sym = `\u03b4${report.swept_control.slice(1)}`;
+  const items = [];
+  for (const j of report.critical.jumps) {
+    const dests = j.destinations
+      .map(([n, s]) => `curve ${n} (p = ${fmt(s.p_radps)} rad/s, \u03b1 = ${fmt(s.alpha_deg, 1)} deg, ${s.stability})`)
+      .join("; ");
+    items.push(
+      `Jump at ${sym} = ${fmt(j.control_deg)} deg: the basic solution ends (p = ${fmt(j.basic_at_fold.p_radps)} rad/s)` +
+        (dests ? `; candidate destinations: ${dests}` : "; no stable destination found"),
+    );
+  }
+  if (report.critical.jumps.length === 0) items.push(`No jump of the basic solution in this ${c} range.`);
+  const ca = report.critical.closest_approach;
+  if (ca) {
+    items.push(`Closest approach of the basic solution to another PSS: curve ${ca.other_curve} at ${sym} = ${fmt(ca.control_deg)} deg (distance ${fmt(ca.distance, 3)}).`);
+  }
+  for (const f of report.critical.folds) {
+    items.push(`Fold at ${sym} = ${fmt(f.control_deg)} deg (curves ${f.curves[0]} and ${f.curves[1]}, ${f.kind.replaceAll("_", " ")}).`);
+  }
+  for (const w of report.warnings) items.push(`Warning: ${w}`);
+  const ul = $("branch-critical");
+  ul.replaceChildren();
+  for (const t of items) {
+    const li = document.createElement("li");
+    li.textContent = t;
+    ul.append(li);
+  }
+}
+
+function sweepArgs() {
+  const num = (id) => $(id).valueAsNumber;
+  return {
+    de_deg: num("sw-de"),
+    swept: $("sw-swept").value,
+    from_deg: num("sw-from"),
+    to_deg: num("sw-to"),
+    step_deg: num("sw-step"),
+    qr_term: $("sw-qr").checked,
+  };
+}
+
+/** Compute and draw the branch diagram of the active aircraft. */
+function runSweep() {
+  const aircraft = state.aircraft;
+  if (!aircraft) return;
+  const args = sweepArgs();
+  let report;
+  const t0 = performance.now();
+  try {
+    report = aircraft.sweep(args);
+  } catch (err) {
+    const name = err && typeof err.name === "string" ? err.name : "Error";
+    branchStatus("error", ["Branch diagram failed: ", { cls: "err-name", text: name }, String(err && err.message)]);
+    $("branch-critical").replaceChildren();
+    return;
+  }
+  const ms = performance.now() - t0;
+  const c = report.swept_control;
+  renderPlot("branch-plot", {
+    title: `${shorten(document.body.dataset.aircraft ?? "", 60)}: ` +
+      (c === "de" ? `\u03b4a = 0 deg` : `\u03b4e = ${args.de_deg} deg`) +
+      (args.qr_term ? ", qr term kept" : ""),
+    x_label: `${CONTROL_NAME[c] ?? c} deflection \u03b4${c.slice(1)} (deg)`,
+    y_label: "roll rate p (rad/s)",
+    width: 900,
+    height: 480,
+    series: branchSeries(report),
+    ref_lines: [{ y: 0 }],
+  });
+  renderCritical(report);
+  const curves = report.curves.length;
+  branchStatus("ok", [`${curves} curve${curves === 1 ? "" : "s"}, ${report.critical.jumps.length} jump(s); computed in ${Math.round(ms)} ms.`]);
+  document.body.dataset.sweep = String(curves);
+}
+
 // ---------------------------------------------------------------- aircraft
 
 function renderSummary(s) {
   $("ac-name").textContent = s.name;
   $("ac-source").textContent = s.source || "(not given)";
   const [lo, hi] = s.alphaRangeDeg;
-  $("ac-alpha").textContent = `${lo} to ${hi} deg` +
-    (s.tableLimitsDeg ? ` (tables cover ${s.tableLimitsDeg[0]} to ${s.tableLimitsDeg[1]} deg)` : "");
+  const n = (v) => String(Number(v.toFixed(3)));
+  $("ac-alpha").textContent = `${n(lo)} to ${n(hi)} deg` +
+    (s.tableLimitsDeg ? ` (tables cover ${n(s.tableLimitsDeg[0])} to ${n(s.tableLimitsDeg[1])} deg)` : "") +
+    (s.principalAxisRotationDeg != null ? `; principal axes ${n(s.principalAxisRotationDeg)} deg from body x` : "");
   const ul = $("ac-notes");
   ul.replaceChildren();
   const notes = [...s.notes];
@@ -150,6 +303,7 @@ function loadAircraftText(text, label) {
   renderDerivatives(aircraft, summary);
   setStatus("ok", [`Loaded ${state.label}.`]);
   document.body.dataset.aircraft = summary.name;
+  runSweep();
   return true;
 }
 
@@ -232,8 +386,14 @@ function wireControls() {
     loadFile(f);
   });
 
+  $("sweep-form").addEventListener("submit", (e) => {
+    e.preventDefault();
+    runSweep();
+  });
+
   select.disabled = false;
   input.disabled = false;
+  $("sw-run").disabled = false;
 }
 
 async function main() {

@@ -367,6 +367,17 @@ fn text_width(text: &str, size: u32) -> i32 {
     (text.chars().count() as f64 * size as f64 * 0.56).ceil() as i32
 }
 
+/// `text`, shortened with an ellipsis to about `max_w` px at `size`.
+fn fit(text: &str, size: u32, max_w: i32) -> String {
+    if text_width(text, size) <= max_w {
+        return text.to_string();
+    }
+    let keep = ((max_w as f64 / (size as f64 * 0.56)).floor() as usize).saturating_sub(1);
+    let mut s: String = text.chars().take(keep).collect();
+    s.push('\u{2026}');
+    s
+}
+
 /// Clip the segment a-b to the box; `None` when it lies outside (Liang-Barsky).
 fn clip_segment(
     a: (f64, f64),
@@ -543,7 +554,7 @@ fn draw(
 
     // Title and axis labels.
     if !spec.title.is_empty() {
-        let mut t = TextItem::new(w / 2, 22, &spec.title, 16, "middle");
+        let mut t = TextItem::new(w / 2, 22, &fit(&spec.title, 16, w - 16), 16, "middle");
         t.bold = true;
         texts.push(t);
     }
@@ -626,7 +637,7 @@ fn draw(
         }
     }
 
-    // Legend, upper right inside the plot area.
+    // Legend inside the plot area, in the corner with the fewest points under it.
     if !legend.is_empty() {
         let row = 18;
         let text_w = legend
@@ -634,11 +645,47 @@ fn draw(
             .map(|(n, _, _)| text_width(n, 12))
             .max()
             .unwrap_or(0);
-        let box_w = (text_w + 44).min(px.end - px.start - 8).max(40);
-        let x1 = px.end - 8;
-        let x0 = x1 - box_w;
-        let y0 = py.start + 8;
-        let y1 = y0 + 8 + row * legend.len() as i32;
+        let box_w = (text_w + 44).min(px.end - px.start - 16).max(40);
+        let box_h = 8 + row * legend.len() as i32;
+        let corners = [
+            (px.end - 8 - box_w, py.start + 8),
+            (px.start + 8, py.start + 8),
+            (px.end - 8 - box_w, py.end - 8 - box_h),
+            (px.start + 8, py.end - 8 - box_h),
+        ];
+        // Pixel samples along every drawn curve (every ~6 px of each segment).
+        let mut samples: Vec<(i32, i32)> = Vec::new();
+        for sr in &spec.series {
+            for piece in pieces(&sr.points) {
+                for piece in clip_piece(&piece, x_range, y_range) {
+                    let px_pts: Vec<(i32, i32)> = piece.iter().map(|&(x, y)| at(x, y)).collect();
+                    samples.extend(px_pts.first().copied());
+                    for w in px_pts.windows(2) {
+                        let (dx, dy) = ((w[1].0 - w[0].0) as f64, (w[1].1 - w[0].1) as f64);
+                        let n = ((dx.hypot(dy) / 6.0).ceil() as usize).clamp(1, 400);
+                        for k in 1..=n {
+                            let t = k as f64 / n as f64;
+                            samples.push((
+                                w[0].0 + (dx * t).round() as i32,
+                                w[0].1 + (dy * t).round() as i32,
+                            ));
+                        }
+                    }
+                }
+            }
+        }
+        let covered = |&(cx, cy): &(i32, i32)| {
+            samples
+                .iter()
+                .filter(|&&(bx, by)| bx >= cx && bx <= cx + box_w && by >= cy && by <= cy + box_h)
+                .count()
+        };
+        let (x0, y0) = corners
+            .iter()
+            .copied()
+            .min_by_key(|c| covered(c))
+            .unwrap_or(corners[0]);
+        let (x1, y1) = (x0 + box_w, y0 + box_h);
         root.draw(&Rectangle::new(
             [(x0, y0), (x1, y1)],
             WHITE.mix(0.9).filled(),
@@ -744,6 +791,40 @@ mod tests {
         for t in [">0</text>", ">5</text>", ">10</text>", ">15</text>"] {
             assert!(svg.contains(t), "missing tick {t}");
         }
+    }
+
+    #[test]
+    fn long_titles_are_shortened_and_legend_avoids_data() {
+        let mut s = PlotSpec::new(&"very long title ".repeat(20), "x", "y");
+        s.width = 300;
+        s.series.push(Series {
+            name: "upper right data".into(),
+            points: (0..=40).map(|i| (10.0 + i as f64 * 0.25, 10.0)).collect(),
+            style: LineStyle::Solid,
+            colour: None,
+            label: None,
+        });
+        s.series.push(Series {
+            name: String::new(),
+            points: vec![(0.0, 0.0)],
+            style: LineStyle::Solid,
+            colour: None,
+            label: None,
+        });
+        let svg = line_plot_svg(&s).expect("plot");
+        assert!(svg.contains('\u{2026}'), "title shortened");
+        let legend = svg
+            .lines()
+            .find(|l| l.ends_with(">upper right data</text>"))
+            .expect("legend text");
+        // Data fill the top and the bottom-left corner: the legend goes bottom right.
+        let y: i32 = legend
+            .split(" y=\"")
+            .nth(1)
+            .and_then(|r| r.split('"').next())
+            .and_then(|v| v.parse().ok())
+            .expect("y");
+        assert!(y > 250, "{legend}");
     }
 
     #[test]

@@ -79,6 +79,16 @@ async function checkDefaultAircraft(page, problems) {
   for (const t of ["angle of attack (deg)", "l_beta (dihedral effect)", "n_beta (weathercock)"]) {
     assert.ok(svg.includes(t), `plot text ${t}`);
   }
+  // The branch diagram of the default case (de = 4 deg: the paper's jump near da = 20 deg).
+  await page.waitForFunction(() => document.body.dataset.sweep);
+  const branch = await plotSvgText(page, "branch-plot");
+  assert.ok(branch && branch.startsWith("<svg"), "branch diagram SVG");
+  for (const t of ["roll rate p (rad/s)", "aileron deflection", ">1</text>", ">stable</text>"]) {
+    assert.ok(branch.includes(t), `branch plot text ${t}`);
+  }
+  const critical = await page.textContent("#branch-critical");
+  assert.match(critical, /Jump at \u03b4a = (1[5-9]|2[0-4])\.\d+ deg/, critical);
+  assert.equal(await page.getAttribute("#branch-status", "data-state"), "ok");
   assertClean(problems);
 }
 
@@ -137,6 +147,23 @@ test("served page: preset switch, file open, drag-and-drop, bad files keep the a
 
   await checkBadFileKeepsAircraft(page, chooseFile, problems);
   await screenshot(page, "served-error");
+
+  // Branch diagram inputs: a 1-g case without a jump, then an invalid input.
+  await page.selectOption("#preset", "paper-fighter");
+  await page.waitForFunction(() => /Young-Schy-Johnson/.test(document.getElementById("ac-name").textContent));
+  await page.fill("#sw-de", "-2.8");
+  await page.click("#sw-run");
+  await page.waitForFunction(() => /No jump/.test(document.getElementById("branch-critical").textContent));
+  assert.match(await page.getAttribute("#branch-plot img", "alt"), /\u03b4e = -2\.8 deg/);
+  await page.fill("#sw-step", "");
+  await page.click("#sw-run");
+  await page.waitForFunction(() => document.getElementById("branch-status").dataset.state === "error");
+  const bs = await page.textContent("#branch-status");
+  assert.match(bs, /InvalidOption/, bs);
+  assert.match(bs, /step/, bs);
+  await page.fill("#sw-step", "0.5");
+  await page.click("#sw-run");
+  await page.waitForFunction(() => document.getElementById("branch-status").dataset.state === "ok");
 
   custom.name = "Dropped aircraft";
   await dropFile(page, "dropped.json", JSON.stringify(custom));

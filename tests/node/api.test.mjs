@@ -149,3 +149,58 @@ test("plotSvg draws text-bearing plots in Node too (text is laid out in Rust)", 
   // The module keeps working afterwards.
   assert.equal(typeof jc.version(), "string");
 });
+
+test("findAll: every PSS at fixed controls, in the report schema", () => {
+  const a = jc.Aircraft.preset("paper-fighter");
+  const r = a.findAll({ de_deg: 4, da_deg: 10 });
+  assert.deepEqual(r.controls, { de_deg: 4, da_deg: 10, dr_deg: 0 });
+  assert.equal(r.count, r.states.length);
+  assert.ok(r.count >= 1);
+  assert.equal(r.stable_count, r.states.filter((s) => s.stability === "stable").length);
+  for (const s of r.states) {
+    for (const k of ["p_radps", "q_radps", "r_radps", "alpha_deg", "beta_deg", "residual", "max_real_part_per_s"]) {
+      assert.ok(Number.isFinite(s[k]), `${k} = ${s[k]}`);
+    }
+    assert.ok(["stable", "oscillatory", "divergent"].includes(s.stability), s.stability);
+    assert.equal(s.eigenvalues.length, 5);
+    assert.ok(s.residual < 1e-6);
+  }
+  a.free();
+});
+
+test("sweep: paper fighter at de = 4 deg jumps near da = 20 deg", () => {
+  const a = jc.Aircraft.preset("paper-fighter");
+  const r = a.sweep({ de_deg: 4, swept: "aileron", from_deg: 0, to_deg: 30, step_deg: 1 });
+  assert.equal(r.swept_control, "da");
+  assert.ok(r.curves.length >= 2);
+  const basic = r.curves.filter((c) => c.basic);
+  assert.equal(basic.length, 1);
+  assert.equal(basic[0].number, 1);
+  for (const c of r.curves) {
+    assert.ok(c.points.length > 1);
+    for (const p of c.points) assert.ok(Number.isFinite(p.control_deg) && Number.isFinite(p.p_radps));
+  }
+  assert.ok(r.critical.jumps.length >= 1, "a jump");
+  const j = r.critical.jumps[0];
+  assert.ok(j.control_deg > 15 && j.control_deg < 25, `jump at ${j.control_deg}`);
+  assert.ok(Array.isArray(r.seeds) && Array.isArray(r.warnings));
+  a.free();
+});
+
+test("findAll/sweep reject bad options with named errors", () => {
+  const a = jc.Aircraft.preset("paper-fighter");
+  throwsKind(() => a.findAll({}), "InvalidOption"); // de_deg is required
+  throwsKind(() => a.findAll({ de_deg: 0, da: 5 }), "UnknownField");
+  throwsKind(() => a.findAll({ de_deg: NaN }), "InvalidOption");
+  throwsKind(() => a.findAll({ de_deg: 1e300 }), "InvalidOption");
+  throwsKind(() => a.findAll({ de_deg: 0, alpha_step_deg: 0 }), "InvalidOption");
+  throwsKind(() => a.findAll({ de_deg: 0, swept: "aileron" }), "UnknownField");
+  throwsKind(() => a.sweep({ de_deg: 0, swept: "flaps" }), "InvalidOption");
+  throwsKind(() => a.sweep({ de_deg: 0, from_deg: 10, to_deg: 0 }), "InvalidOption");
+  throwsKind(() => a.sweep({ de_deg: 0, step_deg: -1 }), "InvalidOption");
+  throwsKind(() => a.sweep({ de_deg: 0, from_deg: 0, to_deg: 30, step_deg: 1e-9 }), "LimitExceeded");
+  throwsKind(() => a.sweep("de=4"), "InvalidOption");
+  // Still usable.
+  assert.ok(a.findAll({ de_deg: 0, da_deg: 0 }).count >= 1);
+  a.free();
+});

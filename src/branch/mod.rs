@@ -172,9 +172,10 @@ pub fn sweep(
         .collect();
     let mut warnings = Vec::new();
     // complete PSS sets
+    let scan = pss::AlphaScan::new(model, &so.pss)?;
     let mut sets = Vec::with_capacity(lam.len());
     for &l in &lam {
-        sets.push(pss::find_all(model, mopts, &pb.controls(l), &so.pss)?.states);
+        sets.push(pss::find_all_in(&scan, model, mopts, &pb.controls(l), &so.pss)?.states);
     }
     let seeds: Vec<SeedSet> = lam
         .iter()
@@ -205,7 +206,7 @@ pub fn sweep(
     };
 
     // the basic solution: at zero swept control, the smallest |p|, stable preferred
-    let zero_set = pss::find_all(model, mopts, &pb.controls(0.0), &so.pss)?.states;
+    let zero_set = pss::find_all_in(&scan, model, mopts, &pb.controls(0.0), &so.pss)?.states;
     let basic_seed = zero_set
         .iter()
         .min_by(|a, b| {

@@ -48,62 +48,63 @@ pub fn eliminate(
     let y0 = c.y_da * u.da_rad + c.y_dr * u.dr_rad;
     let m0 = c.m0 + c.m_de * u.de_rad;
     let z0 = c.z0 + c.z_de * u.de_rad + opts.pss_gravity(model);
-    let lin = Poly::linear;
-    let k = Poly::constant;
-    // M(p) [q r beta]^T = rhs(p), rows = yaw (1), pitch (2), alpha (3).
-    let m = [
-        [lin(c.n_q, -jz), k(c.n_r), k(c.n_b)],
-        [k(c.m_q), lin(0.0, jy), k(0.0)],
-        [k(1.0), k(0.0), lin(0.0, -1.0)],
-    ];
-    let rhs = [lin(-n0, -c.n_p), k(-m0), k(-z0)];
-    let det3 = |m: &[[Poly; 3]; 3]| -> Poly {
-        let t1 = m[1][1].mul(&m[2][2]).sub(&m[1][2].mul(&m[2][1]));
-        let t2 = m[1][0].mul(&m[2][2]).sub(&m[1][2].mul(&m[2][0]));
-        let t3 = m[1][0].mul(&m[2][1]).sub(&m[1][1].mul(&m[2][0]));
-        m[0][0]
-            .mul(&t1)
-            .sub(&m[0][1].mul(&t2))
-            .add(&m[0][2].mul(&t3))
-    };
-    let with_col = |j: usize| {
-        let mut mm = m;
-        for (i, row) in mm.iter_mut().enumerate() {
-            row[j] = rhs[i];
-        }
-        det3(&mm)
-    };
-    let d = det3(&m);
-    let nq = with_col(0);
-    let nr = with_col(1);
-    let nb = with_col(2);
-    let p = Poly::linear(0.0, 1.0);
-    // (4) x D: (y_r - cos a) r + (sin a + y_p) p + y_b beta + y0 = 0       -> (10)
-    let a = nr
-        .scale(c.y_r - ca)
-        .add(&p.mul(&d).scale(sa + c.y_p))
-        .add(&nb.scale(c.y_b))
-        .add(&d.scale(y0));
-    // (5) x D with qr = 0: l_b beta + l_p p + l_q q + l_r r + l0 = 0      -> (11)
-    let b4 = nb
-        .scale(c.l_b)
-        .add(&p.mul(&d).scale(c.l_p))
-        .add(&nq.scale(c.l_q))
-        .add(&nr.scale(c.l_r))
-        .add(&d.scale(l0));
-    // Constant terms: D(0) = Nq(0) = 0, Nr(0) = n_b T, Nb(0) = -n_r T (see module tests).
+    // M(p) [q r beta]^T = rhs(p), rows = yaw (1), pitch (2), alpha (3):
+    //   [ n_q - Jz p   n_r    n_b ]         [ -(n0 + n_p p) ]
+    //   [ m_q          Jy p   0   ]   rhs = [ -m0           ]
+    //   [ 1            0      -p  ]         [ -z0           ]
+    // Determinant and Cramer numerators expanded by hand (ascending powers of p);
+    // the module tests check them against generic polynomial arithmetic.
     let t = m0 - c.m_q * z0;
+    let d = [0.0, c.n_r * c.m_q - c.n_b * jy, -c.n_q * jy, jy * jz];
+    let nq = [0.0, c.n_b * jy * z0 - c.n_r * m0, jy * n0, jy * c.n_p];
+    let nr = [
+        c.n_b * t,
+        c.n_q * m0 - n0 * c.m_q,
+        -jz * m0 - c.n_p * c.m_q,
+        0.0,
+    ];
+    let nb = [
+        -c.n_r * t,
+        jy * (n0 - c.n_q * z0),
+        jy * (jz * z0 + c.n_p),
+        0.0,
+    ];
+    // (4) x D: (y_r - cos a) r + (sin a + y_p) p + y_b beta + y0 = 0       -> (10)
+    // (5) x D with qr = 0: l_b beta + l_p p + l_q q + l_r r + l0 = 0      -> (11)
+    let (ka, kp, kb) = (c.y_r - ca, sa + c.y_p, c.y_b);
+    let mut a = [0.0; 5];
+    let mut b4 = [0.0; 5];
+    for k in 0..4 {
+        a[k] += ka * nr[k] + kb * nb[k] + y0 * d[k];
+        a[k + 1] += kp * d[k];
+        b4[k] += c.l_b * nb[k] + c.l_q * nq[k] + c.l_r * nr[k] + l0 * d[k];
+        b4[k + 1] += c.l_p * d[k];
+    }
+    // Constant terms: D(0) = Nq(0) = 0, Nr(0) = n_b T, Nb(0) = -n_r T.
     let a0_free = (c.y_r - ca) * c.n_b - c.y_b * c.n_r;
     let b4_free = c.l_r * c.n_b - c.l_b * c.n_r;
     let (b, b0_free) = if opts.qr_term {
         // (5) x D^2 / p, with -Jx q r: (D/p) B4 - Jx (Nq/p) Nr                 -> (12)
-        let dp = d.shift_down();
-        let nqp = nq.shift_down();
-        let c6 = dp.mul(&b4).sub(&nqp.mul(&nr).scale(jx));
-        (c6, dp.coef(0) * b4_free - jx * nqp.coef(0) * c.n_b)
+        let mut c6 = [0.0; 7];
+        for i in 0..3 {
+            for k in 0..5 {
+                c6[i + k] += d[i + 1] * b4[k];
+            }
+            for k in 0..4 {
+                c6[i + k] -= jx * nq[i + 1] * nr[k];
+            }
+        }
+        (Poly::new(&c6), d[1] * b4_free - jx * nq[1] * c.n_b)
     } else {
-        (b4, b4_free)
+        (Poly::new(&b4), b4_free)
     };
+    let (d, nq, nr, nb, a) = (
+        Poly::new(&d),
+        Poly::new(&nq),
+        Poly::new(&nr),
+        Poly::new(&nb),
+        Poly::new(&a),
+    );
     Elimination {
         d,
         nq,
@@ -294,6 +295,60 @@ mod tests {
                 // the T-free constants
                 assert!((e.a.coef(0) - e.t * e.a0_free).abs() < 1e-12 * (1.0 + e.a.norm()));
                 assert!((e.b.coef(0) - e.t * e.b0_free).abs() < 1e-12 * (1.0 + e.b.norm()));
+            }
+        }
+    }
+
+    /// The hand-expanded determinant and numerators equal generic polynomial arithmetic.
+    #[test]
+    fn hand_expansion_equals_polynomial_arithmetic() {
+        let mut m = model();
+        m.roll.q = Curve::Const(0.07);
+        m.yaw.q = Curve::Const(-0.05);
+        let o = ModelOptions::default();
+        let u = Controls::from_deg(1.0, 12.0, 2.0);
+        let alpha = 0.15;
+        let c = m.coeffs(alpha);
+        let e = eliminate(&m, &o, &c, alpha, &u);
+        let (jy, jz) = (m.jy, m.jz);
+        let n0 = c.n_da * u.da_rad + c.n_dr * u.dr_rad;
+        let m0 = c.m0 + c.m_de * u.de_rad;
+        let z0 = c.z0 + c.z_de * u.de_rad + o.pss_gravity(&m);
+        let lin = Poly::linear;
+        let k = Poly::constant;
+        let mm = [
+            [lin(c.n_q, -jz), k(c.n_r), k(c.n_b)],
+            [k(c.m_q), lin(0.0, jy), k(0.0)],
+            [k(1.0), k(0.0), lin(0.0, -1.0)],
+        ];
+        let rhs = [lin(-n0, -c.n_p), k(-m0), k(-z0)];
+        let det3 = |m: &[[Poly; 3]; 3]| -> Poly {
+            let t1 = m[1][1].mul(&m[2][2]).sub(&m[1][2].mul(&m[2][1]));
+            let t2 = m[1][0].mul(&m[2][2]).sub(&m[1][2].mul(&m[2][0]));
+            let t3 = m[1][0].mul(&m[2][1]).sub(&m[1][1].mul(&m[2][0]));
+            m[0][0]
+                .mul(&t1)
+                .sub(&m[0][1].mul(&t2))
+                .add(&m[0][2].mul(&t3))
+        };
+        let with_col = |j: usize| {
+            let mut x = mm;
+            for (i, row) in x.iter_mut().enumerate() {
+                row[j] = rhs[i];
+            }
+            det3(&x)
+        };
+        for (got, want) in [
+            (e.d, det3(&mm)),
+            (e.nq, with_col(0)),
+            (e.nr, with_col(1)),
+            (e.nb, with_col(2)),
+        ] {
+            for i in 0..4 {
+                assert!(
+                    (got.coef(i) - want.coef(i)).abs() < 1e-12 * (1.0 + want.norm()),
+                    "{got:?} {want:?}"
+                );
             }
         }
     }

@@ -15,7 +15,7 @@ pub mod resultant;
 pub mod solve;
 pub mod stability;
 
-pub use solve::{find_all, PssOptions, PssSet};
+pub use solve::{find_all, find_all_in, AlphaScan, PssOptions, PssSet};
 pub use stability::{classify, Stability, StabilityOptions};
 
 use crate::model::State5;

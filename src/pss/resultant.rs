@@ -23,20 +23,29 @@ const N: usize = 12;
 /// coefficient norm first: this changes the value by a positive factor only,
 /// so the sign (all the search uses) is unchanged.
 pub fn deflated_resultant(a: &Poly, b: &Poly, a0_free: f64, b0_free: f64) -> f64 {
+    // Fixed sizes for the cases the solver meets (quartic-quartic, quartic-sextic,
+    // and their halves in s = p^2), so the matrix lives on the stack at its size.
+    match a.deg() + b.deg() {
+        8 => deflated_n::<8>(a, b, a0_free, b0_free),
+        10 => deflated_n::<10>(a, b, a0_free, b0_free),
+        4 => deflated_n::<4>(a, b, a0_free, b0_free),
+        5 => deflated_n::<5>(a, b, a0_free, b0_free),
+        s if s > 0 && s <= N => deflated_n::<N>(a, b, a0_free, b0_free),
+        _ => f64::NAN,
+    }
+}
+
+fn deflated_n<const M: usize>(a: &Poly, b: &Poly, a0_free: f64, b0_free: f64) -> f64 {
     let (m, n) = (a.deg(), b.deg());
     let size = m + n;
-    if size == 0 || size > N {
-        return f64::NAN;
-    }
     let na = norm_with_free(a, a0_free);
     let nb = norm_with_free(b, b0_free);
-    let mut s = [[0.0f64; N]; N];
+    let mut s = [[0.0f64; M]; M];
     // rows 0..n: shifts of A (descending coefficients); rows n..n+m: shifts of B
     for i in 0..n {
         for k in 0..=m {
             s[i][i + k] = a.coef(m - k) / na;
         }
-        s[i][size - 1] = 0.0;
     }
     for i in 0..m {
         for k in 0..=n {
@@ -44,9 +53,6 @@ pub fn deflated_resultant(a: &Poly, b: &Poly, a0_free: f64, b0_free: f64) -> f64
         }
     }
     // last column: only the last A-shift row and the last B-shift row have entries
-    for row in s.iter_mut().take(size) {
-        row[size - 1] = 0.0;
-    }
     s[n - 1][size - 1] = a0_free / na;
     s[n + m - 1][size - 1] = b0_free / nb;
     det(&mut s, size)
@@ -65,8 +71,8 @@ fn norm_with_free(p: &Poly, free: f64) -> f64 {
     }
 }
 
-/// Determinant by LU with partial pivoting (destroys `m`).
-fn det(m: &mut [[f64; N]; N], n: usize) -> f64 {
+/// Determinant of the leading n x n block by LU with partial pivoting (destroys `m`).
+fn det<const M: usize>(m: &mut [[f64; M]; M], n: usize) -> f64 {
     let mut d = 1.0;
     for col in 0..n {
         let mut piv = col;

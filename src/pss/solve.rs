@@ -5,7 +5,7 @@ use super::resultant::deflated_resultant;
 use super::stability::{classify, eigenvalues, StabilityOptions};
 use super::Pss;
 use crate::model::equations::{jacobian, pss_residual_with_scale, JacobianKind};
-use crate::model::{Controls, Curve, Model, ModelOptions, State5, DEG};
+use crate::model::{Coeffs, Controls, Curve, Model, ModelOptions, State5, DEG};
 use crate::{Error, Result};
 use nalgebra::{Matrix5, Vector5};
 use serde::{Deserialize, Serialize};
@@ -106,6 +106,37 @@ pub fn is_mirror_symmetric(model: &Model, u: &Controls) -> bool {
     da_off && dr_off && z(&model.roll.q) && z(&model.yaw.q)
 }
 
+/// The alpha samples of a search and the coefficients there. They do not
+/// depend on the controls, so a sweep builds this once and reuses it for
+/// every control setting.
+#[derive(Debug, Clone)]
+pub struct AlphaScan {
+    alpha_range_deg: (f64, f64),
+    alpha_step_deg: f64,
+    grid: Vec<f64>,
+    coeffs: Vec<Coeffs>,
+    /// Table breakpoints inside the range (slope discontinuities).
+    kinks: Vec<f64>,
+}
+
+impl AlphaScan {
+    pub fn new(model: &Model, po: &PssOptions) -> Result<AlphaScan> {
+        po.validate()?;
+        let lo = po.alpha_range_deg.0 * DEG;
+        let hi = po.alpha_range_deg.1 * DEG;
+        let grid = alpha_grid(model, lo, hi, po.alpha_step_deg * DEG);
+        let coeffs = grid.iter().map(|&a| model.coeffs(a)).collect();
+        let kinks = model.breakpoints();
+        Ok(AlphaScan {
+            kinks,
+            alpha_range_deg: po.alpha_range_deg,
+            alpha_step_deg: po.alpha_step_deg,
+            grid,
+            coeffs,
+        })
+    }
+}
+
 /// Find every PSS with alpha in `po.alpha_range_deg` and |p| <= `po.p_max_radps`.
 pub fn find_all(
     model: &Model,
@@ -113,17 +144,36 @@ pub fn find_all(
     u: &Controls,
     po: &PssOptions,
 ) -> Result<PssSet> {
+    let scan = AlphaScan::new(model, po)?;
+    find_all_in(&scan, model, mopts, u, po)
+}
+
+/// [`find_all`] with a prepared [`AlphaScan`] (built from the same model and options).
+pub fn find_all_in(
+    sc: &AlphaScan,
+    model: &Model,
+    mopts: &ModelOptions,
+    u: &Controls,
+    po: &PssOptions,
+) -> Result<PssSet> {
     po.validate()?;
+    if sc.alpha_range_deg != po.alpha_range_deg || sc.alpha_step_deg != po.alpha_step_deg {
+        return Err(Error::option(
+            "alpha scan",
+            "was prepared for another alpha range or step",
+        ));
+    }
     if ![u.de_rad, u.da_rad, u.dr_rad].iter().all(|x| x.is_finite()) {
         return Err(Error::option("controls", "must be finite"));
     }
     let lo = po.alpha_range_deg.0 * DEG;
     let hi = po.alpha_range_deg.1 * DEG;
-    let grid = alpha_grid(model, lo, hi, po.alpha_step_deg * DEG);
+    let grid = &sc.grid;
     let mirror = is_mirror_symmetric(model, u);
     let mut evals = 0usize;
 
-    let elim_at = |a: f64| -> Elimination { eliminate(model, mopts, &model.coeffs(a), a, u) };
+    let elim_with = |c: &Coeffs, a: f64| -> Elimination { eliminate(model, mopts, c, a, u) };
+    let elim_at = |a: f64| -> Elimination { elim_with(&model.coeffs(a), a) };
     let resultant_at = |e: &Elimination| -> f64 {
         if mirror {
             deflated_resultant(
@@ -137,12 +187,18 @@ pub fn find_all(
         }
     };
 
+    let samples: Vec<f64> = grid
+        .iter()
+        .zip(&sc.coeffs)
+        .map(|(&a, c)| resultant_at(&elim_with(c, a)))
+        .collect();
+    evals += samples.len();
     let mut roots = {
         let mut f = |a: f64| {
             evals += 1;
             resultant_at(&elim_at(a))
         };
-        scan(&mut f, &grid)
+        scan(&mut f, grid, &samples, &sc.kinks)
     };
     let mut cands: Vec<State5> = Vec::new();
     let p_lim = po.p_max_radps * 1.05 + 0.1;
@@ -162,14 +218,15 @@ pub fn find_all(
     }
     if mirror {
         // The symmetric trims p = r = beta = 0: roots of T(alpha), Eqs. (2)-(3).
-        let mut g = |a: f64| {
-            let e = elim_at(a);
-            let c = model.coeffs(a);
+        let trim = |c: &Coeffs| {
+            let m0 = c.m0 + c.m_de * u.de_rad;
             let z0 = c.z0 + c.z_de * u.de_rad + mopts.pss_gravity(model);
-            let scale = ((c.m0 + c.m_de * u.de_rad).powi(2) + (c.m_q * z0).powi(2)).sqrt();
-            e.t / if scale > 0.0 { scale } else { 1.0 }
+            let scale = (m0 * m0 + (c.m_q * z0).powi(2)).sqrt();
+            (m0 - c.m_q * z0) / if scale > 0.0 { scale } else { 1.0 }
         };
-        roots = scan(&mut g, &grid);
+        let tv: Vec<f64> = sc.coeffs.iter().map(trim).collect();
+        let mut g = |a: f64| trim(&model.coeffs(a));
+        roots = scan(&mut g, grid, &tv, &sc.kinks);
         for &alpha in &roots {
             let c = model.coeffs(alpha);
             let z0 = c.z0 + c.z_de * u.de_rad + mopts.pss_gravity(model);
@@ -317,9 +374,17 @@ fn alpha_grid(model: &Model, lo: f64, hi: f64, step: f64) -> Vec<f64> {
 /// All zeros of a continuous scalar function sampled on `grid`: sign changes,
 /// plus pairs of zeros (or a tangency) between samples, found by minimising
 /// |f| around every discrete local minimum of |f|.
-pub(crate) fn scan(f: &mut dyn FnMut(f64) -> f64, grid: &[f64]) -> Vec<f64> {
-    let n = grid.len();
-    let v: Vec<f64> = grid.iter().map(|&a| f(a)).collect();
+///
+/// `kinks` are the grid points where the function may have a slope
+/// discontinuity (table breakpoints); the cheap parabola test that skips the
+/// refinement of minima that are clearly far from zero is not trusted across them.
+pub(crate) fn scan(
+    f: &mut dyn FnMut(f64) -> f64,
+    grid: &[f64],
+    v: &[f64],
+    kinks: &[f64],
+) -> Vec<f64> {
+    let n = grid.len().min(v.len());
     let mut out = Vec::new();
     for i in 0..n {
         if v[i] == 0.0 {
@@ -340,21 +405,23 @@ pub(crate) fn scan(f: &mut dyn FnMut(f64) -> f64, grid: &[f64]) -> Vec<f64> {
         if !(same_l && same_r && v[i].abs() <= l.abs() && v[i].abs() <= r.abs()) {
             continue;
         }
+        let s = v[i].signum();
+        if clearly_positive_min(grid, v, i, s, kinks) {
+            continue;
+        }
         let a = grid[i.saturating_sub(1)];
         let b = grid[(i + 1).min(n - 1)];
-        let s = v[i].signum();
         let (xm, fm) = golden_min(&mut |x| s * f(x), a, b);
         if fm < 0.0 {
             // two zeros around the minimum
             let fa = if i > 0 { v[i - 1] } else { v[i] };
             let fb = if i + 1 < n { v[i + 1] } else { v[i] };
-            let (a0, b0) = (grid[i.saturating_sub(1)], grid[(i + 1).min(n - 1)]);
             let fmv = s * fm;
             if fa * fmv < 0.0 {
-                out.push(brent_root(f, a0, xm, fa, fmv));
+                out.push(brent_root(f, a, xm, fa, fmv));
             }
             if fb * fmv < 0.0 {
-                out.push(brent_root(f, xm, b0, fmv, fb));
+                out.push(brent_root(f, xm, b, fmv, fb));
             }
         } else {
             // possible tangency: Newton on the full equations decides
@@ -363,6 +430,53 @@ pub(crate) fn scan(f: &mut dyn FnMut(f64) -> f64, grid: &[f64]) -> Vec<f64> {
     }
     out.sort_by(f64::total_cmp);
     out
+}
+
+/// Whether the sampled local minimum of s*f at `i` (s*f > 0 there) is
+/// clearly not hiding a pair of zeros: the parabola through three samples on
+/// one smooth piece, which is exact for the quadratic shape of f near a
+/// double zero, stays above half the sampled minimum on the window.
+fn clearly_positive_min(grid: &[f64], v: &[f64], i: usize, s: f64, kinks: &[f64]) -> bool {
+    let n = grid.len().min(v.len());
+    let is_kink = |k: usize| kinks.iter().any(|x| (x - grid[k]).abs() < 1e-12);
+    let ym = s * v[i];
+    // parabola through samples j0 < j1 < j2, minimum over [lo, hi]
+    let para_min = |j0: usize, lo: f64, hi: f64| -> f64 {
+        let (x0, x1, x2) = (grid[j0], grid[j0 + 1], grid[j0 + 2]);
+        let (y0, y1, y2) = (s * v[j0], s * v[j0 + 1], s * v[j0 + 2]);
+        let d01 = (y1 - y0) / (x1 - x0);
+        let d12 = (y2 - y1) / (x2 - x1);
+        let c2 = (d12 - d01) / (x2 - x0);
+        let c1 = d01 - c2 * (x0 + x1);
+        let c0 = y0 - c1 * x0 - c2 * x0 * x0;
+        let q = |x: f64| c0 + c1 * x + c2 * x * x;
+        let mut m = q(lo).min(q(hi));
+        if c2 > 0.0 {
+            let xv = -c1 / (2.0 * c2);
+            if xv > lo && xv < hi {
+                m = m.min(q(xv));
+            }
+        }
+        m
+    };
+    // every sub-interval next to i must be covered by a kink-free parabola
+    let mut windows: Vec<(usize, f64, f64)> = Vec::new();
+    if i > 0 {
+        windows.push((i - 1, grid[i - 1], grid[i]));
+    }
+    if i + 1 < n {
+        windows.push((i, grid[i], grid[i + 1]));
+    }
+    windows.iter().all(|&(left, lo, hi)| {
+        // candidate stencils containing [lo, hi]: (left-1, left, left+1) or (left, left+1, left+2)
+        let ok = |j0: usize| -> bool {
+            j0 + 2 < n && (j0 + 1..j0 + 2).all(|k| !is_kink(k)) && {
+                let m = para_min(j0, lo, hi);
+                m.is_finite() && m > 0.5 * ym
+            }
+        };
+        (left >= 1 && ok(left - 1)) || ok(left)
+    })
 }
 
 /// Brent's root finder on a bracket with f(a) f(b) < 0.
@@ -381,7 +495,8 @@ fn brent_root(
     let mut mflag = true;
     let mut d = 0.0;
     for _ in 0..200 {
-        if fb == 0.0 || (b - a).abs() < 1e-15 * (1.0 + b.abs()) {
+        // Newton on the five equations polishes afterwards: 1e-12 rad is plenty
+        if fb == 0.0 || (b - a).abs() < 1e-12 * (1.0 + b.abs()) {
             break;
         }
         let mut s = if fa != fc && fb != fc {
@@ -420,38 +535,86 @@ fn brent_root(
     b
 }
 
-/// Golden-section minimum of f on [a, b] (unimodal assumed), to ~1e-12 relative.
-fn golden_min(f: &mut dyn FnMut(f64) -> f64, mut a: f64, mut b: f64) -> (f64, f64) {
-    let g = 0.5 * (5f64.sqrt() - 1.0);
-    let mut x1 = b - g * (b - a);
-    let mut x2 = a + g * (b - a);
-    let (mut f1, mut f2) = (f(x1), f(x2));
-    for _ in 0..80 {
-        if f1 < 0.0 || f2 < 0.0 {
-            break; // found a sign change: enough
-        }
-        if (b - a).abs() < 1e-12 * (1.0 + a.abs()) {
+/// Minimum of f on [a, b] by Brent's method (golden section with parabolic
+/// steps), stopping early as soon as a negative value is seen (then a sign
+/// change is bracketed and that is all the caller needs).
+fn golden_min(f: &mut dyn FnMut(f64) -> f64, a: f64, b: f64) -> (f64, f64) {
+    let cg = 0.5 * (3.0 - 5f64.sqrt());
+    let (mut a, mut b) = (a.min(b), a.max(b));
+    let mut x = a + cg * (b - a);
+    let (mut w, mut v) = (x, x);
+    let mut fx = f(x);
+    let (mut fw, mut fv) = (fx, fx);
+    let (mut d, mut e): (f64, f64) = (0.0, 0.0);
+    for _ in 0..100 {
+        if fx < 0.0 {
             break;
         }
-        if f1 < f2 {
-            b = x2;
-            x2 = x1;
-            f2 = f1;
-            x1 = b - g * (b - a);
-            f1 = f(x1);
+        let m = 0.5 * (a + b);
+        let tol = 1e-10 * (1.0 + x.abs());
+        if (x - m).abs() <= 2.0 * tol - 0.5 * (b - a) {
+            break;
+        }
+        let mut golden = true;
+        if e.abs() > tol {
+            let r = (x - w) * (fx - fv);
+            let q0 = (x - v) * (fx - fw);
+            let mut p = (x - v) * q0 - (x - w) * r;
+            let mut q = 2.0 * (q0 - r);
+            if q > 0.0 {
+                p = -p;
+            }
+            q = q.abs();
+            if p.abs() < (0.5 * q * e).abs() && p > q * (a - x) && p < q * (b - x) {
+                e = d;
+                d = p / q;
+                let u = x + d;
+                if u - a < 2.0 * tol || b - u < 2.0 * tol {
+                    d = if x < m { tol } else { -tol };
+                }
+                golden = false;
+            }
+        }
+        if golden {
+            e = if x < m { b - x } else { a - x };
+            d = cg * e;
+        }
+        let u = if d.abs() >= tol {
+            x + d
         } else {
-            a = x1;
-            x1 = x2;
-            f1 = f2;
-            x2 = a + g * (b - a);
-            f2 = f(x2);
+            x + tol.copysign(d)
+        };
+        let fu = f(u);
+        if fu <= fx {
+            if u < x {
+                b = x;
+            } else {
+                a = x;
+            }
+            v = w;
+            fv = fw;
+            w = x;
+            fw = fx;
+            x = u;
+            fx = fu;
+        } else {
+            if u < x {
+                a = u;
+            } else {
+                b = u;
+            }
+            if fu <= fw || w == x {
+                v = w;
+                fv = fw;
+                w = u;
+                fw = fu;
+            } else if fu <= fv || v == x || v == w {
+                v = u;
+                fv = fu;
+            }
         }
     }
-    if f1 < f2 {
-        (x1, f1)
-    } else {
-        (x2, f2)
-    }
+    (x, fx)
 }
 
 /// Scaled residual: max over equations of |f_i| / max(sum |terms_i|, floor_i).

@@ -115,6 +115,10 @@ fn report_of(pb: &Problem, so: &SweepOptions, y: &Vector6<f64>) -> (PssReport, B
 fn counts(pb: &Problem, so: &SweepOptions, y: &Vector6<f64>) -> Option<(usize, usize)> {
     let (x, l) = Problem::state(y);
     let ev = eigenvalues(pb.model, pb.opts, &x, &pb.controls(l), &so.pss.stability)?;
+    Some(counts_of(&ev, so))
+}
+
+fn counts_of(ev: &[(f64, f64)], so: &SweepOptions) -> (usize, usize) {
     let tol = so.pss.stability.real_tol_per_s;
     let real = ev
         .iter()
@@ -124,7 +128,7 @@ fn counts(pb: &Problem, so: &SweepOptions, y: &Vector6<f64>) -> Option<(usize, u
         .iter()
         .filter(|z| z.1.abs() > tol * (1.0 + z.0.abs()) && z.0 >= 0.0)
         .count();
-    Some((real, cplx))
+    (real, cplx)
 }
 
 /// Bisection along the curve from `y` (tangent `t`) over arclength (0, len]
@@ -275,7 +279,11 @@ pub(super) fn analyse(
         let mut prev: Option<(Vector6<f64>, Vector6<f64>, (usize, usize), BranchPoint)> = None;
         for (y, t) in s.pts.iter().zip(&s.tans) {
             let (_, bp) = report_of(pb, so, y);
-            let c = counts(pb, so, y).unwrap_or((5, 0));
+            let c = if bp.eigenvalues.is_empty() {
+                (5, 0)
+            } else {
+                counts_of(&bp.eigenvalues, so)
+            };
             if let Some((yp, tp, cp, bpp)) = &prev {
                 if *cp != c {
                     let len = (scale(y) - scale(yp)).norm();

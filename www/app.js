@@ -155,7 +155,11 @@ function branchSeries(report) {
 }
 
 function branchStatus(kind, parts) {
-  const el = $("branch-status");
+  panelStatus("branch-status", kind, parts);
+}
+
+function panelStatus(id, kind, parts) {
+  const el = $(id);
   el.hidden = false;
   el.className = `status ${kind}`;
   el.dataset.state = kind;
@@ -256,6 +260,71 @@ function runSweep() {
   document.body.dataset.sweep = String(curves);
 }
 
+// ---------------------------------------------------------------- time history
+
+function simArgs() {
+  const num = (id) => $(id).valueAsNumber;
+  return {
+    de_deg: num("sim-de"),
+    da_deg: num("sim-da"),
+    t_step_s: num("sim-t"),
+    ramp_s: num("sim-ramp"),
+    t_end_s: num("sim-end"),
+    qr_term: $("sim-qr").checked,
+  };
+}
+
+/** Simulate a roll manoeuvre of the active aircraft and draw it. */
+function runSimulation() {
+  const aircraft = state.aircraft;
+  if (!aircraft) return;
+  const args = simArgs();
+  let run;
+  let finalPss;
+  const t0 = performance.now();
+  try {
+    run = aircraft.simulate(args);
+    finalPss = aircraft.findAll({ de_deg: args.de_deg, da_deg: args.da_deg, qr_term: args.qr_term });
+  } catch (err) {
+    const name = err && typeof err.name === "string" ? err.name : "Error";
+    panelStatus("history-status", "error", ["Simulation failed: ", { cls: "err-name", text: name }, String(err && err.message)]);
+    return;
+  }
+  const ms = performance.now() - t0;
+  const s = run.samples;
+  const col = (ys) => s.t_s.map((t, i) => [t, ys[i]]);
+  const stable = finalPss.states.filter((x) => x.stability === "stable");
+  const manoeuvre = `\u03b4e = ${args.de_deg} deg, \u03b4a = ${args.da_deg} deg at ${args.t_step_s} s`;
+  renderPlot("history-plot", {
+    title: `Roll rate: ${manoeuvre}`,
+    x_label: "time (s)",
+    y_label: "roll rate p (rad/s)",
+    width: 900,
+    height: 320,
+    series: [{ name: "p", points: col(s.p_radps), style: "solid", colour: 0 }],
+    ref_lines: stable.slice(0, 8).map((x) => ({ y: x.p_radps, label: `stable PSS p = ${fmt(x.p_radps)}` })),
+  });
+  renderPlot("history-plot-2", {
+    title: `Angles: ${manoeuvre}`,
+    x_label: "time (s)",
+    y_label: "angle (deg)",
+    width: 900,
+    height: 320,
+    series: [
+      { name: "alpha", points: col(s.alpha_deg), style: "solid", colour: 1 },
+      { name: "beta", points: col(s.beta_deg), style: "dashed", colour: 2 },
+      { name: "aileron", points: col(s.da_deg), style: "dotted", colour: 6 },
+    ],
+    ref_lines: [{ y: 0 }],
+  });
+  const trim = run.trim ? ` Trim: \u03b1 = ${fmt(run.trim.alpha_deg)} deg.` : "";
+  panelStatus("history-status", run.status === "finished" ? "ok" : "error", [
+    `Run ${run.status.replaceAll("_", " ")} at t = ${fmt(run.t_stop_s)} s (${run.stats.steps} steps, ${Math.round(ms)} ms).${trim} ` +
+      `${finalPss.count} PSS at the final controls, ${stable.length} stable.`,
+  ]);
+  document.body.dataset.sim = run.status;
+}
+
 // ---------------------------------------------------------------- aircraft
 
 function renderSummary(s) {
@@ -304,6 +373,7 @@ function loadAircraftText(text, label) {
   setStatus("ok", [`Loaded ${state.label}.`]);
   document.body.dataset.aircraft = summary.name;
   runSweep();
+  runSimulation();
   return true;
 }
 
@@ -390,10 +460,15 @@ function wireControls() {
     e.preventDefault();
     runSweep();
   });
+  $("sim-form").addEventListener("submit", (e) => {
+    e.preventDefault();
+    runSimulation();
+  });
 
   select.disabled = false;
   input.disabled = false;
   $("sw-run").disabled = false;
+  $("sim-run").disabled = false;
 }
 
 async function main() {

@@ -89,6 +89,15 @@ async function checkDefaultAircraft(page, problems) {
   const critical = await page.textContent("#branch-critical");
   assert.match(critical, /Jump at \u03b4a = (1[5-9]|2[0-4])\.\d+ deg/, critical);
   assert.equal(await page.getAttribute("#branch-status", "data-state"), "ok");
+  // The default time history (de = 4, da = 25 deg at 1 s) with the stable PSS marked.
+  await page.waitForFunction(() => document.body.dataset.sim);
+  const hist = await plotSvgText(page, "history-plot");
+  for (const t of ["time (s)", "roll rate p (rad/s)", "stable PSS p = "]) {
+    assert.ok(hist && hist.includes(t), `time-history text ${t}`);
+  }
+  const angles = await plotSvgText(page, "history-plot-2");
+  assert.ok(angles && angles.includes(">alpha</text>") && angles.includes(">beta</text>"));
+  assert.match(await page.textContent("#history-status"), /Run finished at t = 20\.00 s/);
   assertClean(problems);
 }
 
@@ -164,6 +173,15 @@ test("served page: preset switch, file open, drag-and-drop, bad files keep the a
   await page.fill("#sw-step", "0.5");
   await page.click("#sw-run");
   await page.waitForFunction(() => document.getElementById("branch-status").dataset.state === "ok");
+
+  // Time-history inputs: a bad end time is a clear error; a good one redraws.
+  await page.fill("#sim-end", "0");
+  await page.click("#sim-run");
+  await page.waitForFunction(() => document.getElementById("history-status").dataset.state === "error");
+  assert.match(await page.textContent("#history-status"), /Simulation failed: InvalidOption/);
+  await page.fill("#sim-end", "5");
+  await page.click("#sim-run");
+  await page.waitForFunction(() => /Run finished at t = 5\.00 s/.test(document.getElementById("history-status").textContent));
 
   custom.name = "Dropped aircraft";
   await dropFile(page, "dropped.json", JSON.stringify(custom));

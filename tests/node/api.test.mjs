@@ -204,3 +204,34 @@ test("findAll/sweep reject bad options with named errors", () => {
   assert.ok(a.findAll({ de_deg: 0, da_deg: 0 }).count >= 1);
   a.free();
 });
+
+test("simulate: a time history from the trim, columns of equal length", () => {
+  const a = jc.Aircraft.preset("paper-fighter");
+  const r = a.simulate({ de_deg: -2.8, da_deg: 20, t_step_s: 1, t_end_s: 5, dt_s: 0.1 });
+  assert.equal(r.status, "finished");
+  assert.ok(Math.abs(r.t_stop_s - 5) < 1e-9);
+  const n = r.samples.t_s.length;
+  assert.ok(n >= 50 && n <= 52, `${n} samples`);
+  for (const k of ["p_radps", "q_radps", "r_radps", "alpha_deg", "beta_deg", "phi_deg", "theta_deg", "da_deg", "de_deg", "dr_deg", "nz_g"]) {
+    assert.equal(r.samples[k].length, n, k);
+  }
+  assert.equal(r.samples.da_deg[0], 0);
+  assert.equal(r.samples.da_deg[n - 1], 20);
+  assert.ok(Math.abs(r.samples.p_radps[0]) < 1e-9, "starts from the symmetric trim");
+  assert.ok(r.samples.p_radps[n - 1] > 0.5, "rolls with positive aileron");
+  assert.ok(r.trim && r.trim.stable);
+  assert.equal(r.verification, null);
+  a.free();
+});
+
+test("simulate rejects bad runs with named errors", () => {
+  const a = jc.Aircraft.preset("paper-fighter");
+  throwsKind(() => a.simulate({ de_deg: 0 }), "InvalidOption"); // da_deg required
+  throwsKind(() => a.simulate({ de_deg: 0, da_deg: 10, t_end: 5 }), "UnknownField");
+  throwsKind(() => a.simulate({ de_deg: 0, da_deg: 10, dt_s: 0 }), "InvalidOption");
+  throwsKind(() => a.simulate({ de_deg: 0, da_deg: 10, t_end_s: 1e6, dt_s: 0.001 }), "LimitExceeded");
+  throwsKind(() => a.simulate({ de_deg: 0, da_deg: 1000 }), "InvalidValue");
+  throwsKind(() => a.simulate({ de_deg: 0, da_deg: 10, ramp_s: -1 }), "InvalidOption");
+  throwsKind(() => a.simulate({ de_deg: 0, da_deg: 10, t_step_s: NaN }), "InvalidValue");
+  a.free();
+});

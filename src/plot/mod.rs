@@ -576,7 +576,7 @@ fn draw(
         }
         let (_, by) = at(x_range.0, r.y);
         root.draw(&DashedPathElement::new(
-            vec![(px.start, by), (px.end, by)].into_iter(),
+            vec![(px.start, by), (px.end, by)],
             6,
             4,
             REF.stroke_width(1),
@@ -608,14 +608,10 @@ fn draw(
             }
             match s.style {
                 LineStyle::Solid => root.draw(&PathElement::new(path, style)),
-                LineStyle::Dashed => {
-                    root.draw(&DashedPathElement::new(path.into_iter(), 8, 5, style))
-                }
-                LineStyle::Dotted => {
-                    root.draw(&DottedPathElement::new(path.into_iter(), 0, 6, move |c| {
-                        Circle::new(c, 1.5, colour.filled())
-                    }))
-                }
+                LineStyle::Dashed => root.draw(&DashedPathElement::new(path, 8, 5, style)),
+                LineStyle::Dotted => root.draw(&DottedPathElement::new(path, 0, 6, move |c| {
+                    Circle::new(c, 1.5, colour.filled())
+                })),
             }
             .map_err(plot_error)?;
         }
@@ -702,14 +698,10 @@ fn draw(
             let style = colour.stroke_width(2);
             match kind {
                 LineStyle::Solid => root.draw(&PathElement::new(seg, style)),
-                LineStyle::Dashed => {
-                    root.draw(&DashedPathElement::new(seg.into_iter(), 6, 4, style))
-                }
-                LineStyle::Dotted => {
-                    root.draw(&DottedPathElement::new(seg.into_iter(), 0, 6, move |c| {
-                        Circle::new(c, 1.5, colour.filled())
-                    }))
-                }
+                LineStyle::Dashed => root.draw(&DashedPathElement::new(seg, 6, 4, style)),
+                LineStyle::Dotted => root.draw(&DottedPathElement::new(seg, 0, 6, move |c| {
+                    Circle::new(c, 1.5, colour.filled())
+                })),
             }
             .map_err(plot_error)?;
             texts.push(TextItem::new(x0 + 38, y + 4, name, 12, "start"));

@@ -387,6 +387,24 @@ fn solver_misses_basic_pss_paper_fighter_de4_da0p5() {
         beta: -0.000627907483900,
     };
     assert_found("paper-fighter", qr_opts(true), u, want_qr);
+    // and the set then depends on the alpha step (6 PSS at 0.25 deg, 7 at 0.1 and 0.5)
+    let a = preset("paper-fighter");
+    let count = |step: f64| {
+        let po = PssOptions {
+            alpha_range_deg: a.alpha_range_deg,
+            alpha_step_deg: step,
+            ..Default::default()
+        };
+        find_all(&a.model, &qr_opts(false), &u, &po)
+            .unwrap()
+            .states
+            .len()
+    };
+    assert_eq!(
+        count(0.25),
+        count(0.1),
+        "PSS count depends on alpha_step_deg"
+    );
 }
 
 /// F-16, de = -0.565, da = 5, dr = 0, qr off: misses the PSS at alpha =
@@ -591,11 +609,37 @@ fn tiny_aileron_splits_mirror_pairs() {
         );
         let u = Controls::from_deg(de, 1e-4, 0.0);
         let s1 = solve(&a.model, &o, &u, a.alpha_range_deg);
-        assert_eq!(
-            s0.states.len(),
-            s1.states.len(),
-            "de={de}: count changes with da = 1e-4"
+        // brute force first, so that a missing state is reported with its numbers
+        check_setting(
+            &mut t,
+            "paper-fighter",
+            &a.model,
+            &o,
+            a.alpha_range_deg,
+            de,
+            1e-4,
+            0.0,
+            &brute_opts(a.alpha_range_deg),
+            false,
         );
+        if s0.states.len() != s1.states.len() {
+            t.failures.push(format!(
+                "de={de}: {} PSS at da = 0 but {} at da = 1e-4:\n  da=0: {}\n  da=1e-4: {}",
+                s0.states.len(),
+                s1.states.len(),
+                s0.states
+                    .iter()
+                    .map(|s| fmt_state(&s.state))
+                    .collect::<Vec<_>>()
+                    .join("\n        "),
+                s1.states
+                    .iter()
+                    .map(|s| fmt_state(&s.state))
+                    .collect::<Vec<_>>()
+                    .join("\n        ")
+            ));
+            continue;
+        }
         let mut min_split = f64::INFINITY;
         for x in &s1.states {
             let near = s0
@@ -626,18 +670,6 @@ fn tiny_aileron_splits_mirror_pairs() {
             s1.states.len()
         );
         assert!(min_split < 0.25);
-        check_setting(
-            &mut t,
-            "paper-fighter",
-            &a.model,
-            &o,
-            a.alpha_range_deg,
-            de,
-            1e-4,
-            0.0,
-            &brute_opts(a.alpha_range_deg),
-            false,
-        );
     }
     report("tiny aileron", &t);
 }
@@ -1075,7 +1107,8 @@ fn linear_aircraft_pss_counts_and_exact_agreement() {
     let range = (-60.0, 80.0);
     let mut max_count = [0usize; 2];
     let mut total = 0;
-    for k in 0..12 {
+    let mut brute_done = false;
+    for k in 0..40 {
         let (m, u) = random_linear(&mut rng);
         for (qi, qr) in [false, true].into_iter().enumerate() {
             let o = ModelOptions {
@@ -1113,7 +1146,8 @@ fn linear_aircraft_pss_counts_and_exact_agreement() {
             );
             max_count[qi] = max_count[qi].max(got.len());
             total += got.len();
-            if k == 0 {
+            if !brute_done && got.len() == 5 {
+                brute_done = true;
                 let bo = BruteOptions {
                     alpha_step_deg: 1.0,
                     p_step: 0.1,
@@ -1122,13 +1156,21 @@ fn linear_aircraft_pss_counts_and_exact_agreement() {
                 let brute = brute_force(&m, &o, &u, &bo);
                 let c = compare(&brute, &got, MATCH_TOL, &bo);
                 assert!(c.missing.is_empty(), "brute force: {:?}", c.missing);
-                println!("  brute force: {} PSS, all in the solver set", brute.len());
+                println!(
+                    "  brute force on model {k}: {} PSS, all in the solver set",
+                    brute.len()
+                );
             }
         }
     }
     println!(
         "linear aircraft: {total} PSS compared; most with qr=0: {}, with qr: {}",
         max_count[0], max_count[1]
+    );
+    assert!(brute_done, "no model with 5 PSS for the brute-force check");
+    assert_eq!(
+        max_count[0], 5,
+        "the quintic bound is attained by some of these models"
     );
 }
 

@@ -33,8 +33,11 @@ fi
 # Optional: wasm-opt from npm's binaryen only (Debian's binaryen breaks the module).
 npm_wasm_opt=node_modules/.bin/wasm-opt
 if [[ -x "$npm_wasm_opt" ]]; then
-  "$npm_wasm_opt" -Oz --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext --enable-mutable-globals \
+  # The features Rust's wasm32-unknown-unknown target enables by default.
+  "$npm_wasm_opt" -Oz --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
+    --enable-mutable-globals --enable-reference-types --enable-multivalue \
     www/pkg/jumpcalc_bg.wasm -o www/pkg/jumpcalc_bg.opt.wasm
   mv www/pkg/jumpcalc_bg.opt.wasm www/pkg/jumpcalc_bg.wasm
+  echo "build-wasm: optimised with $("$npm_wasm_opt" --version)"
 fi
 echo "build-wasm: www/pkg/jumpcalc_bg.wasm $(wc -c < www/pkg/jumpcalc_bg.wasm) bytes"

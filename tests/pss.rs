@@ -177,7 +177,8 @@ fn check_setting(
 fn report(label: &str, t: &Tally) {
     println!(
         "{label}: {} settings, {} solver PSS, {} brute-force PSS, {} matched, {} solver-only \
-         (residual-verified), {} on range edges, {} known misses, {} failures",
+         (residual-verified), {} on range edges, {} known misses, {} lost by the brute-force \
+         prescreen (exhaustive runs only), {} failures",
         t.settings,
         t.solver,
         t.brute,
@@ -185,6 +186,7 @@ fn report(label: &str, t: &Tally) {
         t.solver_only,
         t.edge,
         t.known,
+        t.prescreen_lost,
         t.failures.len()
     );
     assert!(t.failures.is_empty(), "{label}:\n{}", t.failures.join("\n"));
@@ -1361,4 +1363,37 @@ fn basic_solution_near_trim_is_stable() {
         .expect("basic in set");
     assert_eq!(s.stability, Stability::Stable, "{:?}", s.eigenvalues);
     assert_eq!(s.eigenvalues.len(), 5);
+}
+
+/// Dense aileron sweep (da 0..30 step 0.25 deg, qr off, dr 0) on both
+/// presets at three elevators each, brute force vs solver. Slow; release:
+/// `cargo test --release --test pss dense_aileron -- --ignored --nocapture`.
+/// Fails while the solver misses states (see `solver_misses_*`): it is the
+/// check for a fix of the scan.
+#[test]
+#[ignore = "slow; fails while the solver misses PSS with two resultant zeros in one alpha step"]
+fn solver_misses_dense_aileron_sweep() {
+    let mut t = Tally::default();
+    for (name, des) in [("paper-fighter", PF_DE), ("f16", F16_DE)] {
+        let a = preset(name);
+        let bo = brute_opts(a.alpha_range_deg);
+        for de in des {
+            for i in 0..=120 {
+                let da = 0.25 * i as f64;
+                check_setting(
+                    &mut t,
+                    name,
+                    &a.model,
+                    &qr_opts(false),
+                    a.alpha_range_deg,
+                    de,
+                    da,
+                    0.0,
+                    &bo,
+                    false,
+                );
+            }
+        }
+    }
+    report("dense aileron sweep", &t);
 }

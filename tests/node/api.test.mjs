@@ -235,3 +235,19 @@ test("simulate rejects bad runs with named errors", () => {
   throwsKind(() => a.simulate({ de_deg: 0, da_deg: 10, t_step_s: NaN }), "InvalidValue");
   a.free();
 });
+
+test("the loader's malformed corpus crosses the binding with the expected kinds and messages", async () => {
+  const dir = new URL("../fixtures/malformed/", import.meta.url);
+  const tsv = await readFile(new URL("EXPECTED.tsv", dir), "utf8");
+  let checked = 0;
+  for (const line of tsv.split("\n")) {
+    if (!line.trim() || line.startsWith("#")) continue;
+    const [file, kind, substring] = line.split("\t");
+    if (!file.endsWith(".json")) continue; // CSV import is not bound (yet)
+    const text = await readFile(new URL(file, dir), "utf8");
+    const err = throwsKind(() => jc.Aircraft.parse(text), kind);
+    if (substring) assert.ok(err.message.includes(substring), `${file}: ${err.message} lacks ${substring}`);
+    checked++;
+  }
+  assert.ok(checked > 20, `${checked} files`);
+});

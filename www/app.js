@@ -226,9 +226,16 @@ function sweepArgs() {
   };
 }
 
+/** Let the browser paint a "Computing" status before a blocking computation. */
+function nextPaint() {
+  return new Promise((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0)));
+}
+
 /** Compute and draw the branch diagram of the active aircraft. */
-function runSweep() {
-  const aircraft = state.aircraft;
+async function runSweep() {
+  branchStatus("busy", ["Computing the branch diagram\u2026"]);
+  await nextPaint();
+  const aircraft = state.aircraft; // taken after the pause: always the live one
   if (!aircraft) return;
   const args = sweepArgs();
   let report;
@@ -275,8 +282,10 @@ function simArgs() {
 }
 
 /** Simulate a roll manoeuvre of the active aircraft and draw it. */
-function runSimulation() {
-  const aircraft = state.aircraft;
+async function runSimulation() {
+  panelStatus("history-status", "busy", ["Simulating\u2026"]);
+  await nextPaint();
+  const aircraft = state.aircraft; // taken after the pause: always the live one
   if (!aircraft) return;
   const args = simArgs();
   let run;

@@ -4,6 +4,7 @@
 
 pub mod args;
 mod common;
+mod envelope;
 mod pss_cmd;
 mod simulate;
 
@@ -17,6 +18,10 @@ USAGE:
   jumpcalc sweep    --aircraft A --de DEG --da FROM:TO:STEP [--dr DEG] [--qr] [--json]
   jumpcalc simulate --aircraft A --de DEG --schedule \"0:da=18;5:da=24\" [--t-end S] [--dt S]
                     [--gravity varying|constant|none] [--qr] [--theta0 DEG] [--csv|--json]
+  jumpcalc envelope --aircraft A --da FROM:TO:STEP --de FROM:TO:STEP [--dr DEG] [--no-grid] [--json]
+                    (any two of --da/--de/--dr as ranges: da-de, da-dr, de-dr maps)
+  jumpcalc sensitivity --aircraft A --de DEG [--da FROM:TO:STEP] [--json]
+  jumpcalc compare  --aircraft A (--aircraft2 B | --scale yaw.beta=1.2) --de DEG [--da FROM:TO:STEP] [--json]
   jumpcalc check    --aircraft A
   jumpcalc presets
 
@@ -35,6 +40,9 @@ pub fn run(argv: &[String]) -> Result<String> {
         "sweep" => pss_cmd::sweep(rest),
         "check" => pss_cmd::check(rest),
         "simulate" => simulate::run(rest),
+        "envelope" => envelope::run(rest),
+        "sensitivity" => envelope::sensitivity(rest),
+        "compare" => envelope::compare(rest),
         "presets" => Ok(jumpcalc::presets::preset_names().join("\n") + "\n"),
         "help" | "--help" | "-h" => Ok(USAGE.to_string()),
         other => Err(Error::option(

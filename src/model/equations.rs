@@ -85,7 +85,17 @@ pub fn pss_residual_with_scale(
     x: &State5,
     u: &Controls,
 ) -> ([f64; 5], [f64; 5]) {
-    let c = model.coeffs(x.alpha);
+    pss_residual_at(model, opts, &model.coeffs(x.alpha), x, u)
+}
+
+/// As [`pss_residual_with_scale`] with the coefficients at `x.alpha` already evaluated.
+pub fn pss_residual_at(
+    model: &Model,
+    opts: &ModelOptions,
+    c: &Coeffs,
+    x: &State5,
+    u: &Controls,
+) -> ([f64; 5], [f64; 5]) {
     let g = opts.pss_gravity(model);
     let (sa, ca, _, _) = kin(opts.kinematics, x.alpha);
     let (r, q, b, p) = (x.r, x.q, x.beta, x.p);

@@ -26,6 +26,8 @@ pub struct Elimination {
     /// Longitudinal trim function T = (m0 + m_de de) - m_q Z0: the common
     /// factor of the constant terms, a(0) = T * a0_free, b(0) = T * b0_free.
     pub t: f64,
+    /// |m0| + |m_q Z0|: what T is small relative to.
+    pub t_scale: f64,
     pub a0_free: f64,
     pub b0_free: f64,
 }
@@ -113,6 +115,7 @@ pub fn eliminate(
         a,
         b,
         t,
+        t_scale: m0.abs() + (c.m_q * z0).abs(),
         a0_free,
         b0_free,
     }

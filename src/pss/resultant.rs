@@ -23,6 +23,29 @@ const N: usize = 12;
 /// coefficient norm first: this changes the value by a positive factor only,
 /// so the sign (all the search uses) is unchanged.
 pub fn deflated_resultant(a: &Poly, b: &Poly, a0_free: f64, b0_free: f64) -> f64 {
+    deflated_resultant_with_t(a, b, a0_free, b0_free, None)
+}
+
+/// As [`deflated_resultant`]; when the trim factor `t` (with its scale) is
+/// given and not small, the equal-degree case uses the 4x4 Bezout matrix,
+/// Res = det(Bez) up to a fixed sign, divided by T: the same value at a
+/// fraction of the cost. Near T = 0 the division would lose digits, so the
+/// deflated Sylvester determinant is used there.
+pub fn deflated_resultant_with_t(
+    a: &Poly,
+    b: &Poly,
+    a0_free: f64,
+    b0_free: f64,
+    t: Option<(f64, f64)>,
+) -> f64 {
+    if let Some((t, t_scale)) = t {
+        if a.deg() == 4 && b.deg() == 4 && t.abs() > 1e-3 * t_scale {
+            let na = norm_with_free(a, a0_free);
+            let nb = norm_with_free(b, b0_free);
+            // Res(A, B) = det(Bez(A, B)) for two quartics (checked in the tests)
+            return bezout_det4(a, b, 1.0 / na, 1.0 / nb) / t;
+        }
+    }
     // Fixed sizes for the cases the solver meets (quartic-quartic, quartic-sextic,
     // and their halves in s = p^2), so the matrix lives on the stack at its size.
     match a.deg() + b.deg() {
@@ -58,6 +81,26 @@ fn deflated_n<const M: usize>(a: &Poly, b: &Poly, a0_free: f64, b0_free: f64) ->
     det(&mut s, size)
 }
 
+/// det of the Bezout matrix of (ka A, kb B), both of formal degree 4:
+/// (A(x)B(y) - A(y)B(x)) / (x - y) = sum c_ij x^i y^j.
+fn bezout_det4(a: &Poly, b: &Poly, ka: f64, kb: f64) -> f64 {
+    let av: [f64; 5] = std::array::from_fn(|k| a.coef(k) * ka);
+    let bv: [f64; 5] = std::array::from_fn(|k| b.coef(k) * kb);
+    let dd = |p: usize, q: usize| av[p] * bv[q] - av[q] * bv[p];
+    let mut c = [[0.0f64; 4]; 4];
+    // c_{i,j} = D_{i+1,j} + c_{i+1,j-1}
+    for i in (0..4).rev() {
+        for j in 0..4 {
+            let mut v = dd(i + 1, j);
+            if j > 0 && i + 1 < 4 {
+                v += c[i + 1][j - 1];
+            }
+            c[i][j] = v;
+        }
+    }
+    det(&mut c, 4)
+}
+
 fn norm_with_free(p: &Poly, free: f64) -> f64 {
     let mut s = free * free;
     for k in 1..=p.deg() {
@@ -78,8 +121,9 @@ fn det<const M: usize>(m: &mut [[f64; M]; M], n: usize) -> f64 {
         let mut piv = col;
         let mut best = m[col][col].abs();
         for (r, row) in m.iter().enumerate().take(n).skip(col + 1) {
-            if row[col].abs() > best {
-                best = row[col].abs();
+            let v = row[col].abs();
+            if v > best {
+                best = v;
                 piv = r;
             }
         }
@@ -92,11 +136,14 @@ fn det<const M: usize>(m: &mut [[f64; M]; M], n: usize) -> f64 {
         }
         let pv = m[col][col];
         d *= pv;
-        for r in col + 1..n {
-            let f = m[r][col] / pv;
+        let inv = 1.0 / pv;
+        let (top, rest) = m.split_at_mut(col + 1);
+        let prow = &top[col];
+        for row in rest.iter_mut().take(n - col - 1) {
+            let f = row[col] * inv;
             if f != 0.0 {
-                for c in col..n {
-                    m[r][c] -= f * m[col][c];
+                for c in col + 1..n {
+                    row[c] -= f * prow[c];
                 }
             }
         }
@@ -144,6 +191,27 @@ mod tests {
         let want = 2.0f64.powi(4) * ra.iter().map(|x| b.eval(*x)).product::<f64>();
         let got = resultant(&a, &b);
         assert!((got - want).abs() < 1e-9 * want.abs(), "{got} {want}");
+    }
+
+    #[test]
+    fn bezout_path_equals_the_deflated_sylvester_determinant() {
+        let (af, bf) = (0.6, -0.35);
+        for t in [1.0, 0.3, -2.0, 0.05] {
+            let a = Poly::new(&[t * af, 0.7, -1.1, 0.4, 0.9]);
+            let b = Poly::new(&[t * bf, -0.3, 0.8, 0.2, -1.5]);
+            let syl = deflated_resultant(&a, &b, af, bf);
+            let bez = deflated_resultant_with_t(&a, &b, af, bf, Some((t, 1.0)));
+            assert!(
+                (syl - bez).abs() < 1e-12 * syl.abs().max(1e-300),
+                "{t}: {syl} {bez}"
+            );
+        }
+        // vanishing leading coefficient (A4 = sin alpha + y_p = 0)
+        let a = Poly::new(&[0.2 * af, 0.7, -1.1, 0.4, 0.0]);
+        let b = Poly::new(&[0.2 * bf, -0.3, 0.8, 0.2, -1.5]);
+        let syl = deflated_resultant(&a, &b, af, bf);
+        let bez = deflated_resultant_with_t(&a, &b, af, bf, Some((0.2, 1.0)));
+        assert!((syl - bez).abs() < 1e-12 * syl.abs(), "{syl} {bez}");
     }
 
     #[test]

@@ -1,10 +1,10 @@
 //! The complete PSS search for one control setting.
 
 use super::elimination::{eliminate, Elimination};
-use super::resultant::deflated_resultant;
+use super::resultant::{deflated_resultant, deflated_resultant_with_t};
 use super::stability::{classify, eigenvalues, StabilityOptions};
 use super::Pss;
-use crate::model::equations::{jacobian, pss_residual_with_scale, JacobianKind};
+use crate::model::equations::{jacobian, pss_residual_at, JacobianKind};
 use crate::model::{Coeffs, Controls, Curve, Model, ModelOptions, State5, DEG};
 use crate::{Error, Result};
 use nalgebra::{Matrix5, Vector5};
@@ -183,7 +183,7 @@ pub fn find_all_in(
                 e.b0_free,
             )
         } else {
-            deflated_resultant(&e.a, &e.b, e.a0_free, e.b0_free)
+            deflated_resultant_with_t(&e.a, &e.b, e.a0_free, e.b0_free, Some((e.t, e.t_scale)))
         }
     };
 
@@ -619,8 +619,13 @@ fn golden_min(f: &mut dyn FnMut(f64) -> f64, a: f64, b: f64) -> (f64, f64) {
 
 /// Scaled residual: max over equations of |f_i| / max(sum |terms_i|, floor_i).
 pub fn scaled_residual(model: &Model, mopts: &ModelOptions, x: &State5, u: &Controls) -> f64 {
-    let (f, s) = pss_residual_with_scale(model, mopts, x, u);
+    residual_eval(model, mopts, x, u).1
+}
+
+/// The five residuals and the scaled residual, with one coefficient evaluation.
+fn residual_eval(model: &Model, mopts: &ModelOptions, x: &State5, u: &Controls) -> ([f64; 5], f64) {
     let c = model.coeffs(x.alpha);
+    let (f, s) = pss_residual_at(model, mopts, &c, x, u);
     // floor: the size of the terms for a 1e-9 rad (rad/s) perturbation
     let fl = [
         c.n_b.abs() + c.n_p.abs() + c.n_r.abs() + c.n_q.abs() + model.jz.abs(),
@@ -629,9 +634,10 @@ pub fn scaled_residual(model: &Model, mopts: &ModelOptions, x: &State5, u: &Cont
         c.y_b.abs() + c.y_p.abs() + c.y_r.abs() + 1.0,
         c.l_b.abs() + c.l_p.abs() + c.l_r.abs() + c.l_q.abs() + model.jx.abs(),
     ];
-    (0..5)
+    let r = (0..5)
         .map(|i| f[i].abs() / s[i].max(1e-9 * fl[i]).max(f64::MIN_POSITIVE))
-        .fold(0.0, f64::max)
+        .fold(0.0, f64::max);
+    (f, r)
 }
 
 /// Newton's method on the five PSS equations (1)-(5) with the analytic
@@ -646,11 +652,8 @@ pub fn newton(
 ) -> Option<(State5, f64)> {
     let mut x = x0;
     let res = |x: &State5| -> (Vector5<f64>, f64) {
-        let (f, _) = pss_residual_with_scale(model, mopts, x, u);
-        (
-            Vector5::from_column_slice(&f),
-            scaled_residual(model, mopts, x, u),
-        )
+        let (f, r) = residual_eval(model, mopts, x, u);
+        (Vector5::from_column_slice(&f), r)
     };
     let (mut f, mut r) = res(&x);
     for _ in 0..60 {

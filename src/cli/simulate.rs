@@ -7,8 +7,7 @@ use jumpcalc::model::{Controls, Gravity, Kinematics, DEG};
 use jumpcalc::report::{PssReport, PssSetReport};
 use jumpcalc::sim::verify::{verify, Verification, VerifyOptions};
 use jumpcalc::sim::{
-    simulate, DopriOptions, Initial, Samples, Scenario, Schedule, SimOptions, SimResult,
-    StepControl, Theta0,
+    simulate, Initial, Samples, Scenario, Schedule, SimOptions, SimResult, StepControl, Theta0,
 };
 use jumpcalc::{Error, Result};
 use serde_json::json;
@@ -32,7 +31,7 @@ SCHEDULE: entries `TIME:CONTROL=VALUE[,CONTROL=VALUE...]` separated by `;`,
 Options:
   --t-end S (30)  --dt S (0.05)  --raw (also every accepted step)
   --gravity varying|constant|none  --theta0 DEG  --qr|--no-qr  --kinematics exact|small_angle
-  --rtol X (1e-8)  --atol X (1e-10)  --h-max S  --max-steps N (1000000)  --control pi|standard
+  --rtol X (1e-8)  --atol X (1e-10)  --h-max S (0.25)  --max-steps N (1000000)  --control pi|standard
   --alpha-limit DEG (90)  --beta-limit DEG (60)
   --start \"p=..,q=..,r=..,alpha=..,beta=..,phi=..,theta=..\" (rad/s and deg; missing = 0;
           theta defaults to --theta0 or 0) instead of the trim
@@ -99,7 +98,7 @@ pub fn run(argv: &[String]) -> Result<String> {
     so.raw = args.flag("raw");
     so.alpha_limit_deg = args.number_or("alpha-limit", so.alpha_limit_deg)?;
     so.beta_limit_deg = args.number_or("beta-limit", so.beta_limit_deg)?;
-    let mut io = DopriOptions::default();
+    let mut io = so.integrator;
     io.rtol = args.number_or("rtol", io.rtol)?;
     io.atol = args.number_or("atol", io.atol)?;
     io.h_max = args.number_or("h-max", io.h_max)?;

@@ -52,6 +52,16 @@ pub enum Initial {
     State(State7),
 }
 
+/// Default largest step of a simulation, s. Near an equilibrium the error
+/// estimate is tiny and an unlimited step grows until h |lambda| reaches the
+/// edge of DOPRI5's stability region (about 3.3): the step size then
+/// oscillates and the state wanders at the tolerance level (measured: 3e-9
+/// rad/s in q over 30 s at the paper fighter's 1-g trim, steps near 1.2 s,
+/// short-period |lambda| about 3). 0.25 s keeps h |lambda| below 3.3 for modes
+/// up to 13 1/s, so trims stay trims to round-off (4e-15), and costs nothing
+/// during manoeuvres, where the accuracy already limits steps to about 0.1 s.
+pub const DEFAULT_H_MAX: f64 = 0.25;
+
 /// Options of a run.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SimOptions {
@@ -61,6 +71,8 @@ pub struct SimOptions {
     pub dt: f64,
     /// Also record every accepted integrator step (default false).
     pub raw: bool,
+    /// Integrator options; the default is `DopriOptions::default()` with
+    /// `h_max = DEFAULT_H_MAX`.
     pub integrator: DopriOptions,
     /// Stop when |alpha| exceeds this, degrees (default 90: the model's
     /// small-beta, constant-speed assumptions are long gone by then).
@@ -76,7 +88,10 @@ impl Default for SimOptions {
             t_end: 30.0,
             dt: 0.05,
             raw: false,
-            integrator: DopriOptions::default(),
+            integrator: DopriOptions {
+                h_max: DEFAULT_H_MAX,
+                ..DopriOptions::default()
+            },
             alpha_limit_deg: 90.0,
             beta_limit_deg: 60.0,
         }

@@ -17,7 +17,7 @@
 //! `continuation_step_deg` (any control), Newton on the PSS equations from the
 //! previous branch point (`crate::pss::solve::newton`), accepting a point only
 //! if it lies within `continuation_max_move` of the previous one, halving the
-//! increment on failure (12 times); when no increment works the branch is lost
+//! increment on failure (down to 1/4096 of the largest); when no increment works the branch is lost
 //! (a fold: `branch_lost`). The branch points visited up to each sample form a
 //! polyline in (p, alpha, beta); the jump time is the first sample whose
 //! distance from that polyline exceeds `jump_distance`. Measuring from the
@@ -224,7 +224,6 @@ impl Follower<'_> {
         let ds0 = (self.vo.continuation_step_deg / span).min(1.0);
         let (mut s, mut x) = (0.0f64, x);
         let mut ds = ds0;
-        let mut halvings = 0;
         while s < 1.0 {
             if self.solves >= MAX_CONTINUATION_SOLVES {
                 return Err((lerp(s), x));
@@ -235,15 +234,16 @@ impl Follower<'_> {
                     x = xn;
                     s = s1;
                     pts.push(self.p3(&x));
-                    halvings = 0;
                     ds = (ds * 2.0).min(ds0);
                 }
                 None => {
-                    halvings += 1;
-                    if halvings > 12 {
+                    // Smallest increment: ds0 / 4096 (6e-5 deg by default),
+                    // also after successes, so that an approach to a fold
+                    // ends after a few dozen points.
+                    ds *= 0.5;
+                    if ds < ds0 / 4096.0 {
                         return Err((lerp(s), x));
                     }
-                    ds *= 0.5;
                 }
             }
         }

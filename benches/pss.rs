@@ -23,7 +23,23 @@ fn benches(c: &mut Criterion) {
     let ac = aircraft();
     let po = pss_options(&ac);
     let mo = ModelOptions::default();
-    c.bench_function("W1 all PSS de=+4 da=18 (with stability)", |b| {
+    let scan = AlphaScan::new(&ac.model, &po).unwrap();
+    c.bench_function(
+        "W1 all PSS de=+4 da=18 (with stability, prepared alpha scan)",
+        |b| {
+            b.iter(|| {
+                find_all_in(
+                    &scan,
+                    &ac.model,
+                    &mo,
+                    &Controls::from_deg(4.0, 18.0, 0.0),
+                    black_box(&po),
+                )
+                .unwrap()
+            })
+        },
+    );
+    c.bench_function("W1 cold (alpha scan built in the call)", |b| {
         b.iter(|| {
             find_all(
                 &ac.model,
@@ -56,7 +72,6 @@ fn benches(c: &mut Criterion) {
             },
         );
     }
-    let scan = AlphaScan::new(&ac.model, &po).unwrap();
     let mut g = c.benchmark_group("W5");
     g.sample_size(10);
     g.bench_function("W5 40x40 (da, de) grid: stable PSS count", |b| {

@@ -51,6 +51,9 @@ pub struct Table {
     node_slopes: Vec<f64>,
     interp: Interpolation,
     extrap: Extrapolation,
+    /// Spacing when the breakpoints are uniform (the usual wind-tunnel grid):
+    /// the interval is then found by division instead of a search.
+    uniform_step: Option<f64>,
 }
 
 impl Default for Curve {
@@ -164,12 +167,20 @@ impl Table {
             Interpolation::Linear => Vec::new(),
             Interpolation::Pchip => pchip_slopes(&alpha, &values),
         };
+        let n = alpha.len();
+        let h = (alpha[n - 1] - alpha[0]) / (n - 1) as f64;
+        let uniform_step = alpha
+            .iter()
+            .enumerate()
+            .all(|(i, a)| (a - (alpha[0] + h * i as f64)).abs() <= 1e-12 * (1.0 + a.abs()))
+            .then_some(h);
         Ok(Table {
             alpha,
             values,
             node_slopes,
             interp,
             extrap,
+            uniform_step,
         })
     }
 
@@ -193,6 +204,7 @@ impl Table {
             node_slopes: self.node_slopes.iter().map(|v| v * k).collect(),
             interp: self.interp,
             extrap: self.extrap,
+            uniform_step: self.uniform_step,
         }
     }
 
@@ -228,7 +240,20 @@ impl Table {
             };
         }
         // Interval i with alpha[i] <= a < alpha[i+1]; the last node belongs to the last interval.
-        let i = self.alpha.partition_point(|x| *x <= a).clamp(1, n - 1) - 1;
+        let i = match self.uniform_step {
+            Some(h) => {
+                let mut i = (((a - a0) / h) as usize).min(n - 2);
+                // exactly at a node, belong to the interval on its right (as the search does)
+                while i + 2 < n && a >= self.alpha[i + 1] {
+                    i += 1;
+                }
+                while i > 0 && a < self.alpha[i] {
+                    i -= 1;
+                }
+                i
+            }
+            None => self.alpha.partition_point(|x| *x <= a).clamp(1, n - 1) - 1,
+        };
         let (x0, x1) = (self.alpha[i], self.alpha[i + 1]);
         let (y0, y1) = (self.values[i], self.values[i + 1]);
         let h = x1 - x0;
@@ -335,6 +360,38 @@ mod tests {
         let a = 2.7;
         let fd = (t.eval(a + 1e-6).0 - t.eval(a - 1e-6).0) / 2e-6;
         assert!((fd - t.eval(a).1).abs() < 1e-6);
+    }
+
+    #[test]
+    fn uniform_fast_path_matches_the_search() {
+        let alpha: Vec<f64> = (0..13)
+            .map(|k| (-20.0 + 5.0 * k as f64).to_radians())
+            .collect();
+        let values: Vec<f64> = alpha.iter().map(|a| (3.0 * a).sin()).collect();
+        let mut uneven = alpha.clone();
+        uneven[5] += 1e-3;
+        for interp in [Interpolation::Linear, Interpolation::Pchip] {
+            let t =
+                Table::new(alpha.clone(), values.clone(), interp, Extrapolation::Linear).unwrap();
+            assert!(t.uniform_step.is_some());
+            let mut slow = t.clone();
+            slow.uniform_step = None;
+            for k in 0..=2000 {
+                let a = (-25.0 + 0.035 * k as f64).to_radians();
+                assert_eq!(t.eval(a), slow.eval(a), "{a}");
+            }
+            for &a in &alpha {
+                assert_eq!(t.eval(a), slow.eval(a), "node {a}");
+            }
+            let u = Table::new(
+                uneven.clone(),
+                values.clone(),
+                interp,
+                Extrapolation::Linear,
+            )
+            .unwrap();
+            assert!(u.uniform_step.is_none());
+        }
     }
 
     #[test]

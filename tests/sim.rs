@@ -330,7 +330,7 @@ fn step_times_are_hit_exactly_and_controls_are_right_continuous() {
     assert_eq!(res.restarts, vec![2.37, 3.0, 4.3]);
     let raw = res.raw.as_ref().unwrap();
     for tb in [2.37, 3.0, 4.3, 5.0] {
-        assert!(raw.t_s.iter().any(|&t| t == tb), "no step ends at {tb}");
+        assert!(raw.t_s.contains(&tb), "no step ends at {tb}");
     }
     let s = &res.samples;
     let at = |t: f64| s.t_s.iter().position(|&x| (x - t).abs() < 1e-9).unwrap();

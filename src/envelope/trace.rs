@@ -141,7 +141,7 @@ pub fn trace(
         let first = if d[5].abs() >= d[6].abs() { 5 } else { 6 };
         let zp = z + d * h;
         let guess = unscale7(&zp);
-        // Accept a point no farther than 8h that goes forward: a positive
+        // Accept a point no farther than 2h (8h for small steps) that goes forward: a positive
         // projection on the secant in the full space (smooth pieces, cusps of
         // the curve in the control plane) or in the control plane (a kink
         // where a smooth fold meets a corner fold: the state's direction
@@ -151,7 +151,8 @@ pub fn trace(
             let zn = scale7(&s.y);
             let st = zn - z;
             let ctl = st[5] * d[5] + st[6] * d[6];
-            st.norm() < 8.0 * h + 1e-9 && (st.dot(&d) > 0.0 || ctl > 0.0)
+            let reach = if h < 0.05 { 8.0 } else { 2.0 };
+            st.norm() < reach * h + 1e-9 && (st.dot(&d) > 0.0 || ctl > 0.0)
         };
         // the faster control held, then pseudo-arclength (passes cusps of the
         // curve in the control plane), then the other control
@@ -186,16 +187,26 @@ pub fn trace(
             let w = (b - cur.y[k]) / (next.y[k] - cur.y[k]);
             let mut g = cur.y + (next.y - cur.y) * w;
             g[k] = b;
-            if let Some(s) = solve(&g, &Hold::Control(k)) {
-                if in_box(l, &s.y) && inside(l, &s.y).is_ok() {
-                    insert_grid(solve, l, &cur.y, &s.y, &mut pts);
-                    pts.push(TracedPoint {
-                        y: s.y,
-                        mode: s.mode,
-                        at_grid: l.c2_grid.iter().any(|g| k == 6 && *g == s.y[6]),
-                    });
+            let edge = solve(&g, &Hold::Control(k)).filter(|s| {
+                in_box(l, &s.y)
+                    && inside(l, &s.y).is_ok()
+                    && (scale7(&s.y) - z).norm() <= (scale7(&next.y) - z).norm() + 1e-9
+            });
+            let Some(s) = edge else {
+                // could not land on the edge: a shorter step
+                h *= 0.5;
+                if h < h_min {
+                    end = CurveEnd::Terminated;
+                    break;
                 }
-            }
+                continue;
+            };
+            insert_grid(solve, l, &cur.y, &s.y, &mut pts);
+            pts.push(TracedPoint {
+                y: s.y,
+                mode: s.mode,
+                at_grid: k == 6 && l.c2_grid.contains(&s.y[6]),
+            });
             end = CurveEnd::ControlLimit;
             break;
         }

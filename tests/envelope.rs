@@ -1,15 +1,19 @@
 //! Maps over two controls (fold and Hopf curves of the basic solution),
 //! sensitivities of the critical input, comparisons.
 
+use jumpcalc::branch::StabilityChangeKind;
 use jumpcalc::branch::{sweep, SweepOptions, SweepResult};
 use jumpcalc::envelope::{
     compare, envelope, scale_parameter, sensitivity, CompareOptions, ControlPair, Envelope,
     EnvelopeOptions, Range, SensitivityOptions,
 };
+use jumpcalc::model::State5;
 use jumpcalc::model::{
     AlphaDerivs, BetaDerivs, Controls, Curve, Kinematics, Model, ModelOptions, PitchDerivs,
     RollDerivs, YawDerivs, DEG,
 };
+use jumpcalc::pss::solve::scaled_residual;
+use jumpcalc::pss::stability::eigenvalues;
 use jumpcalc::pss::PssOptions;
 use jumpcalc::{Aircraft, Error};
 
@@ -99,10 +103,62 @@ fn da_de_fold_curve_agrees_with_one_parameter_sweeps() {
         let d = ((w[1].c1_deg - w[0].c1_deg).powi(2) + (w[1].c2_deg - w[0].c2_deg).powi(2)).sqrt();
         assert!(d < 5.0, "gap in the fold curve: {:?} {:?}", w[0], w[1]);
     }
-    // Hopf curves: every point has the critical pair on the imaginary axis
+}
+
+#[test]
+fn hopf_curves_are_hopf_points_and_rows_match_the_sweeps() {
+    let ac = paper();
+    let mo = ModelOptions::default();
+    let p = po(ac.alpha_range_deg);
+    let mut eo = EnvelopeOptions::new(
+        ControlPair::DaDe,
+        Range::new(0.0, 30.0, 2.0),
+        Range::new(-6.0, -5.0, 1.0),
+        p,
+    );
+    eo.grid_counts = false;
+    eo.fold_curves = false;
+    let env = envelope(&ac.model, &mo, &Controls::default(), &eo).unwrap();
+    // Hopf curves: every point is a PSS with a complex pair on the imaginary axis
+    let mut n_hopf = 0;
     for h in env.hopf_curves.iter().flat_map(|c| c.points.iter()) {
-        assert!(h.frequency_radps.unwrap_or(0.0) > 1e-4, "{h:?}");
+        let x = State5 {
+            r: h.r_radps,
+            q: h.q_radps,
+            alpha: h.alpha_deg * DEG,
+            beta: h.beta_deg * DEG,
+            p: h.p_radps,
+        };
+        let u = Controls::from_deg(h.c2_deg, h.c1_deg, 0.0);
+        assert!(scaled_residual(&ac.model, &mo, &x, &u) < 1e-9, "{h:?}");
+        let ev = eigenvalues(&ac.model, &mo, &x, &u, &p.stability).unwrap();
+        let crit = ev
+            .iter()
+            .filter(|z| z.1.abs() > 1e-4)
+            .min_by(|a, b| a.0.abs().total_cmp(&b.0.abs()))
+            .unwrap();
+        assert!(crit.0.abs() < 1e-7, "{h:?} {ev:?}");
+        assert!((crit.1.abs() - h.frequency_radps.unwrap()).abs() < 1e-6);
+        n_hopf += 1;
     }
+    // the rows' Hopf points on the basic solution are the sweep's (curve 1, Hopf kind)
+    for de in [-6.0, -5.0] {
+        let r = sweep_at(&ac.model, &mo, p, de, 30.0, 2.0);
+        let sw: Vec<f64> = r
+            .critical
+            .stability_changes
+            .iter()
+            .filter(|c| c.curve == 1 && c.kind == StabilityChangeKind::Hopf)
+            .map(|c| c.control_deg)
+            .collect();
+        let row = env.rows.iter().find(|r| r.c2_deg == de).unwrap();
+        let mine: Vec<f64> = row.hopf.iter().map(|h| h.c1_deg).collect();
+        assert_eq!(sw.len(), mine.len(), "de {de}: sweep {sw:?} map {mine:?}");
+        for (a, b) in sw.iter().zip(&mine) {
+            assert!((a - b).abs() < 1e-6, "de {de}: sweep {a} map {b}");
+        }
+    }
+    assert!(n_hopf > 10, "only {n_hopf} Hopf-curve points");
 }
 
 /// Constant derivatives (the paper fighter's near alpha = -5 deg, rounded),

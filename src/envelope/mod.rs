@@ -210,6 +210,8 @@ pub struct CurvePoint {
     pub c1_deg: f64,
     pub c2_deg: f64,
     pub p_radps: f64,
+    pub q_radps: f64,
+    pub r_radps: f64,
     pub alpha_deg: f64,
     pub beta_deg: f64,
     /// A fold at a table breakpoint (alpha on the breakpoint, the curve turns at the kink).
@@ -293,6 +295,8 @@ fn curve_point(sys: &Sys, y: &Vector7, mode: Mode, at_grid: bool) -> CurvePoint 
         c1_deg: y[5] / DEG,
         c2_deg: y[6] / DEG,
         p_radps: y[4],
+        q_radps: y[1],
+        r_radps: y[0],
         alpha_deg: y[2] / DEG,
         beta_deg: y[3] / DEG,
         at_breakpoint: matches!(mode, Mode::CornerFold(_)),

@@ -91,7 +91,7 @@ pub fn run(argv: &[String]) -> Result<String> {
     eo.fold_curves = !no_folds;
     eo.hopf_curves = !no_hopf;
     if let Some(m) = max_steps {
-        if !(m >= 1.0 && m <= 1e6 && m.fract() == 0.0) {
+        if !((1.0..=1e6).contains(&m) && m.fract() == 0.0) {
             return Err(Error::option(
                 "--max-steps",
                 "must be an integer in 1..=1000000",
@@ -229,7 +229,7 @@ pub fn sensitivity(argv: &[String]) -> Result<String> {
     let (mut so, base) = sweep_setup(&args)?;
     so.pss = po;
     let jump = args.number("jump")?.unwrap_or(0.0);
-    if !(jump >= 0.0 && jump < 100.0 && jump.fract() == 0.0) {
+    if !((0.0..100.0).contains(&jump) && jump.fract() == 0.0) {
         return Err(Error::option(
             "--jump",
             "must be a small non-negative integer",

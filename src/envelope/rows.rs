@@ -64,6 +64,9 @@ impl Row {
     }
 }
 
+/// A point of the basic path with its tangent and unstable counts.
+type PrevPoint = (Vector6<f64>, Vector6<f64>, (usize, usize));
+
 /// (unstable real count, unstable complex count).
 fn counts(sys: &Sys, pb: &Problem, y: &Vector6<f64>) -> Option<(usize, usize)> {
     let (x, l) = Problem::state(y);
@@ -169,7 +172,7 @@ pub fn basic_row(
             }
         }
         // Hopf points on [0, stop]
-        let mut prev: Option<(Vector6<f64>, Vector6<f64>, (usize, usize))> = None;
+        let mut prev: Option<PrevPoint> = None;
         for i in 0..=stop.min(n.saturating_sub(1)) {
             let (y, t) = (path.points[i], path.tangents[i]);
             let Some(c) = counts(sys, &pb, &y) else {

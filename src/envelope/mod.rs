@@ -127,6 +127,8 @@ impl Range {
 pub const MAX_GRID_LINE: usize = 2_000;
 /// Most cells of a map whose PSS sets are computed (`grid_counts`).
 pub const MAX_GRID_CELLS: usize = 40_000;
+/// Most cells of a map without PSS sets (existence of the basic solution only).
+pub const MAX_GRID_CELLS_NO_COUNTS: usize = 250_000;
 /// Most boundary curves traced per kind.
 pub const MAX_CURVES: usize = 64;
 
@@ -377,10 +379,15 @@ pub fn envelope(
     let c1v = opts.c1.values(n1)?;
     let c2v = opts.c2.values(n2)?;
     let cells = c1v.len() * c2v.len();
-    if opts.grid_counts && cells > MAX_GRID_CELLS {
+    let limit = if opts.grid_counts {
+        MAX_GRID_CELLS
+    } else {
+        MAX_GRID_CELLS_NO_COUNTS
+    };
+    if cells > limit {
         return Err(Error::LimitExceeded {
             what: "map cells",
-            limit: MAX_GRID_CELLS,
+            limit,
             requested: cells,
         });
     }

@@ -244,6 +244,7 @@ impl<'a> Problem<'a> {
         let mut end = PathEnd::MaxSteps;
         let z0 = scale(&y0);
         let mut travelled = 0.0;
+        let mut corner_restarts = 0;
         for _ in 0..b.max_steps {
             let (y, t) = match (pts.last(), tans.last()) {
                 (Some(y), Some(t)) => (*y, *t),
@@ -265,6 +266,19 @@ impl<'a> Problem<'a> {
             let Some((yn, tn, it)) = step else {
                 h *= 0.5;
                 if h < h_min {
+                    // Stalled on a table breakpoint: the curve has a corner there and
+                    // may turn back sharply (a turning point at the kink). Restart on
+                    // the far side with the tangent of that side's smooth piece.
+                    if corner_restarts < 20 {
+                        if let Some(tk) = self.tangent_across_kink(&y, &t) {
+                            corner_restarts += 1;
+                            if let Some(last) = tans.last_mut() {
+                                *last = tk;
+                            }
+                            h = 1e-4;
+                            continue;
+                        }
+                    }
                     end = PathEnd::StepTooSmall;
                     break;
                 }
@@ -313,6 +327,28 @@ impl<'a> Problem<'a> {
             tangents: tans,
             end,
         }
+    }
+
+    /// At a point on a table breakpoint, the unit tangent of the smooth piece on
+    /// the far side of the breakpoint (in the direction `t` was crossing it),
+    /// oriented to move away from the breakpoint into that side.
+    fn tangent_across_kink(&self, y: &Vector6<f64>, t: &Vector6<f64>) -> Option<Vector6<f64>> {
+        let a = y[2];
+        let on_kink = self
+            .model
+            .breakpoints()
+            .iter()
+            .any(|k| (k - a).abs() < 1e-7);
+        if !on_kink || t[2] == 0.0 {
+            return None;
+        }
+        let side = t[2].signum();
+        let mut probe = *y;
+        probe[2] += side * 1e-8;
+        let tk = self.initial_tangent(&probe, 1.0)?;
+        let tk = if tk[2] * side < 0.0 { -tk } else { tk };
+        // it must not simply retrace the incoming piece
+        (tk.dot(t) > -0.999).then_some(tk)
     }
 
     /// The point at arclength `sigma` from `y` along `t` (scaled), on the curve.

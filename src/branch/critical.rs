@@ -353,6 +353,17 @@ pub(super) fn analyse(
     }
     crit.folds
         .sort_by(|a, b| a.control_deg.total_cmp(&b.control_deg));
+    // A real eigenvalue passes through zero at every fold: that is reported as the
+    // fold. Changes of the unstable count that leave the class unchanged (a second
+    // divergent mode) are not stability changes either.
+    let folds = &crit.folds;
+    crit.stability_changes.retain(|c| {
+        let at_fold = folds.iter().any(|f| {
+            (f.curves.0 == c.curve || f.curves.1 == c.curve)
+                && (f.control_deg - c.control_deg).abs() < 1e-5
+        });
+        !(c.kind == StabilityChangeKind::RealEigenvalue && (at_fold || c.from == c.to))
+    });
     crit.stability_changes.sort_by(|a, b| {
         a.curve
             .cmp(&b.curve)

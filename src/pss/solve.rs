@@ -256,6 +256,30 @@ pub fn find_all_in(
             found.push((x, res));
         }
     }
+    // Near a fold two PSS are nearly a double root: Newton from the one
+    // candidate may land on either. Where the Jacobian is nearly singular,
+    // look for the partner by deflated Newton from both sides.
+    let mut partners = Vec::new();
+    for (x, _) in &found {
+        let Some(v) = near_fold_direction(model, mopts, u, x) else {
+            continue;
+        };
+        for sgn in [1.0, -1.0] {
+            let xa = x.to_array();
+            let x0 = State5::from_array(std::array::from_fn(|k| xa[k] + sgn * 1e-4 * v[k]));
+            if let Some((y, res)) = newton_deflated(model, mopts, u, x0, x, po.residual_tol) {
+                let inside =
+                    y.alpha >= lo - 1e-9 && y.alpha <= hi + 1e-9 && y.p.abs() <= po.p_max_radps;
+                if inside
+                    && !found.iter().any(|(z, _)| same_state(&y, z))
+                    && !partners.iter().any(|(z, _)| same_state(&y, z))
+                {
+                    partners.push((y, res));
+                }
+            }
+        }
+    }
+    found.extend(partners);
     if mirror {
         symmetrise(&mut found);
     }
@@ -371,13 +395,17 @@ fn alpha_grid(model: &Model, lo: f64, hi: f64, step: f64) -> Vec<f64> {
     g
 }
 
-/// All zeros of a continuous scalar function sampled on `grid`: sign changes,
-/// plus pairs of zeros (or a tangency) between samples, found by minimising
-/// |f| around every discrete local minimum of |f|.
+/// All zeros of a continuous scalar function sampled on `grid` (values `v`).
 ///
-/// `kinks` are the grid points where the function may have a slope
-/// discontinuity (table breakpoints); the cheap parabola test that skips the
-/// refinement of minima that are clearly far from zero is not trusted across them.
+/// On every interval the cubic Hermite interpolant of the sampled values and
+/// one-sided slopes (forward / backward differences, so that table kinks at
+/// grid points are respected) predicts the function. The interval is accepted
+/// as it is (one zero for a sign change, none otherwise) only when that cubic
+/// agrees: no extra sign changes, and for equal signs no dip towards zero.
+/// Otherwise the interval is bisected with real evaluations (depth-limited)
+/// and, at the finest level, minimised: so pairs and triples of zeros closer
+/// than the grid, and tangencies (folds), are found. Cubic Hermite data are
+/// exact for the local cubic shape of three merging zeros.
 pub(crate) fn scan(
     f: &mut dyn FnMut(f64) -> f64,
     grid: &[f64],
@@ -386,97 +414,154 @@ pub(crate) fn scan(
 ) -> Vec<f64> {
     let n = grid.len().min(v.len());
     let mut out = Vec::new();
+    if n == 0 {
+        return out;
+    }
+    let is_kink = |x: f64| kinks.iter().any(|k| (k - x).abs() < 1e-12);
+    // slope at sample i for the interval on its right (g_r) and on its left (g_l)
+    let mut g_r = vec![0.0; n];
+    let mut g_l = vec![0.0; n];
+    for i in 0..n {
+        let a = grid[i];
+        let h = slope_step(a);
+        if i + 1 < n {
+            g_r[i] = (f(a + h) - v[i]) / h;
+        }
+        if i > 0 {
+            g_l[i] = if is_kink(a) || i + 1 == n {
+                (v[i] - f(a - h)) / h
+            } else {
+                g_r[i]
+            };
+        }
+    }
     for i in 0..n {
         if v[i] == 0.0 {
             out.push(grid[i]);
         }
-        if i + 1 < n && v[i] * v[i + 1] < 0.0 {
-            out.push(brent_root(f, grid[i], grid[i + 1], v[i], v[i + 1]));
-        }
     }
-    for i in 0..n {
-        if !v[i].is_finite() || v[i] == 0.0 {
+    for i in 0..n.saturating_sub(1) {
+        if !(v[i].is_finite() && v[i + 1].is_finite()) {
             continue;
         }
-        let l = if i > 0 { v[i - 1] } else { f64::INFINITY };
-        let r = if i + 1 < n { v[i + 1] } else { f64::INFINITY };
-        let same_l = i == 0 || v[i] * l > 0.0;
-        let same_r = i + 1 == n || v[i] * r > 0.0;
-        if !(same_l && same_r && v[i].abs() <= l.abs() && v[i].abs() <= r.abs()) {
-            continue;
-        }
-        let s = v[i].signum();
-        if clearly_positive_min(grid, v, i, s, kinks) {
-            continue;
-        }
-        let a = grid[i.saturating_sub(1)];
-        let b = grid[(i + 1).min(n - 1)];
-        let (xm, fm) = golden_min(&mut |x| s * f(x), a, b);
-        if fm < 0.0 {
-            // two zeros around the minimum
-            let fa = if i > 0 { v[i - 1] } else { v[i] };
-            let fb = if i + 1 < n { v[i + 1] } else { v[i] };
-            let fmv = s * fm;
-            if fa * fmv < 0.0 {
-                out.push(brent_root(f, a, xm, fa, fmv));
-            }
-            if fb * fmv < 0.0 {
-                out.push(brent_root(f, xm, b, fmv, fb));
-            }
-        } else {
-            // possible tangency: Newton on the full equations decides
-            out.push(xm);
-        }
+        let iv = Interval {
+            a: grid[i],
+            b: grid[i + 1],
+            fa: v[i],
+            fb: v[i + 1],
+            ga: g_r[i],
+            gb: g_l[i + 1],
+        };
+        refine(f, iv, 6, &mut out);
     }
     out.sort_by(f64::total_cmp);
+    out.dedup_by(|x, y| (*x - *y).abs() < 1e-13);
     out
 }
 
-/// Whether the sampled local minimum of s*f at `i` (s*f > 0 there) is
-/// clearly not hiding a pair of zeros: the parabola through three samples on
-/// one smooth piece, which is exact for the quadratic shape of f near a
-/// double zero, stays above half the sampled minimum on the window.
-fn clearly_positive_min(grid: &[f64], v: &[f64], i: usize, s: f64, kinks: &[f64]) -> bool {
-    let n = grid.len().min(v.len());
-    let is_kink = |k: usize| kinks.iter().any(|x| (x - grid[k]).abs() < 1e-12);
-    let ym = s * v[i];
-    // parabola through samples j0 < j1 < j2, minimum over [lo, hi]
-    let para_min = |j0: usize, lo: f64, hi: f64| -> f64 {
-        let (x0, x1, x2) = (grid[j0], grid[j0 + 1], grid[j0 + 2]);
-        let (y0, y1, y2) = (s * v[j0], s * v[j0 + 1], s * v[j0 + 2]);
-        let d01 = (y1 - y0) / (x1 - x0);
-        let d12 = (y2 - y1) / (x2 - x1);
-        let c2 = (d12 - d01) / (x2 - x0);
-        let c1 = d01 - c2 * (x0 + x1);
-        let c0 = y0 - c1 * x0 - c2 * x0 * x0;
-        let q = |x: f64| c0 + c1 * x + c2 * x * x;
-        let mut m = q(lo).min(q(hi));
-        if c2 > 0.0 {
-            let xv = -c1 / (2.0 * c2);
-            if xv > lo && xv < hi {
-                m = m.min(q(xv));
+/// Finite-difference step for the slopes (radians).
+fn slope_step(a: f64) -> f64 {
+    1e-7 * (1.0 + a.abs())
+}
+
+#[derive(Clone, Copy)]
+struct Interval {
+    a: f64,
+    b: f64,
+    fa: f64,
+    fb: f64,
+    ga: f64,
+    gb: f64,
+}
+
+/// Sign changes of the cubic Hermite interpolant on the interval, and the
+/// minimum of sign(fa) * H (meaningful when fa and fb share a sign).
+fn hermite_check(iv: &Interval) -> (usize, f64) {
+    let h = iv.b - iv.a;
+    let sgn = iv.fa.signum();
+    let mut changes = 0;
+    let mut prev = iv.fa;
+    let mut hmin = f64::INFINITY;
+    const K: usize = 24;
+    for k in 1..=K {
+        let t = k as f64 / K as f64;
+        let t2 = t * t;
+        let t3 = t2 * t;
+        let val = if k == K {
+            iv.fb
+        } else {
+            (2.0 * t3 - 3.0 * t2 + 1.0) * iv.fa
+                + (t3 - 2.0 * t2 + t) * h * iv.ga
+                + (-2.0 * t3 + 3.0 * t2) * iv.fb
+                + (t3 - t2) * h * iv.gb
+        };
+        if val * prev < 0.0 {
+            changes += 1;
+        }
+        if val != 0.0 {
+            prev = val;
+        }
+        hmin = hmin.min(sgn * val);
+    }
+    (changes, hmin)
+}
+
+fn refine(f: &mut dyn FnMut(f64) -> f64, iv: Interval, depth: u32, out: &mut Vec<f64>) {
+    let opposite = iv.fa * iv.fb < 0.0;
+    let (changes, hmin) = hermite_check(&iv);
+    let small = iv.fa.abs().min(iv.fb.abs());
+    // A dip can also hide next to an end where the function is small and
+    // heading towards zero: the tangent line there reaches zero inside the
+    // interval (the Hermite cubic of the whole interval can be too stiff to show it).
+    let h = iv.b - iv.a;
+    let tangent_dips =
+        (iv.ga * iv.fa < 0.0 && -iv.fa / iv.ga < h) || (iv.gb * iv.fb > 0.0 && iv.fb / iv.gb < h);
+    let clean = if opposite {
+        changes <= 1
+    } else {
+        changes == 0 && hmin > 0.5 * small && !tangent_dips
+    };
+    if clean || depth == 0 {
+        if opposite {
+            out.push(brent_root(f, iv.a, iv.b, iv.fa, iv.fb));
+        } else if !clean {
+            let s = iv.fa.signum();
+            let (xm, fm) = golden_min(&mut |x| s * f(x), iv.a, iv.b);
+            if fm < 0.0 {
+                let fmv = s * fm;
+                out.push(brent_root(f, iv.a, xm, iv.fa, fmv));
+                out.push(brent_root(f, xm, iv.b, fmv, iv.fb));
+            } else if fm < 0.1 * small {
+                // possible tangency: Newton on the full equations decides
+                out.push(xm);
             }
         }
-        m
+        return;
+    }
+    let m = 0.5 * (iv.a + iv.b);
+    let fm = f(m);
+    if !fm.is_finite() {
+        return;
+    }
+    if fm == 0.0 {
+        out.push(m);
+    }
+    let hs = slope_step(m);
+    let gm = (f(m + hs) - fm) / hs;
+    let left = Interval {
+        b: m,
+        fb: fm,
+        gb: gm,
+        ..iv
     };
-    // every sub-interval next to i must be covered by a kink-free parabola
-    let mut windows: Vec<(usize, f64, f64)> = Vec::new();
-    if i > 0 {
-        windows.push((i - 1, grid[i - 1], grid[i]));
-    }
-    if i + 1 < n {
-        windows.push((i, grid[i], grid[i + 1]));
-    }
-    windows.iter().all(|&(left, lo, hi)| {
-        // candidate stencils containing [lo, hi]: (left-1, left, left+1) or (left, left+1, left+2)
-        let ok = |j0: usize| -> bool {
-            j0 + 2 < n && (j0 + 1..j0 + 2).all(|k| !is_kink(k)) && {
-                let m = para_min(j0, lo, hi);
-                m.is_finite() && m > 0.5 * ym
-            }
-        };
-        (left >= 1 && ok(left - 1)) || ok(left)
-    })
+    let right = Interval {
+        a: m,
+        fa: fm,
+        ga: gm,
+        ..iv
+    };
+    refine(f, left, depth - 1, out);
+    refine(f, right, depth - 1, out);
 }
 
 /// Brent's root finder on a bracket with f(a) f(b) < 0.
@@ -638,6 +723,65 @@ fn residual_eval(model: &Model, mopts: &ModelOptions, x: &State5, u: &Controls) 
         .map(|i| f[i].abs() / s[i].max(1e-9 * fl[i]).max(f64::MIN_POSITIVE))
         .fold(0.0, f64::max);
     (f, r)
+}
+
+/// When the PSS Jacobian at `x` is nearly singular (a fold is close), the unit
+/// direction of its smallest singular value.
+fn near_fold_direction(
+    model: &Model,
+    mopts: &ModelOptions,
+    u: &Controls,
+    x: &State5,
+) -> Option<[f64; 5]> {
+    let j = jacobian(model, mopts, x, u, JacobianKind::Pss);
+    let m = Matrix5::from_fn(|i, k| j[i][k]);
+    let svd = nalgebra::linalg::SVD::try_new(m, false, true, f64::EPSILON, 200)?;
+    let sv = &svd.singular_values;
+    let (imin, smin) = sv.iter().enumerate().min_by(|a, b| a.1.total_cmp(b.1))?;
+    let smax = sv.iter().copied().fold(0.0, f64::max);
+    if !(smax > 0.0) || *smin > 1e-3 * smax {
+        return None;
+    }
+    let vt = svd.v_t?;
+    Some(std::array::from_fn(|k| vt[(imin, k)]))
+}
+
+/// Newton on the deflated system M(x) F(x) = 0, M = 1/|x - avoid|^2 + 1, which
+/// has the roots of F except `avoid`: finds a second PSS next to a known one.
+fn newton_deflated(
+    model: &Model,
+    mopts: &ModelOptions,
+    u: &Controls,
+    x0: State5,
+    avoid: &State5,
+    tol: f64,
+) -> Option<(State5, f64)> {
+    let av = avoid.to_array();
+    let mut x = x0;
+    for _ in 0..60 {
+        let (f, r) = residual_eval(model, mopts, &x, u);
+        let xa = x.to_array();
+        let d: [f64; 5] = std::array::from_fn(|k| xa[k] - av[k]);
+        let nd2: f64 = d.iter().map(|v| v * v).sum();
+        if nd2 < 1e-24 {
+            return None;
+        }
+        if r < tol * 1e-4 {
+            break;
+        }
+        let m = 1.0 / nd2 + 1.0;
+        let gm: [f64; 5] = std::array::from_fn(|k| -2.0 * d[k] / (nd2 * nd2));
+        let j = jacobian(model, mopts, &x, u, JacobianKind::Pss);
+        let jg = Matrix5::from_fn(|i, k| m * j[i][k] + f[i] * gm[k]);
+        let rhs = Vector5::from_fn(|i, _| -m * f[i]);
+        let dx = jg.lu().solve(&rhs)?;
+        if dx.iter().any(|v| !v.is_finite()) {
+            return None;
+        }
+        x = State5::from_array(std::array::from_fn(|k| xa[k] + dx[k]));
+    }
+    let (_, r) = residual_eval(model, mopts, &x, u);
+    (r < tol && !same_state(&x, avoid)).then_some((x, r))
 }
 
 /// Newton's method on the five PSS equations (1)-(5) with the analytic

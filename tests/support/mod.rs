@@ -15,7 +15,13 @@ use jumpcalc::model::{Coeffs, Controls, Kinematics, Model, ModelOptions, State5,
 use nalgebra::{Matrix3, Matrix5, Vector3, Vector5};
 
 /// Load a built-in aircraft.
+/// A shipped preset, or "paper-fighter-v1": the first reconstruction of the
+/// paper's fighter (tests/fixtures/aircraft), kept for regression cases found on it.
 pub fn preset(name: &str) -> jumpcalc::Aircraft {
+    if name == "paper-fighter-v1" {
+        let text = include_str!("../fixtures/aircraft/paper-fighter-v1.json");
+        return jumpcalc::parse_aircraft(text).unwrap_or_else(|e| panic!("{name}: {e:?}"));
+    }
     let text = jumpcalc::presets::preset(name).unwrap_or_else(|| panic!("no preset {name}"));
     jumpcalc::parse_aircraft(text).unwrap_or_else(|e| panic!("preset {name}: {e:?}"))
 }

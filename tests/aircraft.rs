@@ -99,9 +99,14 @@ fn both_presets_load() {
     );
 }
 
+/// The first reconstruction (v1), whose table rows the hand numbers below use.
+fn paper_v1() -> jumpcalc::Aircraft {
+    parse_aircraft(&read("tests/fixtures/aircraft/paper-fighter-v1.json")).expect("v1 fixture")
+}
+
 #[test]
 fn paper_fighter_numbers_by_hand_at_5_deg() {
-    let m = paper().model;
+    let m = paper_v1().model;
     let (qbar, s, b, c) = (175.0, 530.0, 38.67, 16.04);
     let (ix, iy, iz) = (24960.0, 122186.0, 139800.0);
     let (v, mass) = (870.0, 38894.0 / 32.174);
@@ -267,10 +272,14 @@ fn csv_import_equals_the_json_preset() {
         serde_json::from_str(&read("tests/fixtures/aircraft/paper-fighter.meta.json"))
             .expect("serde");
     assert_eq!(m2, meta());
-    // BOM, CRLF, comments, spaces and blank trailing lines are accepted.
+    // BOM, CRLF, comments, spaces and blank trailing lines are accepted
+    // (quirky.csv is the v1 table written badly).
     let q = parse_coefficient_csv(&read("tests/fixtures/aircraft/quirky.csv"), &meta())
         .expect("quirky");
-    assert_eq!(q.model, a.model);
+    let v1 = parse_coefficient_csv(&read("data/paper_fighter/coefficients_v1.csv"), &meta())
+        .expect("v1 CSV");
+    assert_eq!(q.model, v1.model);
+    assert_models_close(&v1.model, &paper_v1().model, 1e-15);
 }
 
 #[test]

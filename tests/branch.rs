@@ -87,7 +87,7 @@ fn negative_g_basic_solution_folds_near_20_deg_and_jumps_to_a_stable_high_roll_r
         .iter()
         .filter(|p| p.control_deg < j.control_deg - 0.5)
         .all(|p| p.stability == Stability::Stable));
-    // destination: the stable high-roll-rate branch (README 3c: p about 3.2-3.6, alpha +4 to +6 deg)
+    // destination: the stable high-roll-rate branch (data README 3c, v2: p about 3.0, alpha about 8 deg)
     let stable: Vec<_> = j
         .destinations
         .iter()
@@ -96,7 +96,7 @@ fn negative_g_basic_solution_folds_near_20_deg_and_jumps_to_a_stable_high_roll_r
     assert_eq!(stable.len(), 1, "{:?}", j.destinations);
     let d = &stable[0].1;
     assert!(
-        d.p_radps > 2.8 && d.p_radps < 3.8 && d.alpha_deg > 3.0 && d.alpha_deg < 8.0,
+        d.p_radps > 2.7 && d.p_radps < 3.6 && d.alpha_deg > 3.0 && d.alpha_deg < 10.0,
         "{d:?}"
     );
     assert!(stable[0].0 > 1, "destination must lie on a traced curve");
@@ -132,8 +132,8 @@ fn one_g_basic_solution_persists_and_is_the_only_stable_one() {
     let basic = r.branches.iter().find(|b| b.basic).unwrap();
     let last = basic.points.last().unwrap();
     assert!((last.control_deg - 30.0).abs() < 1e-9);
-    // README target 2: p = 1.69 rad/s, alpha 7.8 deg, beta 6.8 deg at 30
-    assert!((last.state.p - 1.69).abs() < 0.05 && (last.state.alpha / DEG - 7.8).abs() < 0.3);
+    // data README target 2b (v2): p = 1.62 rad/s, alpha 7.4 deg at 30
+    assert!((last.state.p - 1.62).abs() < 0.05 && (last.state.alpha / DEG - 7.4).abs() < 0.3);
     assert!(basic
         .points
         .iter()
@@ -145,8 +145,8 @@ fn one_g_basic_solution_persists_and_is_the_only_stable_one() {
             b.number
         );
     }
-    // five PSS for da >= 2 (the reconstruction has 7 at 0 and 1: README target 2)
-    for s in r.seeds.iter().filter(|s| s.control_deg >= 2.0) {
+    // five PSS for da >= 8 (the reconstruction has 7 below about 7.4: data README target 2a)
+    for s in r.seeds.iter().filter(|s| s.control_deg >= 8.0) {
         assert_eq!(s.count, 5, "da {}", s.control_deg);
         assert_eq!(s.stable_count, 1);
     }

@@ -66,7 +66,8 @@ fn sweep_json_reports_the_jump() {
     assert_eq!(v["swept_control"], "da");
     let j = &v["critical"]["jumps"][0];
     let da = j["control_deg"].as_f64().unwrap();
-    assert!((da - 20.8).abs() < 0.1, "{da}");
+    // the default aircraft's negative-g fold (data README target 3b, v2: 19.96)
+    assert!((da - 19.96).abs() < 0.1, "{da}");
     assert!(v["curves"].as_array().unwrap().len() >= 5);
 }
 

@@ -193,6 +193,21 @@ pub fn find_all_in(
         .map(|(&a, c)| resultant_at(&elim_with(c, a)))
         .collect();
     evals += samples.len();
+    // Degenerate data (e.g. every lateral derivative zero): the resultant vanishes
+    // identically, every alpha would be a root and no PSS is isolated. Refuse
+    // explicitly instead of refining every interval.
+    let zeros = samples.iter().filter(|v| **v == 0.0).count();
+    if samples.len() >= 4 && 2 * zeros > samples.len() {
+        return Err(Error::invalid(
+            "model",
+            None,
+            format!(
+                "the PSS polynomials (10) and (11)/(12) share a root at {zeros} of {} alpha samples: \
+                 the lateral-directional derivatives are zero or degenerate, so the PSS are not isolated",
+                samples.len()
+            ),
+        ));
+    }
     let mut roots = {
         let mut f = |a: f64| {
             evals += 1;
@@ -840,5 +855,34 @@ pub fn newton(
         Some((x, r))
     } else {
         None
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_all_zero_model_is_refused_quickly() {
+        let m = Model {
+            jx: 0.7,
+            jy: 0.9,
+            jz: 0.7,
+            g_over_v: 0.03,
+            roll: Default::default(),
+            pitch: Default::default(),
+            yaw: Default::default(),
+            alpha: Default::default(),
+            beta: Default::default(),
+        };
+        let e = find_all(
+            &m,
+            &ModelOptions::default(),
+            &Controls::from_deg(1.0, 5.0, 0.0),
+            &PssOptions::default(),
+        )
+        .unwrap_err();
+        assert_eq!(e.kind(), "InvalidValue");
+        assert!(e.to_string().contains("not isolated"), "{e}");
     }
 }

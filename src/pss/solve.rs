@@ -115,8 +115,10 @@ pub struct AlphaScan {
     alpha_step_deg: f64,
     grid: Vec<f64>,
     coeffs: Vec<Coeffs>,
-    /// Table breakpoints inside the range (slope discontinuities).
-    kinks: Vec<f64>,
+    /// Coefficients a finite-difference step to the right of each sample, and to
+    /// the left of samples on table breakpoints (slope discontinuities) and of the last one.
+    plus: Vec<Coeffs>,
+    minus: Vec<Option<Coeffs>>,
 }
 
 impl AlphaScan {
@@ -127,13 +129,45 @@ impl AlphaScan {
         let grid = alpha_grid(model, lo, hi, po.alpha_step_deg * DEG);
         let coeffs = grid.iter().map(|&a| model.coeffs(a)).collect();
         let kinks = model.breakpoints();
+        let n = grid.len();
+        let plus = grid
+            .iter()
+            .map(|&a| model.coeffs(a + slope_step(a)))
+            .collect();
+        let minus = grid
+            .iter()
+            .enumerate()
+            .map(|(i, &a)| {
+                let kink = kinks.iter().any(|k| (k - a).abs() < 1e-12);
+                (i > 0 && (kink || i + 1 == n)).then(|| model.coeffs(a - slope_step(a)))
+            })
+            .collect();
         Ok(AlphaScan {
-            kinks,
             alpha_range_deg: po.alpha_range_deg,
             alpha_step_deg: po.alpha_step_deg,
             grid,
             coeffs,
+            plus,
+            minus,
         })
+    }
+
+    /// Values of `f` at the samples and its one-sided slopes (right, left).
+    fn sample(&self, f: &dyn Fn(&Coeffs, f64) -> f64) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+        let n = self.grid.len();
+        let v: Vec<f64> = (0..n).map(|i| f(&self.coeffs[i], self.grid[i])).collect();
+        let mut g_r = vec![0.0; n];
+        let mut g_l = vec![0.0; n];
+        for i in 0..n {
+            let a = self.grid[i];
+            let h = slope_step(a);
+            g_r[i] = (f(&self.plus[i], a + h) - v[i]) / h;
+            g_l[i] = match &self.minus[i] {
+                Some(c) => (v[i] - f(c, a - h)) / h,
+                None => g_r[i],
+            };
+        }
+        (v, g_r, g_l)
     }
 }
 
@@ -187,12 +221,8 @@ pub fn find_all_in(
         }
     };
 
-    let samples: Vec<f64> = grid
-        .iter()
-        .zip(&sc.coeffs)
-        .map(|(&a, c)| resultant_at(&elim_with(c, a)))
-        .collect();
-    evals += samples.len();
+    let (samples, g_r, g_l) = sc.sample(&|c, a| resultant_at(&elim_with(c, a)));
+    evals += 2 * samples.len();
     // Degenerate data (e.g. every lateral derivative zero): the resultant vanishes
     // identically, every alpha would be a root and no PSS is isolated. Refuse
     // explicitly instead of refining every interval.
@@ -213,7 +243,7 @@ pub fn find_all_in(
             evals += 1;
             resultant_at(&elim_at(a))
         };
-        scan(&mut f, grid, &samples, &sc.kinks)
+        scan(&mut f, grid, &samples, &g_r, &g_l)
     };
     let mut cands: Vec<State5> = Vec::new();
     let p_lim = po.p_max_radps * 1.05 + 0.1;
@@ -239,9 +269,9 @@ pub fn find_all_in(
             let scale = (m0 * m0 + (c.m_q * z0).powi(2)).sqrt();
             (m0 - c.m_q * z0) / if scale > 0.0 { scale } else { 1.0 }
         };
-        let tv: Vec<f64> = sc.coeffs.iter().map(trim).collect();
+        let (tv, tg_r, tg_l) = sc.sample(&|c, _| trim(c));
         let mut g = |a: f64| trim(&model.coeffs(a));
-        roots = scan(&mut g, grid, &tv, &sc.kinks);
+        roots = scan(&mut g, grid, &tv, &tg_r, &tg_l);
         for &alpha in &roots {
             let c = model.coeffs(alpha);
             let z0 = c.z0 + c.z_de * u.de_rad + mopts.pss_gravity(model);
@@ -425,30 +455,13 @@ pub(crate) fn scan(
     f: &mut dyn FnMut(f64) -> f64,
     grid: &[f64],
     v: &[f64],
-    kinks: &[f64],
+    g_r: &[f64],
+    g_l: &[f64],
 ) -> Vec<f64> {
-    let n = grid.len().min(v.len());
+    let n = grid.len().min(v.len()).min(g_r.len()).min(g_l.len());
     let mut out = Vec::new();
     if n == 0 {
         return out;
-    }
-    let is_kink = |x: f64| kinks.iter().any(|k| (k - x).abs() < 1e-12);
-    // slope at sample i for the interval on its right (g_r) and on its left (g_l)
-    let mut g_r = vec![0.0; n];
-    let mut g_l = vec![0.0; n];
-    for i in 0..n {
-        let a = grid[i];
-        let h = slope_step(a);
-        if i + 1 < n {
-            g_r[i] = (f(a + h) - v[i]) / h;
-        }
-        if i > 0 {
-            g_l[i] = if is_kink(a) || i + 1 == n {
-                (v[i] - f(a - h)) / h
-            } else {
-                g_r[i]
-            };
-        }
     }
     for i in 0..n {
         if v[i] == 0.0 {

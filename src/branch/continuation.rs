@@ -351,6 +351,34 @@ impl<'a> Problem<'a> {
         (tk.dot(t) > -0.999).then_some(tk)
     }
 
+    /// Bisection along the curve from `y` (tangent `t`) over arclength (0, len]
+    /// for the first point where `pred` differs from its value at 0; every trial
+    /// point is corrected onto the curve.
+    pub fn bisect_along(
+        &self,
+        y: &Vector6<f64>,
+        t: &Vector6<f64>,
+        len: f64,
+        pred: &mut dyn FnMut(&Vector6<f64>) -> Option<bool>,
+    ) -> Option<Vector6<f64>> {
+        let (mut a, mut b) = (0.0, len);
+        let mut best = None;
+        for _ in 0..60 {
+            if b - a < 1e-10 {
+                break;
+            }
+            let m = 0.5 * (a + b);
+            let ym = self.point_at(y, t, m)?;
+            if pred(&ym)? {
+                b = m;
+                best = Some(ym);
+            } else {
+                a = m;
+            }
+        }
+        best.or_else(|| self.point_at(y, t, b))
+    }
+
     /// The point at arclength `sigma` from `y` along `t` (scaled), on the curve.
     pub fn point_at(&self, y: &Vector6<f64>, t: &Vector6<f64>, sigma: f64) -> Option<Vector6<f64>> {
         let zp = scale(y) + t * sigma;

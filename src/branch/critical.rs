@@ -131,33 +131,6 @@ fn counts_of(ev: &[(f64, f64)], so: &SweepOptions) -> (usize, usize) {
     (real, cplx)
 }
 
-/// Bisection along the curve from `y` (tangent `t`) over arclength (0, len]
-/// for the first point where `pred` differs from its value at 0.
-fn bisect_along(
-    pb: &Problem,
-    y: &Vector6<f64>,
-    t: &Vector6<f64>,
-    len: f64,
-    pred: &mut dyn FnMut(&Vector6<f64>) -> Option<bool>,
-) -> Option<Vector6<f64>> {
-    let (mut a, mut b) = (0.0, len);
-    let mut best = None;
-    for _ in 0..60 {
-        if b - a < 1e-10 {
-            break;
-        }
-        let m = 0.5 * (a + b);
-        let ym = pb.point_at(y, t, m)?;
-        if pred(&ym)? {
-            b = m;
-            best = Some(ym);
-        } else {
-            a = m;
-        }
-    }
-    best.or_else(|| pb.point_at(y, t, b))
-}
-
 pub(super) fn analyse(
     pb: &Problem,
     so: &SweepOptions,
@@ -184,11 +157,12 @@ pub(super) fn analyse(
                 let (y, t) = (path.points[i], path.tangents[i]);
                 let len = (scale(&path.points[i + 1]) - scale(&y)).norm();
                 let s0 = t[5].signum();
-                let yf = bisect_along(pb, &y, &t, len, &mut |ym| {
-                    let tm = pb.tangent(ym, &t)?;
-                    Some(tm[5].signum() != s0)
-                })
-                .unwrap_or(path.points[i + 1]);
+                let yf = pb
+                    .bisect_along(&y, &t, len, &mut |ym| {
+                        let tm = pb.tangent(ym, &t)?;
+                        Some(tm[5].signum() != s0)
+                    })
+                    .unwrap_or(path.points[i + 1]);
                 let tf = pb.tangent(&yf, &t).unwrap_or(t);
                 let kind = if s0 > 0.0 {
                     FoldKind::DisappearAbove
@@ -288,9 +262,9 @@ pub(super) fn analyse(
                 if *cp != c {
                     let len = (scale(y) - scale(yp)).norm();
                     let c0 = *cp;
-                    if let Some(ym) = bisect_along(pb, yp, tp, len, &mut |ym| {
-                        counts(pb, so, ym).map(|cm| cm != c0)
-                    }) {
+                    if let Some(ym) = pb
+                        .bisect_along(yp, tp, len, &mut |ym| counts(pb, so, ym).map(|cm| cm != c0))
+                    {
                         let (rep, mut bpm) = report_of(pb, so, &ym);
                         let kind = if counts(pb, so, &ym)
                             .map(|cm| cm.0 != c0.0)

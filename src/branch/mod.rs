@@ -207,14 +207,7 @@ pub fn sweep(
 
     // the basic solution: at zero swept control, the smallest |p|, stable preferred
     let zero_set = pss::find_all_in(&scan, model, mopts, &pb.controls(0.0), &so.pss)?.states;
-    let basic_seed = zero_set
-        .iter()
-        .min_by(|a, b| {
-            let ka = (a.stability != Stability::Stable, a.state.p.abs());
-            let kb = (b.stability != Stability::Stable, b.state.p.abs());
-            ka.0.cmp(&kb.0).then(ka.1.total_cmp(&kb.1))
-        })
-        .map(|p| Problem::pack(&p.state, 0.0));
+    let basic_seed = basic_of(&zero_set).map(|p| Problem::pack(&p.state, 0.0));
 
     let mut paths: Vec<(Path, bool)> = Vec::new();
     let mut covered: Vec<Vec<bool>> = sets.iter().map(|s| vec![false; s.len()]).collect();
@@ -279,6 +272,16 @@ pub fn sweep(
         critical,
         seeds,
         warnings,
+    })
+}
+
+/// The basic solution among the PSS at zero swept control: stable preferred,
+/// then the smallest |p| (the paper's curve 1 starts at p = 0, da = 0).
+pub fn basic_of(states: &[pss::Pss]) -> Option<&pss::Pss> {
+    states.iter().min_by(|a, b| {
+        let ka = (a.stability != Stability::Stable, a.state.p.abs());
+        let kb = (b.stability != Stability::Stable, b.state.p.abs());
+        ka.0.cmp(&kb.0).then(ka.1.total_cmp(&kb.1))
     })
 }
 

@@ -9,7 +9,7 @@ use super::system::{pack7, Hold, Solved, Sys, Vector7};
 use crate::branch::continuation::{scale, Bounds, PathEnd, Problem};
 use crate::model::DEG;
 use crate::pss::stability::eigenvalues;
-use crate::pss::{self, PssOptions, Stability};
+use crate::pss::{self, PssOptions};
 use crate::Result;
 use nalgebra::Vector6;
 use serde::Serialize;
@@ -82,44 +82,10 @@ fn counts(sys: &Sys, pb: &Problem, y: &Vector6<f64>) -> Option<(usize, usize)> {
     ))
 }
 
-/// Bisection along the curve over arclength (0, len] for the first point where
-/// `pred` changes (same idea as `branch::critical`).
-fn bisect_along(
-    pb: &Problem,
-    y: &Vector6<f64>,
-    t: &Vector6<f64>,
-    len: f64,
-    pred: &mut dyn FnMut(&Vector6<f64>) -> Option<bool>,
-) -> Option<Vector6<f64>> {
-    let (mut a, mut b) = (0.0, len);
-    let mut best = None;
-    for _ in 0..60 {
-        if b - a < 1e-10 {
-            break;
-        }
-        let m = 0.5 * (a + b);
-        let ym = pb.point_at(y, t, m)?;
-        if pred(&ym)? {
-            b = m;
-            best = Some(ym);
-        } else {
-            a = m;
-        }
-    }
-    best.or_else(|| pb.point_at(y, t, b))
-}
-
 /// The basic solution's zero-control seed at this c2.
 pub fn basic_seed(pb: &Problem, po: &PssOptions) -> Result<Option<Vector6<f64>>> {
     let set = pss::find_all(pb.model, pb.opts, &pb.controls(0.0), po)?.states;
-    Ok(set
-        .iter()
-        .min_by(|a, b| {
-            let ka = (a.stability != Stability::Stable, a.state.p.abs());
-            let kb = (b.stability != Stability::Stable, b.state.p.abs());
-            ka.0.cmp(&kb.0).then(ka.1.total_cmp(&kb.1))
-        })
-        .map(|p| Problem::pack(&p.state, 0.0)))
+    Ok(crate::branch::basic_of(&set).map(|p| Problem::pack(&p.state, 0.0)))
 }
 
 /// Follow the basic solution at `c2` over c1 in `c1_range` (rad, containing 0 after widening).
@@ -181,7 +147,7 @@ pub fn basic_row(
             if let Some((yp, tp, cp)) = prev {
                 if cp.0 == c.0 && cp.1 != c.1 {
                     let len = (scale(&y) - scale(&yp)).norm();
-                    if let Some(ym) = bisect_along(&pb, &yp, &tp, len, &mut |ym| {
+                    if let Some(ym) = pb.bisect_along(&yp, &tp, len, &mut |ym| {
                         counts(sys, &pb, ym).map(|cm| cm.1 != cp.1)
                     }) {
                         let (x, l) = Problem::state(&ym);
@@ -207,11 +173,12 @@ pub fn basic_row(
             let (y, t) = (path.points[i], path.tangents[i]);
             let len = (scale(&path.points[i + 1]) - scale(&y)).norm();
             let s0 = t[5].signum();
-            let yb = bisect_along(&pb, &y, &t, len, &mut |ym| {
-                let tm = pb.tangent(ym, &t)?;
-                Some(tm[5].signum() != s0)
-            })
-            .unwrap_or(path.points[i + 1]);
+            let yb = pb
+                .bisect_along(&y, &t, len, &mut |ym| {
+                    let tm = pb.tangent(ym, &t)?;
+                    Some(tm[5].signum() != s0)
+                })
+                .unwrap_or(path.points[i + 1]);
             let (x, l) = Problem::state(&yb);
             let guess = pack7(&x, l, c2);
             let fold = sys

@@ -83,7 +83,11 @@ impl Error {
     }
 
     /// Shorthand for [`Error::InvalidValue`] without a row.
-    pub fn invalid(field: impl Into<String>, value: Option<f64>, reason: impl Into<String>) -> Self {
+    pub fn invalid(
+        field: impl Into<String>,
+        value: Option<f64>,
+        reason: impl Into<String>,
+    ) -> Self {
         Error::InvalidValue {
             field: field.into(),
             row: None,
@@ -111,7 +115,10 @@ impl fmt::Display for Error {
                 message,
             } => {
                 if *line > 0 {
-                    write!(f, "{format} syntax error at line {line}, column {column}: {message}")
+                    write!(
+                        f,
+                        "{format} syntax error at line {line}, column {column}: {message}"
+                    )
                 } else {
                     write!(f, "{format} syntax error: {message}")
                 }
@@ -192,6 +199,9 @@ mod tests {
         };
         assert_eq!(e.kind(), "InvalidValue");
         let s = e.to_string();
-        assert!(s.contains("model.alpha_deg") && s.contains("row 3") && s.contains("= 5"), "{s}");
+        assert!(
+            s.contains("model.alpha_deg") && s.contains("row 3") && s.contains("= 5"),
+            "{s}"
+        );
     }
 }

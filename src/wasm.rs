@@ -384,7 +384,14 @@ impl JsAircraft {
 #[serde(deny_unknown_fields)]
 struct SimArgs {
     de_deg: f64,
-    da_deg: f64,
+    /// Aileron of a single step at `t_step_s` (or a ramp over `ramp_s`); not
+    /// needed when `schedule` is given.
+    #[serde(default)]
+    da_deg: Option<f64>,
+    /// A full control schedule in the CLI syntax ("0:da=18;5:da=24", see
+    /// docs/simulate.md); replaces da_deg / dr_deg / t_step_s / ramp_s.
+    #[serde(default)]
+    schedule: Option<String>,
     #[serde(default)]
     dr_deg: f64,
     #[serde(default = "default_t_step")]
@@ -459,7 +466,7 @@ impl JsAircraft {
             "simulate",
             &[
                 "de_deg", "da_deg", "dr_deg", "t_step_s", "ramp_s", "t_end_s", "dt_s", "qr_term",
-                "verify",
+                "verify", "schedule",
             ],
         )?;
         let a: SimArgs = from_js("simulate", args)?;
@@ -495,19 +502,30 @@ impl JsAircraft {
                 Action::Set(to)
             }
         };
-        let mut items = vec![ScheduleItem {
-            t: a.t_step_s,
-            surface: Surface::Da,
-            action: action(a.da_deg),
-        }];
-        if a.dr_deg != 0.0 {
-            items.push(ScheduleItem {
-                t: a.t_step_s,
-                surface: Surface::Dr,
-                action: action(a.dr_deg),
-            });
-        }
-        let schedule = Schedule::new(items).map_err(err)?;
+        let schedule = match (&a.schedule, a.da_deg) {
+            (Some(text), _) => Schedule::parse(text).map_err(err)?,
+            (None, Some(da)) => {
+                let mut items = vec![ScheduleItem {
+                    t: a.t_step_s,
+                    surface: Surface::Da,
+                    action: action(da),
+                }];
+                if a.dr_deg != 0.0 {
+                    items.push(ScheduleItem {
+                        t: a.t_step_s,
+                        surface: Surface::Dr,
+                        action: action(a.dr_deg),
+                    });
+                }
+                Schedule::new(items).map_err(err)?
+            }
+            (None, None) => {
+                return Err(err(Error::option(
+                    "simulate",
+                    "give da_deg (a step) or schedule (e.g. \"0:da=18;5:da=24\")",
+                )))
+            }
+        };
         let base_args = AnalysisArgs {
             de_deg: a.de_deg,
             da_deg: 0.0,

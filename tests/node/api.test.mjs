@@ -224,6 +224,22 @@ test("simulate: a time history from the trim, columns of equal length", () => {
   a.free();
 });
 
+test("simulate: the paper's Fig. 7 schedule jumps after the aileron step to 24 deg", () => {
+  const a = jc.Aircraft.preset("paper-fighter");
+  const r = a.simulate({ de_deg: 4, schedule: "0:da=18;5:da=24", t_end_s: 30, dt_s: 0.05 });
+  assert.equal(r.status, "finished");
+  const t = r.samples.t_s;
+  const i5 = t.findIndex((x) => x >= 4.99);
+  assert.equal(r.samples.da_deg[i5 - 1], 18);
+  assert.equal(r.samples.da_deg[t.length - 1], 24);
+  // before 5 s on the basic branch (p about 1.5 rad/s), after the jump a high roll rate
+  assert.ok(r.samples.p_radps[i5] > 1.0 && r.samples.p_radps[i5] < 2.2, `${r.samples.p_radps[i5]}`);
+  const late = r.samples.p_radps.slice(-100);
+  assert.ok(late.reduce((x, y) => x + y, 0) / late.length > 2.4, "jumped to a high roll rate");
+  throwsKind(() => a.simulate({ de_deg: 4, schedule: "5:da=24;0:da=18" }), "InvalidValue");
+  a.free();
+});
+
 test("simulate rejects bad runs with named errors", () => {
   const a = jc.Aircraft.preset("paper-fighter");
   throwsKind(() => a.simulate({ de_deg: 0 }), "InvalidOption"); // da_deg required

@@ -1,0 +1,48 @@
+// The standard workloads W1-W5 (issue "performance") through the wasm API,
+// shared by the Node and the Chromium runs of scripts/bench.mjs. Each entry
+// returns the median wall time in ms over `reps` runs (performance.now()).
+
+const PAPER = "paper-fighter";
+
+function median(xs) {
+  const s = [...xs].sort((a, b) => a - b);
+  return s[Math.floor(s.length / 2)];
+}
+
+function time(reps, f) {
+  f(); // warm-up
+  const t = [];
+  for (let i = 0; i < reps; i++) {
+    const t0 = performance.now();
+    f();
+    t.push(performance.now() - t0);
+  }
+  return median(t);
+}
+
+export function runWorkloads(jc, reps = 15) {
+  const a = jc.Aircraft.preset(PAPER);
+  const out = {};
+  out.W1 = time(reps * 4, () => a.findAll({ de_deg: 4, da_deg: 18 }));
+  // per the brief: the full aileron diagram for each of the paper's three elevators
+  const diagram = (qr) => () => {
+    for (const de of [-2.8, 4, -10.8]) {
+      a.sweep({ de_deg: de, swept: "aileron", from_deg: 0, to_deg: 30, step_deg: 0.5, qr_term: qr });
+    }
+  };
+  out.W2 = time(Math.max(3, reps / 3), diagram(false));
+  out.W3 = time(Math.max(3, reps / 3), diagram(true));
+  out.W4 = time(reps, () => a.simulate({ de_deg: 4, schedule: "0:da=18;5:da=24", t_end_s: 30, dt_s: 0.05 }));
+  out.W5 = time(3, () => {
+    let stable = 0;
+    for (let i = 0; i < 40; i++) {
+      for (let j = 0; j < 40; j++) {
+        const r = a.findAll({ de_deg: -12 + (18 * j) / 39, da_deg: (30 * i) / 39 });
+        stable += r.stable_count;
+      }
+    }
+    return stable;
+  });
+  a.free();
+  return out;
+}

@@ -142,6 +142,9 @@ struct AircraftSummary<'a> {
 #[wasm_bindgen(js_name = Aircraft)]
 pub struct JsAircraft {
     inner: crate::Aircraft,
+    /// The alpha samples and coefficients of the last search (they depend on the
+    /// aircraft and the alpha range / step only): reused while those stay the same.
+    scan: std::cell::RefCell<Option<crate::pss::AlphaScan>>,
 }
 
 #[wasm_bindgen(js_class = Aircraft)]
@@ -149,7 +152,10 @@ impl JsAircraft {
     /// Parse and validate a `jumpcalc-aircraft/1` JSON text (throws on any error).
     pub fn parse(text: &str) -> Result<JsAircraft, JsValue> {
         crate::parse_aircraft(text)
-            .map(|inner| JsAircraft { inner })
+            .map(|inner| JsAircraft {
+                inner,
+                scan: Default::default(),
+            })
             .map_err(|e| js_error(&e))
     }
 
@@ -352,8 +358,20 @@ impl JsAircraft {
     pub fn find_all(&self, args: JsValue) -> Result<JsValue, JsValue> {
         let a = self.analysis_args("findAll", args, false)?;
         let (mo, po, u) = self.options(&a)?;
-        let set =
-            crate::pss::find_all(&self.inner.model, &mo, &u, &po).map_err(|e| js_error(&e))?;
+        let m = &self.inner.model;
+        let mut cache = self.scan.borrow_mut();
+        let fresh = match cache.as_ref() {
+            Some(sc) => !sc.matches(&po),
+            None => true,
+        };
+        if fresh {
+            *cache = Some(crate::pss::AlphaScan::new(m, &po).map_err(|e| js_error(&e))?);
+        }
+        let set = match cache.as_ref() {
+            Some(sc) => crate::pss::find_all_in(sc, m, &mo, &u, &po),
+            None => crate::pss::find_all(m, &mo, &u, &po),
+        }
+        .map_err(|e| js_error(&e))?;
         to_js(&PssSetReport::new(&u, &set))
     }
 

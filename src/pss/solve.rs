@@ -152,6 +152,11 @@ impl AlphaScan {
         })
     }
 
+    /// Whether this scan was prepared for the alpha range and step of `po`.
+    pub fn matches(&self, po: &PssOptions) -> bool {
+        self.alpha_range_deg == po.alpha_range_deg && self.alpha_step_deg == po.alpha_step_deg
+    }
+
     /// Values of `f` at the samples and its one-sided slopes (right, left).
     fn sample(&self, f: &dyn Fn(&Coeffs, f64) -> f64) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
         let n = self.grid.len();
@@ -191,7 +196,7 @@ pub fn find_all_in(
     po: &PssOptions,
 ) -> Result<PssSet> {
     po.validate()?;
-    if sc.alpha_range_deg != po.alpha_range_deg || sc.alpha_step_deg != po.alpha_step_deg {
+    if !sc.matches(po) {
         return Err(Error::option(
             "alpha scan",
             "was prepared for another alpha range or step",

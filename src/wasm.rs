@@ -360,18 +360,13 @@ impl JsAircraft {
         let (mo, po, u) = self.options(&a)?;
         let m = &self.inner.model;
         let mut cache = self.scan.borrow_mut();
-        let fresh = match cache.as_ref() {
-            Some(sc) => !sc.matches(&po),
-            None => true,
-        };
-        if fresh {
+        if !cache.as_ref().is_some_and(|sc| sc.matches(&po)) {
             *cache = Some(crate::pss::AlphaScan::new(m, &po).map_err(|e| js_error(&e))?);
         }
-        let set = match cache.as_ref() {
-            Some(sc) => crate::pss::find_all_in(sc, m, &mo, &u, &po),
-            None => crate::pss::find_all(m, &mo, &u, &po),
-        }
-        .map_err(|e| js_error(&e))?;
+        let Some(sc) = cache.as_ref() else {
+            return Err(js_error(&Error::option("findAll", "no alpha scan")));
+        };
+        let set = crate::pss::find_all_in(sc, m, &mo, &u, &po).map_err(|e| js_error(&e))?;
         to_js(&PssSetReport::new(&u, &set))
     }
 

@@ -206,7 +206,10 @@ pub fn sweep(
     };
 
     // the basic solution: at zero swept control, the smallest |p|, stable preferred
-    let zero_set = pss::find_all_in(&scan, model, mopts, &pb.controls(0.0), &so.pss)?.states;
+    let zero_set = match lam.iter().position(|l| *l == 0.0) {
+        Some(k) => sets[k].clone(),
+        None => pss::find_all_in(&scan, model, mopts, &pb.controls(0.0), &so.pss)?.states,
+    };
     let basic_seed = basic_of(&zero_set).map(|p| Problem::pack(&p.state, 0.0));
 
     let mut paths: Vec<(Path, bool)> = Vec::new();

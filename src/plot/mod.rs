@@ -42,6 +42,22 @@ pub const MAX_SIDE: u32 = 4000;
 pub const MAX_SERIES: usize = 64;
 pub const MAX_POINTS: usize = 200_000;
 pub const MAX_REF_LINES: usize = 32;
+pub const MAX_CELLS: usize = 250_000;
+pub const MAX_SHADES: usize = 8;
+
+/// Light fills for map cells (categories of a grid), colour-blind-safe and
+/// pale enough that the palette's curves stay readable on top: light grey,
+/// pale blue, pale green, pale orange, pale purple, pale sky, mid grey, pale yellow.
+pub const SHADES: [(u8, u8, u8); MAX_SHADES] = [
+    (0xEE, 0xEE, 0xEE),
+    (0xB9, 0xD3, 0xEA),
+    (0xB3, 0xE0, 0xD3),
+    (0xF7, 0xD9, 0x9F),
+    (0xEB, 0xC6, 0xDB),
+    (0xCF, 0xE8, 0xF8),
+    (0xBD, 0xBD, 0xBD),
+    (0xFA, 0xF4, 0xB8),
+];
 
 /// How a series is stroked.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -80,6 +96,45 @@ pub struct RefLine {
     pub label: Option<String>,
 }
 
+/// A filled rectangle of a map (one grid cell), in data coordinates.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Cell {
+    /// Centre.
+    pub x: f64,
+    pub y: f64,
+    /// Full width and height.
+    pub w: f64,
+    pub h: f64,
+    /// Index into [`SHADES`].
+    pub shade: usize,
+}
+
+/// A legend entry for a shade of the cells.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ShadeName {
+    pub shade: usize,
+    pub name: String,
+}
+
+/// Where the plot area sits in the picture and which data range it shows,
+/// so that the page can map a pointer position to data coordinates
+/// (`x = x_min + (px - left) / (right - left) * (x_max - x_min)`, y upwards from `bottom`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Frame {
+    pub width: u32,
+    pub height: u32,
+    pub left: i32,
+    pub right: i32,
+    pub top: i32,
+    pub bottom: i32,
+    pub x_min: f64,
+    pub x_max: f64,
+    pub y_min: f64,
+    pub y_max: f64,
+}
+
 /// Everything one line plot needs.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -101,6 +156,12 @@ pub struct PlotSpec {
     pub x_range: Option<(f64, f64)>,
     #[serde(default)]
     pub y_range: Option<(f64, f64)>,
+    /// Filled cells drawn under the grid lines and curves (maps).
+    #[serde(default)]
+    pub cells: Vec<Cell>,
+    /// Legend entries of the cell shades.
+    #[serde(default)]
+    pub shade_names: Vec<ShadeName>,
 }
 
 fn default_width() -> u32 {
@@ -123,6 +184,8 @@ impl PlotSpec {
             ref_lines: Vec::new(),
             x_range: None,
             y_range: None,
+            cells: Vec::new(),
+            shade_names: Vec::new(),
         }
     }
 
@@ -155,6 +218,20 @@ impl PlotSpec {
                 what: "plot reference lines",
                 limit: MAX_REF_LINES,
                 requested: self.ref_lines.len(),
+            });
+        }
+        if self.cells.len() > MAX_CELLS {
+            return Err(Error::LimitExceeded {
+                what: "plot cells",
+                limit: MAX_CELLS,
+                requested: self.cells.len(),
+            });
+        }
+        if self.shade_names.len() > MAX_SHADES {
+            return Err(Error::LimitExceeded {
+                what: "plot shade names",
+                limit: MAX_SHADES,
+                requested: self.shade_names.len(),
             });
         }
         for (name, r) in [
@@ -452,13 +529,18 @@ fn clip_piece(piece: &[(f64, f64)], xr: (f64, f64), yr: (f64, f64)) -> Vec<Vec<(
 
 /// Draw `spec` as a standalone SVG document.
 pub fn line_plot_svg(spec: &PlotSpec) -> Result<String, Error> {
+    line_plot(spec).map(|(svg, _)| svg)
+}
+
+/// [`line_plot_svg`] and the plot's [`Frame`].
+pub fn line_plot(spec: &PlotSpec) -> Result<(String, Frame), Error> {
     spec.validate()?;
     let mut svg = String::new();
-    let texts = {
+    let (texts, frame) = {
         let root = SVGBackend::with_string(&mut svg, (spec.width, spec.height)).into_drawing_area();
-        let texts = draw(spec, &root)?;
+        let drawn = draw(spec, &root)?;
         root.present().map_err(plot_error)?;
-        texts
+        drawn
     };
     let Some(end) = svg.rfind("</svg>") else {
         return Err(plot_error("the SVG backend wrote no closing tag"));
@@ -469,7 +551,7 @@ pub fn line_plot_svg(spec: &PlotSpec) -> Result<String, Error> {
     }
     layer.push_str("</g>\n");
     svg.insert_str(end, &layer);
-    Ok(svg)
+    Ok((svg, frame))
 }
 
 const GRID: RGBColor = RGBColor(0xE4, 0xE4, 0xE4);
@@ -479,10 +561,25 @@ const REF: RGBColor = RGBColor(0x77, 0x77, 0x77);
 fn draw(
     spec: &PlotSpec,
     root: &DrawingArea<SVGBackend<'_>, Shift>,
-) -> Result<Vec<TextItem>, Error> {
+) -> Result<(Vec<TextItem>, Frame), Error> {
     let mut texts = Vec::new();
     root.fill(&WHITE).map_err(plot_error)?;
-    let all = || spec.series.iter().flat_map(|s| s.points.iter());
+    let cell_corners: Vec<(f64, f64)> = spec
+        .cells
+        .iter()
+        .flat_map(|c| {
+            [
+                (c.x - 0.5 * c.w, c.y - 0.5 * c.h),
+                (c.x + 0.5 * c.w, c.y + 0.5 * c.h),
+            ]
+        })
+        .collect();
+    let all = || {
+        spec.series
+            .iter()
+            .flat_map(|s| s.points.iter())
+            .chain(cell_corners.iter())
+    };
     let x_range = spec
         .x_range
         .unwrap_or_else(|| auto_range(all().filter(|p| usable(p.1)).map(|p| p.0)));
@@ -508,6 +605,38 @@ fn draw(
     let area = chart.plotting_area();
     let (px, py) = area.get_pixel_range();
     let at = |x: f64, y: f64| chart.backend_coord(&(x, y));
+    let frame = Frame {
+        width: spec.width,
+        height: spec.height,
+        left: px.start,
+        right: px.end,
+        top: py.start,
+        bottom: py.end,
+        x_min: x_range.0,
+        x_max: x_range.1,
+        y_min: y_range.0,
+        y_max: y_range.1,
+    };
+
+    // Map cells, clipped to the plot area.
+    for c in &spec.cells {
+        let (x0, x1) = (c.x - 0.5 * c.w, c.x + 0.5 * c.w);
+        let (y0, y1) = (c.y - 0.5 * c.h, c.y + 0.5 * c.h);
+        if !([x0, x1, y0, y1].iter().all(|v| usable(*v)) && x1 > x0 && y1 > y0) {
+            continue;
+        }
+        let (x0, x1) = (x0.max(x_range.0), x1.min(x_range.1));
+        let (y0, y1) = (y0.max(y_range.0), y1.min(y_range.1));
+        if x1 <= x0 || y1 <= y0 {
+            continue;
+        }
+        let (r, g, b) = SHADES[c.shade % MAX_SHADES];
+        root.draw(&Rectangle::new(
+            [at(x0, y1), at(x1, y0)],
+            RGBColor(r, g, b).filled(),
+        ))
+        .map_err(plot_error)?;
+    }
 
     // Grid, ticks and tick labels.
     let (xt, xstep) = nice_ticks(x_range.0, x_range.1, ((w - 90) / 80).clamp(2, 10) as usize);
@@ -591,7 +720,14 @@ fn draw(
     }
 
     // Series.
-    let mut legend = Vec::new();
+    let mut legend: Vec<(&str, Option<LineStyle>, RGBColor)> = spec
+        .shade_names
+        .iter()
+        .map(|n| {
+            let (r, g, b) = SHADES[n.shade % MAX_SHADES];
+            (n.name.as_str(), None, RGBColor(r, g, b))
+        })
+        .collect();
     for (i, s) in spec.series.iter().enumerate() {
         let colour = series_colour(i, s.colour);
         let style = colour.stroke_width(2);
@@ -616,7 +752,7 @@ fn draw(
             .map_err(plot_error)?;
         }
         if !s.name.is_empty() {
-            legend.push((s.name.as_str(), s.style, colour));
+            legend.push((s.name.as_str(), Some(s.style), colour));
         }
         if let Some(label) = &s.label {
             // At the middle point of the longest visible piece.
@@ -697,17 +833,23 @@ fn draw(
             let seg = vec![(x0 + 8, y), (x0 + 32, y)];
             let style = colour.stroke_width(2);
             match kind {
-                LineStyle::Solid => root.draw(&PathElement::new(seg, style)),
-                LineStyle::Dashed => root.draw(&DashedPathElement::new(seg, 6, 4, style)),
-                LineStyle::Dotted => root.draw(&DottedPathElement::new(seg, 0, 6, move |c| {
-                    Circle::new(c, 1.5, colour.filled())
-                })),
+                None => root.draw(&Rectangle::new(
+                    [(x0 + 12, y - 6), (x0 + 28, y + 6)],
+                    colour.filled(),
+                )),
+                Some(LineStyle::Solid) => root.draw(&PathElement::new(seg, style)),
+                Some(LineStyle::Dashed) => root.draw(&DashedPathElement::new(seg, 6, 4, style)),
+                Some(LineStyle::Dotted) => {
+                    root.draw(&DottedPathElement::new(seg, 0, 6, move |c| {
+                        Circle::new(c, 1.5, colour.filled())
+                    }))
+                }
             }
             .map_err(plot_error)?;
             texts.push(TextItem::new(x0 + 38, y + 4, name, 12, "start"));
         }
     }
-    Ok(texts)
+    Ok((texts, frame))
 }
 
 #[cfg(test)]
@@ -961,5 +1103,34 @@ mod tests {
         .expect("json");
         assert_eq!(s.width, 640);
         assert_eq!(s.series[0].style, LineStyle::Dashed);
+    }
+
+    #[test]
+    fn frame_maps_data_to_pixels_and_cells_are_filled() {
+        let mut s = PlotSpec::new("map", "da (deg)", "de (deg)");
+        s.x_range = Some((0.0, 10.0));
+        s.y_range = Some((-5.0, 5.0));
+        s.cells.push(Cell {
+            x: 2.0,
+            y: 0.0,
+            w: 1.0,
+            h: 1.0,
+            shade: 1,
+        });
+        s.shade_names.push(ShadeName {
+            shade: 1,
+            name: "basic exists".into(),
+        });
+        let (svg, f) = line_plot(&s).expect("plot");
+        assert!(f.left < f.right && f.top < f.bottom, "{f:?}");
+        assert_eq!((f.x_min, f.x_max, f.y_min, f.y_max), (0.0, 10.0, -5.0, 5.0));
+        assert!(f.right <= s.width as i32 && f.bottom <= s.height as i32);
+        assert!(svg.to_uppercase().contains("#B9D3EA"), "no cell fill");
+        assert!(svg.contains("basic exists"));
+        // a cell outside the range is clipped away entirely
+        s.cells[0].x = 50.0;
+        let (svg, _) = line_plot(&s).expect("plot");
+        let fills = svg.to_uppercase().matches("#B9D3EA").count();
+        assert_eq!(fills, 1, "only the legend swatch remains");
     }
 }

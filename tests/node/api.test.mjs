@@ -4,28 +4,13 @@ import { test, before } from "node:test";
 import assert from "node:assert/strict";
 import { readFile } from "node:fs/promises";
 
-const pkg = new URL("../../www/pkg/", import.meta.url);
+import { loadWasm, throwsKind } from "./support.mjs";
+
 let jc;
 
 before(async () => {
-  jc = await import(new URL("jumpcalc.js", pkg));
-  const bytes = await readFile(new URL("jumpcalc_bg.wasm", pkg));
-  await jc.default({ module_or_path: bytes });
+  jc = await loadWasm();
 });
-
-/** Call f, expect it to throw a JS Error with the given name; return the error. */
-function throwsKind(f, name) {
-  let err;
-  try {
-    f();
-  } catch (e) {
-    err = e;
-  }
-  assert.ok(err instanceof Error, `expected an Error to be thrown, got ${err}`);
-  assert.equal(err.name, name, `error name (message: ${err.message})`);
-  assert.ok(err.message.length > 0, "error has a message");
-  return err;
-}
 
 test("version matches Cargo.toml", async () => {
   const toml = await readFile(new URL("../../Cargo.toml", import.meta.url), "utf8");

@@ -1,0 +1,125 @@
+//! The browser binding (wasm32 only): the one module that names
+//! wasm-bindgen, js-sys and serde-wasm-bindgen.
+//!
+//! Conventions, for every exported function:
+//! - inputs are plain JS values (strings, numbers, plain objects), decoded
+//!   with serde-wasm-bindgen; outputs are plain JS objects or strings;
+//! - every failure is thrown as a JS `Error` whose `name` is
+//!   [`Error::kind`] and whose `message` is the error's `Display`;
+//! - nothing here unwraps: no input can cause a panic.
+//!
+//! Adding a solver entry point is one function: decode the options with
+//! [`from_js`], call the core, return [`to_js`] of the result.
+//!
+//! Submodules: `aircraft` (the `Aircraft` class: loading, summary,
+//! derivatives, CSV import, parameter scaling), `analysis` (PSS, sweeps,
+//! maps, sensitivity, comparison), `sim` (time histories), `plot` (SVG).
+
+mod aircraft;
+mod analysis;
+mod plot;
+mod sim;
+
+pub use aircraft::JsAircraft;
+
+use serde::{de::DeserializeOwned, Serialize};
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+
+use crate::{presets, Error};
+
+/// A `jumpcalc::Error` as a JS `Error` (name = kind, message = Display).
+fn js_error(e: &Error) -> JsValue {
+    let err = js_sys::Error::new(&e.to_string());
+    err.set_name(e.kind());
+    err.into()
+}
+
+/// Decode a JS value into a Rust type; a shape mismatch is an `InvalidOption`.
+fn from_js<T: DeserializeOwned>(what: &str, value: JsValue) -> Result<T, JsValue> {
+    serde_wasm_bindgen::from_value(value).map_err(|e| js_error(&Error::option(what, e.to_string())))
+}
+
+/// serde-wasm-bindgen ignores `deny_unknown_fields`, so typos in option
+/// objects are caught here: every own key of `value` (when it is a plain
+/// object) must be in `allowed`.
+fn check_keys(value: &JsValue, path: &str, allowed: &[&str]) -> Result<(), JsValue> {
+    let Some(obj) = value.dyn_ref::<js_sys::Object>() else {
+        return Ok(()); // not an object: the decoder reports the type error
+    };
+    if js_sys::Array::is_array(value) {
+        return Ok(());
+    }
+    for key in js_sys::Object::keys(obj).iter() {
+        let key = key.as_string().unwrap_or_default();
+        if !allowed.contains(&key.as_str()) {
+            return Err(js_error(&Error::UnknownField {
+                field: format!("{path}.{key}"),
+                expected: allowed.join(", "),
+            }));
+        }
+    }
+    Ok(())
+}
+
+/// [`check_keys`] on every element of the array `obj[field]`, if it is one.
+fn check_array_keys(
+    obj: &JsValue,
+    path: &str,
+    field: &str,
+    allowed: &[&str],
+) -> Result<(), JsValue> {
+    let Ok(items) = js_sys::Reflect::get(obj, &JsValue::from_str(field)) else {
+        return Ok(());
+    };
+    if !js_sys::Array::is_array(&items) {
+        return Ok(());
+    }
+    for (i, item) in js_sys::Array::from(&items).iter().enumerate() {
+        check_keys(&item, &format!("{path}.{field}[{i}]"), allowed)?;
+    }
+    Ok(())
+}
+
+/// Encode a Rust value as a plain JS object (maps as objects, not `Map`).
+fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsValue> {
+    let ser = serde_wasm_bindgen::Serializer::json_compatible();
+    value
+        .serialize(&ser)
+        .map_err(|e| js_error(&Error::option("result", e.to_string())))
+}
+
+/// The crate version, e.g. "0.1.0".
+#[wasm_bindgen]
+pub fn version() -> String {
+    env!("CARGO_PKG_VERSION").to_string()
+}
+
+/// Names of the built-in aircraft, the default first.
+#[wasm_bindgen(js_name = presetNames)]
+pub fn preset_names() -> Vec<String> {
+    presets::preset_names()
+        .iter()
+        .map(|s| s.to_string())
+        .collect()
+}
+
+/// Name of the default built-in aircraft.
+#[wasm_bindgen(js_name = defaultPreset)]
+pub fn default_preset() -> String {
+    presets::DEFAULT_PRESET.to_string()
+}
+
+/// The JSON text of a built-in aircraft (throws `InvalidOption` for an unknown name).
+#[wasm_bindgen(js_name = presetText)]
+pub fn preset_text(name: &str) -> Result<String, JsValue> {
+    presets::preset(name).map(str::to_string).ok_or_else(|| {
+        js_error(&Error::option(
+            "preset",
+            format!(
+                "no built-in aircraft named {name:?} (known: {})",
+                presets::preset_names().join(", ")
+            ),
+        ))
+    })
+}

@@ -1,12 +1,19 @@
 #!/usr/bin/env python3
-"""Inline www/{index.html, style.css, app.js, pkg/*} into one HTML file.
+"""Inline the page (www/) into one HTML file that works from file:// offline.
 
-The wasm-bindgen glue (an ES module) and app.js are joined into one inline
-module script: the glue's `export` keywords are dropped and app.js's import
-line is replaced by a namespace object. The wasm goes into a non-executable
-<script type="application/wasm-base64"> data block that app.js decodes. The
-page's CSP is replaced by one that allows exactly these inline blocks by
-their SHA-256 hashes (no 'unsafe-inline', no 'unsafe-eval').
+The page is a small graph of ES modules (www/app.js and www/js/*.js) plus
+the wasm-bindgen glue (www/pkg/jumpcalc.js) and the wasm. Two bundles are
+made by concatenation, dependencies first: the page's (inline module
+script) and the worker's (www/js/worker.js; a non-executable text block that
+the page turns into a Blob-URL worker). In each, the glue's `export`
+keywords are dropped, the glue import line `import init, * as jc from
+".../pkg/jumpcalc.js";` becomes a namespace object, local `import` lines go,
+and `export` keywords of the modules are dropped. The modules share one
+block scope, so a top-level name defined twice fails the build. The wasm
+goes into a non-executable base64 block that the page compiles once and
+posts to the workers. The page's CSP is replaced by one that allows exactly
+the inline blocks by their SHA-256 hashes (no 'unsafe-inline', no
+'unsafe-eval') and Blob-URL workers.
 Usage: build-offline.py WWW_DIR OUT_FILE
 """
 import base64
@@ -15,7 +22,9 @@ import pathlib
 import re
 import sys
 
-APP_IMPORT = 'import init, * as jc from "./pkg/jumpcalc.js";'
+GLUE_IMPORT = re.compile(r'^import init, \* as jc from "(?:\./|\.\./)pkg/jumpcalc\.js";$', re.M)
+LOCAL_IMPORT = re.compile(r'^import\s+(?:\{[^}]*\}|[\w$]+)\s+from\s+"(\.{1,2}/[^"]+)";[ \t]*$', re.M)
+TOP_DECL = re.compile(r"^(?:export\s+)?(?:async\s+)?(?:function\*?|class|const|let|var)\s+([A-Za-z_$][\w$]*)", re.M)
 
 
 def fail(msg):
@@ -40,6 +49,48 @@ def transform_glue(glue):
     return glue
 
 
+def bundle(entry):
+    """The modules reachable from `entry` (a Path), dependencies first, as one script body."""
+    order, seen, stack = [], set(), []
+
+    def visit(path):
+        path = path.resolve()
+        if path in seen:
+            return
+        if path in stack:
+            fail(f"import cycle through {path.name}")
+        stack.append(path)
+        text = path.read_text()
+        for m in LOCAL_IMPORT.finditer(text):
+            visit(path.parent / m.group(1))
+        stack.pop()
+        seen.add(path)
+        order.append((path, text))
+
+    visit(entry)
+    names, parts = {}, []
+    for path, text in order:
+        if re.search(r"\bimport\s*\(", text):
+            fail(f"{path.name}: dynamic import() cannot be bundled")
+        text = GLUE_IMPORT.sub("const init = __jc.default;\nconst jc = __jc;", text)
+        text = LOCAL_IMPORT.sub("", text)
+        if re.search(r"^\s*import\b", text, flags=re.M):
+            fail(f"{path.name}: an import this script does not handle")
+        text = re.sub(r"^export\s+\{[^}]*\};?[ \t]*$", "", text, flags=re.M)
+        text = re.sub(r"^export\s+(?=(?:async\s+)?(?:function|class|const|let|var)\b)", "", text, flags=re.M)
+        if re.search(r"^\s*export\b", text, flags=re.M):
+            fail(f"{path.name}: an export this script does not handle")
+        for m in TOP_DECL.finditer(text):
+            n = m.group(1)
+            if n in ("init", "jc") and "__jc" in m.group(0):
+                continue
+            if n in names and names[n] != path.name:
+                fail(f"top-level name {n!r} is defined in both {names[n]} and {path.name}")
+            names[n] = path.name
+        parts.append(f"// ---- {path.name}\n{text}")
+    return "\n".join(parts)
+
+
 def sha256(text):
     return "'sha256-" + base64.b64encode(hashlib.sha256(text.encode()).digest()).decode() + "'"
 
@@ -51,17 +102,20 @@ def main():
     out = pathlib.Path(sys.argv[2])
     html = (www / "index.html").read_text()
     css = (www / "style.css").read_text()
-    app = (www / "app.js").read_text()
-    glue = (www / "pkg" / "jumpcalc.js").read_text()
+    glue = transform_glue((www / "pkg" / "jumpcalc.js").read_text())
     wasm = (www / "pkg" / "jumpcalc_bg.wasm").read_bytes()
 
-    if APP_IMPORT not in app:
-        fail(f"app.js no longer starts with {APP_IMPORT!r}")
-    app = app.replace(APP_IMPORT, "const init = __jc.default;\nconst jc = __jc;", 1)
-    # app.js in a block so that its names cannot clash with the glue's.
-    script = "\n" + transform_glue(glue) + "\n// ---- app.js\n{\n" + app + "\n}\n"
-    if "</script" in script.lower():
-        fail("inline script contains </script")
+    # The page's modules in one block so that their names cannot clash with the glue's.
+    script = "\n" + glue + "\n{\n" + bundle(www / "app.js") + "\n}\n"
+    # Chromium refuses module workers from blob: URLs of a file:// page, so the
+    # worker bundle is a classic script: no import/export, and no import.meta.
+    worker = "\n" + glue + "\n{\n" + bundle(www / "js" / "worker.js") + "\n}\n"
+    worker = worker.replace("import.meta.url", "self.location.href")
+    if "import.meta" in worker:
+        fail("worker script uses import.meta beyond import.meta.url")
+    for name, text in (("inline script", script), ("worker script", worker)):
+        if "</script" in text.lower():
+            fail(f"{name} contains </script")
     style = "\n" + css + "\n"
     if "</style" in style.lower():
         fail("inline style contains </style")
@@ -69,6 +123,7 @@ def main():
     csp = (
         "default-src 'none'; "
         f"script-src {sha256(script)} 'wasm-unsafe-eval'; "
+        "worker-src blob:; "
         f"style-src {sha256(style)}; "
         "img-src data: blob:; object-src 'none'; base-uri 'none'; form-action 'none'"
     )
@@ -81,6 +136,7 @@ def main():
         (
             r'<script type="module" src="app.js"></script>',
             f'<script type="application/wasm-base64" id="jumpcalc-wasm">\n{wrapped}\n</script>\n'
+            f'<script type="text/plain" id="jumpcalc-worker-src">{worker}</script>\n'
             f'<script type="module">{script}</script>',
         ),
     ]

@@ -1,0 +1,301 @@
+// The branch-diagram panel: p, alpha and beta of every PSS against the swept
+// control (the paper's Figs. 3-5), the critical inputs, a readout of the
+// state and eigenvalues under the pointer, and the simulated trajectory.
+import { $, el, setStatus, errorParts, fmt, shorten, num, perFrame } from "./dom.js";
+import { PlotView } from "./plots.js";
+import { plotExports, sweepCsv, criticalCsv, json } from "./exports.js";
+
+const STYLE_OF = { stable: "solid", oscillatory: "dashed", divergent: "dotted" };
+const LEGEND_OF = { stable: "stable", oscillatory: "oscillatory (unstable)", divergent: "divergent (unstable)" };
+export const CONTROL_NAME = { da: "aileron", de: "elevator", dr: "rudder" };
+const SWEPT_KEY = { aileron: "da", elevator: "de", rudder: "dr" };
+const VARS = [
+  { key: "p_radps", plot: "branch-plot", label: "roll rate p (rad/s)", name: "p", height: 420, width: 900 },
+  { key: "alpha_deg", plot: "branch-plot-alpha", label: "angle of attack \u03b1 (deg)", name: "alpha", height: 300, width: 520 },
+  { key: "beta_deg", plot: "branch-plot-beta", label: "sideslip \u03b2 (deg)", name: "beta", height: 300, width: 520 },
+];
+
+/**
+ * Split each curve into runs of equal stability, one plot series per run
+ * (colour = curve, line style = stability), plus point-less series that
+ * only make the legend of the three styles.
+ */
+export function branchSeries(report, key, opts = {}) {
+  const series = [];
+  const seen = new Set();
+  report.curves.forEach((curve, ci) => {
+    let run = null;
+    const runs = [];
+    for (const pt of curve.points) {
+      const xy = [pt.control_deg, pt[key]];
+      seen.add(pt.stability);
+      if (!run || run.stability !== pt.stability) {
+        if (run) run.points.push(xy); // join the runs at the change
+        run = { stability: pt.stability, points: [xy] };
+        runs.push(run);
+      } else {
+        run.points.push(xy);
+      }
+    }
+    const longest = runs.reduce((a, b) => (!a || b.points.length > a.points.length ? b : a), null);
+    for (const r of runs) {
+      series.push({
+        name: "",
+        points: r.points,
+        style: opts.style ?? STYLE_OF[r.stability] ?? "solid",
+        colour: opts.colour ?? ci % 6,
+        label: r === longest ? `${opts.prefix ?? ""}${curve.number}` : null,
+      });
+    }
+  });
+  if (!opts.noLegend) {
+    for (const st of ["stable", "oscillatory", "divergent"]) {
+      if (seen.has(st)) series.push({ name: LEGEND_OF[st], points: [], style: STYLE_OF[st], colour: 6 });
+    }
+  }
+  return series;
+}
+
+function eigenText(ev) {
+  return ev
+    .map((e) => (Math.abs(e.im_radps) < 1e-12 ? fmt(e.re_per_s, 3) : `${fmt(e.re_per_s, 3)} ${e.im_radps < 0 ? "\u2212" : "+"} ${fmt(Math.abs(e.im_radps), 3)}i`))
+    .join(", ");
+}
+
+export class BranchPanel {
+  constructor(app) {
+    this.app = app;
+    this.report = null;
+    this.args = null;
+    this.trajectory = null;
+    this.pinned = null;
+    this.first = true;
+    this.views = VARS.map(
+      (v) => new PlotView($(v.plot), { name: `branch-${v.name}`, onPointer: (e) => this.pointer(v, e) }),
+    );
+    plotExports(
+      $("branch-exports"),
+      () => `${this.app.label()}-branch`,
+      VARS.map((v, i) => [v.name, this.views[i]]),
+      [
+        { label: "curves CSV", make: () => this.report && { suffix: "-curves.csv", text: sweepCsv(this.report), type: "text/csv" } },
+        { label: "critical inputs CSV", make: () => this.report && { suffix: "-critical.csv", text: criticalCsv(this.report), type: "text/csv" } },
+        { label: "JSON", make: () => this.report && { suffix: ".json", text: json({ settings: this.args, result: this.report }), type: "application/json" } },
+      ],
+    );
+    const live = perFrame(() => this.run());
+    const de = $("sw-de");
+    const slider = $("sw-de-slider");
+    slider.addEventListener("input", () => {
+      de.value = slider.value;
+      live();
+    });
+    de.addEventListener("input", () => {
+      if (Number.isFinite(de.valueAsNumber)) slider.value = String(de.valueAsNumber);
+      live();
+    });
+    $("sw-dr").addEventListener("input", live);
+    for (const id of ["sw-swept", "sw-qr", "sw-gravity"]) $(id).addEventListener("change", () => this.run());
+    $("sweep-form").addEventListener("submit", (e) => {
+      e.preventDefault();
+      this.run();
+    });
+    $("sw-cancel").addEventListener("click", () => this.app.live.cancel());
+  }
+
+  /** The settings of the form (workspace "sweep" section). */
+  settings() {
+    return {
+      swept: $("sw-swept").value,
+      de_deg: num("sw-de"),
+      dr_deg: num("sw-dr", 0),
+      from_deg: num("sw-from"),
+      to_deg: num("sw-to"),
+      step_deg: num("sw-step"),
+      qr_term: $("sw-qr").checked,
+      gravity: $("sw-gravity").value,
+      alpha_min_deg: num("sw-amin"),
+      alpha_max_deg: num("sw-amax"),
+    };
+  }
+
+  applySettings(s) {
+    const set = (id, v) => {
+      if (v !== undefined && v !== null) $(id).value = String(v);
+    };
+    set("sw-swept", s.swept);
+    set("sw-de", s.de_deg);
+    set("sw-de-slider", s.de_deg);
+    set("sw-dr", s.dr_deg);
+    set("sw-from", s.from_deg);
+    set("sw-to", s.to_deg);
+    set("sw-step", s.step_deg);
+    set("sw-gravity", s.gravity ?? "");
+    set("sw-amin", s.alpha_min_deg);
+    set("sw-amax", s.alpha_max_deg);
+    if (typeof s.qr_term === "boolean") $("sw-qr").checked = s.qr_term;
+  }
+
+  /** The binding's sweep arguments of the current settings. */
+  sweepArgs() {
+    const s = this.settings();
+    const args = {
+      de_deg: s.de_deg,
+      dr_deg: s.dr_deg,
+      swept: s.swept,
+      from_deg: s.from_deg,
+      to_deg: s.to_deg,
+      step_deg: s.step_deg,
+      qr_term: s.qr_term,
+      alpha_range_deg: [s.alpha_min_deg, s.alpha_max_deg],
+    };
+    if (s.gravity) args.gravity = s.gravity;
+    return args;
+  }
+
+  async run() {
+    if (!this.app.hasAircraft()) return;
+    const args = this.sweepArgs();
+    setStatus("branch-status", "busy", ["Computing the branch diagram\u2026"]);
+    $("sw-cancel").disabled = false;
+    const t0 = performance.now();
+    let report;
+    try {
+      report = await this.app.live.latest("sweep", "sweep", args);
+    } catch (err) {
+      if (err.name === "Superseded") return;
+      $("sw-cancel").disabled = true;
+      if (err.name === "Cancelled") {
+        setStatus("branch-status", "info", ["Cancelled; the diagram shows the last completed computation."]);
+        return;
+      }
+      setStatus("branch-status", "error", errorParts("Branch diagram failed", err));
+      return;
+    }
+    $("sw-cancel").disabled = true;
+    this.report = report;
+    this.args = args;
+    this.pinned = null;
+    this.draw();
+    const ms = performance.now() - t0;
+    const n = report.curves.length;
+    setStatus("branch-status", "ok", [
+      `${n} curve${n === 1 ? "" : "s"}, ${report.critical.jumps.length} jump(s); computed in ${Math.round(ms)} ms.`,
+    ]);
+    document.body.dataset.sweep = String(n);
+    if (this.first) {
+      this.first = false;
+      document.body.dataset.firstDiagramMs = String(Math.round(performance.now()));
+    }
+    this.app.changed();
+  }
+
+  setTrajectory(t) {
+    this.trajectory = t;
+    if (this.report) this.draw();
+  }
+
+  draw() {
+    const r = this.report;
+    const a = this.args;
+    const c = r.swept_control;
+    const fixed = c === "da" ? `\u03b4e = ${a.de_deg} deg` : c === "de" ? `\u03b4a = 0 deg` : `\u03b4e = ${a.de_deg} deg`;
+    const extra = `${a.dr_deg && c !== "dr" ? `, \u03b4r = ${a.dr_deg} deg` : ""}${a.qr_term ? ", qr term kept" : ""}`;
+    VARS.forEach((v, i) => {
+      const series = branchSeries(r, v.key);
+      const t = this.trajectory;
+      if (t && t.control === c) {
+        series.push({ name: "simulated trajectory", points: t.points(v.key), style: "solid", colour: 6 });
+      }
+      this.views[i].render({
+        title: i === 0 ? `${shorten(this.app.label(), 50)}: ${fixed}${extra}` : `${v.name} against ${CONTROL_NAME[c]}`,
+        x_label: `${CONTROL_NAME[c] ?? c} deflection \u03b4${c.slice(1)} (deg)`,
+        y_label: v.label,
+        width: v.width,
+        height: v.height,
+        series,
+        ref_lines: [{ y: 0 }],
+      });
+    });
+    this.renderCritical();
+  }
+
+  /** Nearest branch point (in pixels of view i) to the pointer, or null. */
+  nearest(v, view, e) {
+    let best = null;
+    for (const curve of this.report.curves) {
+      for (const p of curve.points) {
+        const q = view.toPixels(p.control_deg, p[v.key]);
+        const d = Math.hypot(q.px - e.px, q.py - e.py);
+        if (!best || d < best.d) best = { d, curve, p };
+      }
+    }
+    return best && best.d < 25 ? best : null;
+  }
+
+  pointer(v, e) {
+    if (!this.report) return;
+    const view = this.views[VARS.indexOf(v)];
+    if (!e) {
+      if (!this.pinned) this.showPoint(null);
+      return;
+    }
+    const hit = this.nearest(v, view, e);
+    if (e.click) this.pinned = hit;
+    if (e.click || !this.pinned) this.showPoint(hit);
+  }
+
+  showPoint(hit) {
+    const box = $("branch-readout");
+    VARS.forEach((v, i) => this.views[i].mark(hit ? hit.p.control_deg : null, hit ? hit.p[v.key] : null));
+    if (!hit) {
+      box.hidden = true;
+      return;
+    }
+    const p = hit.p;
+    const c = this.report.swept_control;
+    box.hidden = false;
+    box.replaceChildren(
+      el("strong", { textContent: `Curve ${hit.curve.number}${hit.curve.basic ? " (basic)" : ""} at \u03b4${c.slice(1)} = ${fmt(p.control_deg)} deg: ` }),
+      `p = ${fmt(p.p_radps, 3)}, q = ${fmt(p.q_radps, 3)}, r = ${fmt(p.r_radps, 3)} rad/s; \u03b1 = ${fmt(p.alpha_deg)} deg, \u03b2 = ${fmt(p.beta_deg)} deg; ${p.stability}` +
+        `${p.potential_attractor ? " (potential attractor)" : ""}. Eigenvalues (1/s): ${eigenText(p.eigenvalues)}.` +
+        `${this.pinned ? " (kept; click elsewhere to release)" : ""}`,
+    );
+  }
+
+  renderCritical() {
+    const report = this.report;
+    const c = CONTROL_NAME[report.swept_control] ?? report.swept_control;
+    const sym = `\u03b4${report.swept_control.slice(1)}`;
+    const items = [];
+    for (const j of report.critical.jumps) {
+      const dests = j.destinations
+        .map(([n, s]) => `curve ${n} (p = ${fmt(s.p_radps)} rad/s, \u03b1 = ${fmt(s.alpha_deg, 1)} deg, ${s.stability})`)
+        .join("; ");
+      items.push(
+        `Jump at ${sym} = ${fmt(j.control_deg)} deg: the basic solution ends (p = ${fmt(j.basic_at_fold.p_radps)} rad/s)` +
+          (dests ? `; candidate destinations: ${dests}` : "; no stable destination found"),
+      );
+    }
+    if (report.critical.jumps.length === 0) items.push(`No jump of the basic solution in this ${c} range.`);
+    const ca = report.critical.closest_approach;
+    if (ca) {
+      items.push(`Closest approach of the basic solution to another PSS: curve ${ca.other_curve} at ${sym} = ${fmt(ca.control_deg)} deg (distance ${fmt(ca.distance, 3)}).`);
+    }
+    for (const s of report.critical.stability_changes) {
+      items.push(`Stability change on curve ${s.curve} at ${sym} = ${fmt(s.control_deg)} deg: ${s.from} \u2192 ${s.to}${s.frequency_radps ? ` (${fmt(s.frequency_radps)} rad/s)` : ""}.`);
+    }
+    for (const f of report.critical.folds) {
+      items.push(`Fold at ${sym} = ${fmt(f.control_deg)} deg (curves ${f.curves[0]} and ${f.curves[1]}, ${f.kind.replaceAll("_", " ")}).`);
+    }
+    for (const w of report.warnings) items.push(`Warning: ${w}`);
+    $("branch-critical").replaceChildren(...items.map((t) => el("li", { textContent: t })));
+  }
+
+  clear() {
+    this.report = null;
+    $("branch-critical").replaceChildren();
+  }
+}
+
+export { SWEPT_KEY };

@@ -1,0 +1,141 @@
+// Off-main-thread computation: a Lane is one Web Worker with its own copy of
+// the aircraft. run() queues a job; cancel() terminates the worker (a wasm
+// call cannot be interrupted) and starts a fresh one with the same aircraft.
+// latest() coalesces: while a job of the same key runs, only the newest
+// request waits (dragging a slider computes the current value, not every one).
+// Without Worker support the jobs run on the main thread (same code, jobs.js).
+import { jc } from "./wasm.js";
+import { JOBS, makeAircraft, cancelled } from "./jobs.js";
+
+function createWorker() {
+  const inline = document.getElementById("jumpcalc-worker-src");
+  if (inline) {
+    const url = URL.createObjectURL(new Blob([inline.textContent], { type: "text/javascript" }));
+    // A classic worker: Chromium refuses module workers from a file:// page's blob: URLs.
+    return new Worker(url, { name: "jumpcalc" });
+  }
+  return new Worker(new URL("./worker.js", import.meta.url), { type: "module", name: "jumpcalc" });
+}
+
+export class Lane {
+  constructor(name, module) {
+    this.name = name;
+    this.module = module;
+    this.sources = { a: null, b: null };
+    this.pending = new Map();
+    this.nextId = 1;
+    this.queued = new Map(); // key -> { method, args, opts, resolve, reject }
+    this.running = new Map(); // key -> promise
+    this.worker = null;
+    this.inline = null; // main-thread fallback: { a, b } wasm aircraft
+    this.ready = this.start();
+  }
+
+  async start() {
+    try {
+      this.worker = createWorker();
+      this.worker.onmessage = (e) => this.onMessage(e.data);
+      this.worker.onerror = (e) => this.failAll({ name: "WorkerError", message: e.message || "the worker failed" });
+      await this.post({ type: "init", module: this.module });
+      for (const slot of ["a", "b"]) {
+        if (this.sources[slot]) await this.post({ type: "aircraft", slot, source: this.sources[slot] });
+      }
+    } catch (err) {
+      // No module workers here (or they failed to start): compute on the page.
+      console.info(`jumpcalc: ${this.name} worker unavailable (${err && err.message}); computing on the main thread`);
+      if (this.worker) this.worker.terminate();
+      this.worker = null;
+      this.inline = { a: null, b: null };
+      for (const slot of ["a", "b"]) if (this.sources[slot]) this.inline[slot] = makeAircraft(jc, this.sources[slot]);
+    }
+  }
+
+  get usesWorker() {
+    return this.worker !== null;
+  }
+
+  post(msg, onProgress) {
+    const id = this.nextId++;
+    return new Promise((resolve, reject) => {
+      this.pending.set(id, { resolve, reject, onProgress });
+      this.worker.postMessage({ ...msg, id });
+    });
+  }
+
+  onMessage(m) {
+    const p = this.pending.get(m.id);
+    if (!p) return;
+    if (m.type === "progress") {
+      if (p.onProgress) p.onProgress(m.done, m.total, m.label);
+      return;
+    }
+    this.pending.delete(m.id);
+    if (m.type === "result") p.resolve(m.value);
+    else p.reject(Object.assign(new Error(m.message), { name: m.name }));
+  }
+
+  failAll(err) {
+    for (const p of this.pending.values()) p.reject(Object.assign(new Error(err.message), { name: err.name }));
+    this.pending.clear();
+  }
+
+  /** Set (or clear, with null) the aircraft of a slot: "a" active, "b" comparison. */
+  async setAircraft(slot, source) {
+    await this.ready;
+    this.sources[slot] = source;
+    if (this.worker) return this.post({ type: "aircraft", slot, source });
+    const old = this.inline[slot];
+    this.inline[slot] = source ? makeAircraft(jc, source) : null;
+    if (old) old.free();
+    return this.inline[slot] ? this.inline[slot].name : null;
+  }
+
+  /** Run a job; opts.onProgress(done, total, label). */
+  async run(method, args, opts = {}) {
+    await this.ready;
+    if (this.worker) return this.post({ type: "run", method, args }, opts.onProgress);
+    const job = JOBS[method];
+    if (!this.inline.a) throw Object.assign(new Error("no aircraft loaded"), { name: "InvalidOption" });
+    return job(this.inline.a, args, opts.onProgress || (() => {}), this.inline.b);
+  }
+
+  /**
+   * Like run(), but while a job with this key runs, a newer request replaces
+   * any waiting one; the replaced request rejects with name "Superseded".
+   */
+  latest(key, method, args, opts = {}) {
+    return new Promise((resolve, reject) => {
+      const prev = this.queued.get(key);
+      if (prev) prev.reject(Object.assign(new Error("superseded"), { name: "Superseded" }));
+      this.queued.set(key, { method, args, opts, resolve, reject });
+      if (!this.running.has(key)) this.drain(key);
+    });
+  }
+
+  async drain(key) {
+    const next = this.queued.get(key);
+    if (!next) return;
+    this.queued.delete(key);
+    const p = this.run(next.method, next.args, next.opts);
+    this.running.set(key, p);
+    try {
+      next.resolve(await p);
+    } catch (e) {
+      next.reject(e);
+    } finally {
+      this.running.delete(key);
+      this.drain(key);
+    }
+  }
+
+  /** Stop whatever runs: every pending job rejects with name "Cancelled". */
+  cancel() {
+    for (const q of this.queued.values()) q.reject(cancelled());
+    this.queued.clear();
+    if (!this.worker) return; // main-thread jobs cannot be interrupted
+    this.worker.terminate();
+    this.worker = null;
+    this.failAll(cancelled());
+    this.ready = this.start();
+  }
+}

@@ -1,0 +1,100 @@
+// DOM helpers. No HTML is ever built from strings: every text from a file,
+// the URL or the wasm module reaches the page through textContent.
+
+export const $ = (id) => {
+  const el = document.getElementById(id);
+  if (!el) throw new Error(`page is missing #${id}`);
+  return el;
+};
+
+/** Create an element: el("li", { className: "x" }, "text", child, ...). */
+export function el(tag, props = {}, ...children) {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(props)) {
+    if (k === "dataset") Object.assign(e.dataset, v);
+    else if (k === "on") for (const [ev, f] of Object.entries(v)) e.addEventListener(ev, f);
+    else e[k] = v;
+  }
+  for (const c of children) if (c != null) e.append(c);
+  return e;
+}
+
+/**
+ * Show a status line: parts are strings or { cls, text } spans.
+ * kind: "ok" | "error" | "busy" | "info".
+ */
+export function setStatus(target, kind, parts) {
+  const node = typeof target === "string" ? $(target) : target;
+  node.hidden = false;
+  node.className = `status ${kind}`;
+  node.dataset.state = kind;
+  node.replaceChildren();
+  for (const p of parts) {
+    if (typeof p === "string") node.append(p);
+    else node.append(el("span", { className: p.cls, textContent: p.text }));
+  }
+}
+
+/** The parts of an error message: kind in bold, then the message. */
+export function errorParts(what, err) {
+  const name = err && typeof err.name === "string" ? err.name : "Error";
+  const message = err && typeof err.message === "string" ? err.message : String(err);
+  return [`${what}: `, { cls: "err-name", text: name }, message];
+}
+
+export function shorten(text, n) {
+  return text.length > n ? `${text.slice(0, n - 1)}\u2026` : text;
+}
+
+export function fmt(v, digits = 2) {
+  return typeof v === "number" && Number.isFinite(v) ? v.toFixed(digits) : String(v);
+}
+
+/** Offer `data` (string or Blob) as a download named `name`. */
+export function download(name, data, type = "text/plain") {
+  const blob = data instanceof Blob ? data : new Blob([data], { type });
+  const url = URL.createObjectURL(blob);
+  const a = el("a", { href: url, download: name });
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 10_000);
+}
+
+/** A file-name-safe version of a label. */
+export function slug(text) {
+  return (
+    String(text)
+      .toLowerCase()
+      .replace(/[^a-z0-9.+-]+/g, "-")
+      .replace(/^-+|-+$/g, "")
+      .slice(0, 60) || "jumpcalc"
+  );
+}
+
+/** Let the browser paint before more work on the main thread. */
+export function nextPaint() {
+  return new Promise((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0)));
+}
+
+/** A number input's value, or `fallback` when it is empty or not a number. */
+export function num(id, fallback = NaN) {
+  const v = $(id).valueAsNumber;
+  return Number.isFinite(v) ? v : fallback;
+}
+
+/** Call f at most once per animation frame with the latest arguments. */
+export function perFrame(f) {
+  let pending = null;
+  return (...args) => {
+    const first = pending === null;
+    pending = args;
+    if (first) {
+      requestAnimationFrame(() => {
+        const a = pending;
+        pending = null;
+        f(...a);
+      });
+    }
+  };
+}

@@ -1,0 +1,49 @@
+// The compute worker: holds its own copy of the active aircraft (and of the
+// comparison aircraft) and runs jobs.js on request, posting progress.
+// Messages in: { id, type: "init", module } | { id, type: "aircraft", slot: "a" | "b", source }
+//            | { id, type: "run", method, args }.
+// Messages out: { id, type: "result", value } | { id, type: "error", name, message }
+//             | { id, type: "progress", done, total, label }.
+// The offline build replaces exactly the next line.
+import init, * as jc from "../pkg/jumpcalc.js";
+import { JOBS, makeAircraft } from "./jobs.js";
+
+const slots = { a: null, b: null };
+
+function reply(msg) {
+  self.postMessage(msg);
+}
+
+async function handle(m) {
+  switch (m.type) {
+    case "init":
+      await init({ module_or_path: m.module });
+      return jc.version();
+    case "aircraft": {
+      const next = m.source ? makeAircraft(jc, m.source) : null;
+      const old = slots[m.slot];
+      slots[m.slot] = next;
+      if (old) old.free();
+      return next ? next.name : null;
+    }
+    case "run": {
+      const job = JOBS[m.method];
+      if (!job) throw Object.assign(new Error(`unknown job ${m.method}`), { name: "InvalidOption" });
+      if (!slots.a) throw Object.assign(new Error("no aircraft loaded"), { name: "InvalidOption" });
+      const progress = (done, total, label) => reply({ id: m.id, type: "progress", done, total, label });
+      return job(slots.a, m.args, progress, slots.b);
+    }
+    default:
+      throw Object.assign(new Error(`unknown message ${m.type}`), { name: "InvalidOption" });
+  }
+}
+
+self.onmessage = async (e) => {
+  const m = e.data;
+  try {
+    const value = await handle(m);
+    reply({ id: m.id, type: "result", value });
+  } catch (err) {
+    reply({ id: m.id, type: "error", name: (err && err.name) || "Error", message: (err && err.message) || String(err) });
+  }
+};

@@ -116,6 +116,8 @@ test("gravity and alpha range options reach the solver", () => {
   throwsKind(() => paper.findAll({ de_deg: 4, gravity: "sideways" }), "InvalidOption");
   const run = paper.simulate({ de_deg: 4, da_deg: 20, t_end_s: 5, gravity: "constant" });
   assert.equal(run.status, "finished");
+  assert.ok(run.samples.t_s instanceof Float64Array && run.samples.nz_g instanceof Float64Array, "bulk series are typed arrays");
+  assert.equal(run.samples.p_radps.length, run.samples.t_s.length);
 });
 
 test("plot returns the SVG and the frame that maps pixels to data", () => {

@@ -240,15 +240,18 @@ test("simulate rejects bad runs with named errors", () => {
 test("the loader's malformed corpus crosses the binding with the expected kinds and messages", async () => {
   const dir = new URL("../fixtures/malformed/", import.meta.url);
   const tsv = await readFile(new URL("EXPECTED.tsv", dir), "utf8");
+  const meta = JSON.parse(await readFile(new URL("../aircraft/paper-fighter.meta.json", dir), "utf8"));
   let checked = 0;
+  let csvs = 0;
   for (const line of tsv.split("\n")) {
     if (!line.trim() || line.startsWith("#")) continue;
     const [file, kind, substring] = line.split("\t");
-    if (!file.endsWith(".json")) continue; // CSV import is not bound (yet)
     const text = await readFile(new URL(file, dir), "utf8");
-    const err = throwsKind(() => jc.Aircraft.parse(text), kind);
+    const isCsv = file.endsWith(".csv");
+    csvs += isCsv ? 1 : 0;
+    const err = throwsKind(() => (isCsv ? jc.Aircraft.fromCsv(text, meta) : jc.Aircraft.parse(text)), kind);
     if (substring) assert.ok(err.message.includes(substring), `${file}: ${err.message} lacks ${substring}`);
     checked++;
   }
-  assert.ok(checked > 20, `${checked} files`);
+  assert.ok(checked > 60 && csvs > 15, `${checked} files, ${csvs} CSV`);
 });

@@ -190,6 +190,18 @@ export class BranchPanel {
     this.app.changed();
   }
 
+  /** What the current diagram predicts for a run at `sim` (its elevator must match). */
+  predictedJump(sim) {
+    const r = this.report;
+    if (!r || r.swept_control !== "da" || !sim || Math.abs(this.args.de_deg - sim.de_deg) > 1e-9 || this.args.qr_term !== sim.qr_term) {
+      return "compute the aileron branch diagram at this elevator for a prediction";
+    }
+    const j = r.critical.jumps[0];
+    if (!j) return `no jump of the basic solution for δa in ${this.args.from_deg}..${this.args.to_deg} deg`;
+    const stable = j.destinations.filter(([, s]) => s.stability === "stable").map(([n, s]) => `curve ${n}, p = ${fmt(s.p_radps)} rad/s`);
+    return `the basic solution ends at δa = ${fmt(j.control_deg)} deg: a jump when the aileron passes it` + (stable.length ? `, to ${stable.join(" or ")}` : ", with no stable destination");
+  }
+
   setTrajectory(t) {
     this.trajectory = t;
     if (this.report) this.draw();

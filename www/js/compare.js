@@ -5,6 +5,7 @@ import { jc } from "./wasm.js";
 import { PlotView } from "./plots.js";
 import { branchSeries, CONTROL_NAME } from "./branch.js";
 import { plotExports, comparisonCsv, json } from "./exports.js";
+import { paramLabel } from "./params.js";
 
 export class ComparePanel {
   constructor(app) {
@@ -17,7 +18,7 @@ export class ComparePanel {
       { label: "JSON", make: () => this.result && { suffix: ".json", text: json({ settings: this.args, result: this.result }), type: "application/json" } },
     ]);
     const params = $("cmp-param");
-    params.replaceChildren(...jc.parameterNames().map((n) => el("option", { value: n, textContent: n })));
+    params.replaceChildren(...jc.parameterNames().map((n) => el("option", { value: n, textContent: paramLabel(n) })));
     params.value = "yaw.beta";
     $("cmp-preset").replaceChildren(...jc.presetNames().map((n) => el("option", { value: n, textContent: n })));
     $("cmp-kind").addEventListener("change", () => this.kind());
@@ -98,9 +99,9 @@ export class ComparePanel {
       ref_lines: [{ y: 0 }],
     });
     const rows = [];
-    for (const [kind, list] of [["jump", c.jumps], ["fold", c.folds], ["stability change", c.stability_changes]]) {
+    for (const list of [c.jumps, c.folds, c.stability_changes]) {
       for (const x of list) {
-        rows.push(el("tr", {}, el("td", { textContent: `${kind}: ${x.what}` }), el("td", { textContent: x.a_deg == null ? "\u2014" : fmt(x.a_deg, 3) }), el("td", { textContent: x.b_deg == null ? "\u2014" : fmt(x.b_deg, 3) }), el("td", { textContent: x.change_deg == null ? "" : fmt(x.change_deg, 3) })));
+        rows.push(el("tr", {}, el("td", { textContent: x.what }), el("td", { textContent: x.a_deg == null ? "\u2014" : fmt(x.a_deg, 3) }), el("td", { textContent: x.b_deg == null ? "\u2014" : fmt(x.b_deg, 3) }), el("td", { textContent: x.change_deg == null ? "" : fmt(x.change_deg, 3) })));
       }
     }
     $("cmp-table").tBodies[0].replaceChildren(...rows);

@@ -172,11 +172,19 @@ export class HistoryPanel {
       box.hidden = true;
       return;
     }
+    const outcome = {
+      near_pss: "settled near a PSS of the final controls",
+      not_near_pss: "settled, but not near any PSS of the final controls",
+      oscillating: "bounded but not settled (oscillating)",
+      diverging: "diverging, or stopped on an event",
+    };
+    const predicted = this.app.branch.predictedJump(this.args);
     const rows = [
-      ["Outcome", v.outcome_label],
+      ["PSS prediction", predicted],
+      ["Simulation", outcome[v.outcome] ?? v.outcome_label],
       ["Jump time", v.jump_time_s != null ? `${fmt(v.jump_time_s)} s` : "no jump"],
       ["Settled on", v.settled ? `p = ${fmt(v.settled.p_radps, 3)} rad/s, \u03b1 = ${fmt(v.settled.alpha_deg)} deg, \u03b2 = ${fmt(v.settled.beta_deg)} deg (${v.settled.stability})` : "no PSS (still moving at the end)"],
-      ["Starting branch", v.settled_on_starting_branch ? "yes: no jump" : "no"],
+      ["Stayed on the starting branch", v.settled_on_starting_branch ? "yes: no jump" : "no"],
       ["PSS at the final controls", `${v.final_pss.count}, of which ${v.final_pss.stable_count} stable`],
     ];
     box.hidden = false;

@@ -2,6 +2,7 @@
 import { $, el, setStatus, errorParts, fmt } from "./dom.js";
 import { PlotView } from "./plots.js";
 import { plotExports, sensitivityCsv, json } from "./exports.js";
+import { paramLabel } from "./params.js";
 
 const SHOWN = 12;
 
@@ -55,7 +56,7 @@ export class SensitivityPanel {
     const top = s.entries.slice(0, SHOWN);
     const n = top.length;
     const cells = top.map((e, i) => ({ x: e.dcrit_deg_per_unit / 2, y: n - i, w: Math.abs(e.dcrit_deg_per_unit), h: 0.7, shade: e.dcrit_deg_per_unit >= 0 ? 1 : 3 }));
-    const series = top.map((e, i) => ({ name: "", points: [[e.dcrit_deg_per_unit, n - i]], colour: 6, label: e.parameter }));
+    const series = top.map((e, i) => ({ name: "", points: [[e.dcrit_deg_per_unit, n - i]], colour: 6, label: paramLabel(e.parameter) }));
     const m = Math.max(1e-9, ...top.map((e) => Math.abs(e.dcrit_deg_per_unit)));
     this.view.render({
       title: `d(critical ${s.swept_control})/d(ln parameter): the ${n} largest`,
@@ -63,7 +64,7 @@ export class SensitivityPanel {
       y_label: "rank (top = largest)",
       width: 900,
       height: 80 + 28 * n,
-      x_range: [-1.35 * m, 1.35 * m],
+      x_range: [-1.2 * m, 1.6 * m],
       y_range: [0.3, n + 0.7],
       cells,
       shade_names: [
@@ -75,7 +76,7 @@ export class SensitivityPanel {
     const body = $("sens-table").tBodies[0];
     body.replaceChildren(
       ...s.entries.map((e) =>
-        el("tr", {}, el("td", { textContent: e.parameter }), el("td", { textContent: fmt(e.dcrit_deg_per_unit, 4) }), el("td", { textContent: e.fd_dcrit_deg_per_unit == null ? "" : fmt(e.fd_dcrit_deg_per_unit, 4) })),
+        el("tr", {}, el("td", { textContent: paramLabel(e.parameter), title: e.parameter }), el("td", { textContent: fmt(e.dcrit_deg_per_unit, 4) }), el("td", { textContent: e.fd_dcrit_deg_per_unit == null ? "" : fmt(e.fd_dcrit_deg_per_unit, 4) })),
       ),
     );
     $("sens-table").hidden = false;

@@ -68,10 +68,9 @@ struct TrimReport {
 }
 
 #[derive(Serialize)]
-struct SimReport<'a> {
+struct SimReport {
     status: &'static str,
     t_stop_s: f64,
-    samples: &'a crate::sim::Samples,
     trim: Option<TrimReport>,
     stats: crate::sim::dopri::Stats,
     /// With `verify: true`.
@@ -190,10 +189,9 @@ impl JsAircraft {
         } else {
             None
         };
-        to_js(&SimReport {
+        let report = to_js(&SimReport {
             status: res.status.name(),
             t_stop_s: res.t_stop,
-            samples: &res.samples,
             trim: res.trim.as_ref().map(|t| TrimReport {
                 alpha_deg: t.state.alpha / crate::model::DEG,
                 theta0_deg: t.theta0_deg,
@@ -202,6 +200,33 @@ impl JsAircraft {
             }),
             stats: res.stats,
             verification,
-        })
+        })?;
+        let samples = samples_object(&res.samples)?;
+        js_sys::Reflect::set(&report, &JsValue::from_str("samples"), &samples)?;
+        Ok(report)
     }
+}
+
+/// The samples as `{ t_s: Float64Array, p_radps: Float64Array, ... }`: bulk
+/// series cross the boundary (and worker messages) as typed arrays.
+fn samples_object(s: &crate::sim::Samples) -> Result<JsValue, JsValue> {
+    let obj = js_sys::Object::new();
+    for (name, v) in [
+        ("t_s", &s.t_s),
+        ("p_radps", &s.p_radps),
+        ("q_radps", &s.q_radps),
+        ("r_radps", &s.r_radps),
+        ("alpha_deg", &s.alpha_deg),
+        ("beta_deg", &s.beta_deg),
+        ("phi_deg", &s.phi_deg),
+        ("theta_deg", &s.theta_deg),
+        ("da_deg", &s.da_deg),
+        ("de_deg", &s.de_deg),
+        ("dr_deg", &s.dr_deg),
+        ("nz_g", &s.nz_g),
+    ] {
+        let arr = js_sys::Float64Array::from(v.as_slice());
+        js_sys::Reflect::set(&obj, &JsValue::from_str(name), &arr)?;
+    }
+    Ok(obj.into())
 }

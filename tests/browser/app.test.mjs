@@ -200,6 +200,14 @@ test("offline single file works from file:// with no network", async () => {
   const url = pathToFileURL(OFFLINE).href;
   const { page, problems } = await openPage(browser.context, url, (u) => u === url || u.startsWith("data:") || u.startsWith("blob:"));
   await checkDefaultAircraft(page, problems);
+  assert.equal(await page.evaluate(() => window.jumpcalc.workers()), true, "Blob-URL workers run from file://");
+  // Exports work from file:// too (a PNG needs an untainted canvas).
+  const [dl] = await Promise.all([
+    page.waitForEvent("download"),
+    page.locator("#branch-exports button", { hasText: /^p PNG$/ }).click(),
+  ]);
+  const png = await readFile(await dl.path());
+  assert.deepEqual([...png.subarray(0, 4)], [0x89, 0x50, 0x4e, 0x47], "PNG signature");
   await page.selectOption("#preset", "f16");
   await page.waitForFunction(() => /F-16/i.test(document.getElementById("ac-name").textContent));
   await checkBadFileKeepsAircraft(page, chooseFile, problems);

@@ -140,6 +140,8 @@ def main():
             f'<script type="module">{script}</script>',
         ),
     ]
+    html = re.sub(r'<!-- Fetch the module graph[^>]*-->\n', "", html)
+    html = re.sub(r'<link rel="(?:module)?preload"[^>]*>\n', "", html)
     for pattern, repl in subs:
         html, n = re.subn(pattern, lambda _m, r=repl: r, html, count=1)
         if n != 1:

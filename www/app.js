@@ -65,6 +65,7 @@ class App {
       this.aircraft.error(`Could not start the computation for ${label}`, err);
       return false;
     }
+    performance.mark("jumpcalc:workers-have-aircraft");
     if (token !== this.loadToken) {
       checked.aircraft.free();
       return false; // a newer load won
@@ -115,7 +116,9 @@ async function main() {
   let module;
   try {
     module = await compileWasm();
+    performance.mark("jumpcalc:compiled");
     await init({ module_or_path: module });
+    performance.mark("jumpcalc:started");
   } catch (err) {
     setStatus("status", "error", errorParts("The calculator module failed to start", err));
     document.body.dataset.ready = "failed";

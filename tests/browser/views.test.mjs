@@ -59,11 +59,12 @@ test("computation runs in workers; the first diagram's time after load is record
   const t = await page.evaluate(() => ({
     first: Number(document.body.dataset.firstDiagramMs),
     nav: performance.getEntriesByType("navigation")[0].domContentLoadedEventEnd,
+    marks: performance.getEntriesByType("mark").map((m) => `${m.name.replace("jumpcalc:", "")} ${Math.round(m.startTime)}`),
   }));
   assert.ok(t.first > 0);
-  console.log(`first branch diagram on screen ${t.first} ms after navigation start (DOMContentLoaded ${Math.round(t.nav)} ms)`);
+  console.log(`first branch diagram on screen ${t.first} ms after navigation start (DOMContentLoaded ${Math.round(t.nav)} ms; ${t.marks.join(", ")})`);
   await mkdir(path.join(ROOT, "target", "bench"), { recursive: true });
-  await writeFile(path.join(ROOT, "target", "bench", "page-load.json"), JSON.stringify({ first_diagram_ms: t.first }) + "\n");
+  await writeFile(path.join(ROOT, "target", "bench", "page-load.json"), JSON.stringify({ first_diagram_ms: t.first, marks: t.marks }) + "\n");
   assertClean(problems);
   await page.close();
 });

@@ -173,6 +173,7 @@ export class BranchPanel {
       return;
     }
     $("sw-cancel").disabled = true;
+    if (this.first) performance.mark("jumpcalc:first-sweep-computed");
     this.report = report;
     this.args = args;
     this.pinned = null;

@@ -8,7 +8,7 @@ import path from "node:path";
 import { ROOT, serve, launch } from "../tests/browser/harness.mjs";
 import { runWorkloads } from "../tests/bench/workloads.mjs";
 
-const ids = ["W1", "W2", "W3", "W4", "W5"];
+const ids = ["W1", "W2", "W3", "W4", "W5", "W6"];
 
 async function nativeMs() {
   // criterion ids start with the workload name ("W1 all PSS ...", "W5/W5 ...")

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Benchmarks of the standard workloads W1-W5: criterion natively, then the same
+# Benchmarks of the standard workloads W1-W6: criterion natively, then the same
 # workloads through the wasm API in Node and in headless Chromium. Prints a
 # table and writes target/bench/summary.json. Needs the README set-up (wasm
 # target, pinned wasm-bindgen, chromium, npm ci).

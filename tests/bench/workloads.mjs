@@ -1,4 +1,4 @@
-// The standard workloads W1-W5 (issue "performance") through the wasm API,
+// The standard workloads W1-W6 (issue "performance") through the wasm API,
 // shared by the Node and the Chromium runs of scripts/bench.mjs. Each entry
 // returns the median wall time in ms over `reps` runs (performance.now()).
 
@@ -43,6 +43,11 @@ export function runWorkloads(jc, reps = 15) {
     }
     return stable;
   });
+  // W6 (issue "beyond the paper"): the page's default da-de map, grid counts plus the
+  // fold and Hopf boundaries continued exactly.
+  out.W6 = time(3, () =>
+    a.envelope({ pair: "da_de", c1: { from_deg: 0, to_deg: 30, step_deg: 1 }, c2: { from_deg: -12, to_deg: 6, step_deg: 1 } }),
+  );
   a.free();
   return out;
 }

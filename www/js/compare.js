@@ -1,6 +1,6 @@
 // Compare the active aircraft (A) with a variant or another aircraft (B) on
 // the same axes, and list the change of every critical input (issue 8).
-import { $, el, setStatus, errorParts, fmt, shorten } from "./dom.js";
+import { $, el, setStatus, fmt, shorten, panelJob } from "./dom.js";
 import { jc } from "./wasm.js";
 import { PlotView } from "./plots.js";
 import { branchSeries, CONTROL_NAME } from "./branch.js";
@@ -55,22 +55,16 @@ export class ComparePanel {
     const source =
       s.kind === "scaled" ? { ...this.app.source(), scale: { parameter: s.parameter, factor: s.factor } } : { preset: s.preset };
     const args = this.app.branch.sweepArgs();
-    setStatus("cmp-status", "busy", ["Computing both diagrams\u2026"]);
-    $("cmp-cancel").disabled = false;
-    $("cmp-run").disabled = true;
-    let r;
     let nameB;
-    try {
-      nameB = await this.app.batch.setAircraft("b", source);
-      r = await this.app.batch.run("compare", args);
-    } catch (err) {
-      if (err.name === "Cancelled") setStatus("cmp-status", "info", ["Cancelled."]);
-      else setStatus("cmp-status", "error", errorParts("Comparison failed", err));
-      return;
-    } finally {
-      $("cmp-cancel").disabled = true;
-      $("cmp-run").disabled = false;
-    }
+    const r = await panelJob(
+      { status: "cmp-status", run: "cmp-run", cancel: "cmp-cancel" },
+      { busy: "Computing both diagrams\u2026", failed: "Comparison failed" },
+      async () => {
+        nameB = await this.app.batch.setAircraft("b", source);
+        return this.app.batch.run("compare", args);
+      },
+    );
+    if (!r) return;
     this.result = { ...r, name_a: this.app.label(), name_b: nameB };
     this.args = { ...args, b: source.scale ? { scaled: source.scale } : { preset: s.preset } };
     this.draw();

@@ -98,3 +98,25 @@ export function perFrame(f) {
     }
   };
 }
+
+/**
+ * Run `work()` as a panel's job: a busy status, the Run button disabled and
+ * Cancel enabled meanwhile. On failure the status says why (a cancel is not
+ * an error) and the result is null; the caller draws a non-null result.
+ * ids: { status, run, cancel } element ids.
+ */
+export async function panelJob(ids, text, work) {
+  setStatus(ids.status, "busy", [text.busy]);
+  $(ids.cancel).disabled = false;
+  $(ids.run).disabled = true;
+  try {
+    return await work();
+  } catch (err) {
+    if (err.name === "Cancelled") setStatus(ids.status, "info", [text.cancelled ?? "Cancelled."]);
+    else setStatus(ids.status, "error", errorParts(text.failed, err));
+    return null;
+  } finally {
+    $(ids.cancel).disabled = true;
+    $(ids.run).disabled = false;
+  }
+}

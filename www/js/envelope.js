@@ -1,7 +1,7 @@
 // The critical-control map panel (issue 8): where the basic solution exists
 // over two controls, the PSS counts per cell, and the fold (jump) and Hopf
 // boundaries continued exactly. Runs on the batch worker with progress.
-import { $, setStatus, errorParts, fmt, num } from "./dom.js";
+import { $, setStatus, fmt, num, panelJob } from "./dom.js";
 import { PlotView } from "./plots.js";
 import { plotExports, mapCsv, mapCurvesCsv, json } from "./exports.js";
 
@@ -97,28 +97,19 @@ export class MapPanel {
     const bar = $("map-progress");
     bar.hidden = false;
     bar.value = 0;
-    $("map-cancel").disabled = false;
-    $("map-run").disabled = true;
-    setStatus("map-status", "busy", ["Computing the map\u2026"]);
     const t0 = performance.now();
-    let env;
-    try {
-      env = await this.app.batch.run("envelope", args, {
-        onProgress: (done, total, label) => {
-          bar.max = total;
-          bar.value = done;
-          setStatus("map-status", "busy", [`Computing the map: ${label}, ${done} of ${total}\u2026`]);
-        },
-      });
-    } catch (err) {
-      if (err.name === "Cancelled") setStatus("map-status", "info", ["Map cancelled."]);
-      else setStatus("map-status", "error", errorParts("Map failed", err));
-      return;
-    } finally {
-      bar.hidden = true;
-      $("map-cancel").disabled = true;
-      $("map-run").disabled = false;
-    }
+    const onProgress = (done, total, label) => {
+      bar.max = total;
+      bar.value = done;
+      setStatus("map-status", "busy", [`Computing the map: ${label}, ${done} of ${total}\u2026`]);
+    };
+    const env = await panelJob(
+      { status: "map-status", run: "map-run", cancel: "map-cancel" },
+      { busy: "Computing the map\u2026", failed: "Map failed", cancelled: "Map cancelled." },
+      () => this.app.batch.run("envelope", args, { onProgress }),
+    );
+    bar.hidden = true;
+    if (!env) return;
     this.env = env;
     this.args = args;
     this.draw();

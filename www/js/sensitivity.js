@@ -1,5 +1,5 @@
 // Sensitivity of the critical input to every parameter (issue 8), ranked.
-import { $, el, setStatus, errorParts, fmt } from "./dom.js";
+import { $, el, setStatus, fmt, panelJob } from "./dom.js";
 import { PlotView } from "./plots.js";
 import { plotExports, sensitivityCsv, json } from "./exports.js";
 import { paramLabel } from "./params.js";
@@ -26,20 +26,12 @@ export class SensitivityPanel {
   async run() {
     if (!this.app.hasAircraft()) return;
     const args = this.app.branch.sweepArgs();
-    setStatus("sens-status", "busy", ["Locating the fold and differentiating\u2026"]);
-    $("sens-cancel").disabled = false;
-    $("sens-run").disabled = true;
-    let s;
-    try {
-      s = await this.app.batch.run("sensitivity", args);
-    } catch (err) {
-      if (err.name === "Cancelled") setStatus("sens-status", "info", ["Cancelled."]);
-      else setStatus("sens-status", "error", errorParts("Sensitivity failed", err));
-      return;
-    } finally {
-      $("sens-cancel").disabled = true;
-      $("sens-run").disabled = false;
-    }
+    const s = await panelJob(
+      { status: "sens-status", run: "sens-run", cancel: "sens-cancel" },
+      { busy: "Locating the fold and differentiating\u2026", failed: "Sensitivity failed" },
+      () => this.app.batch.run("sensitivity", args),
+    );
+    if (!s) return;
     this.result = s;
     this.args = args;
     this.draw();

@@ -130,7 +130,7 @@ export class BranchPanel {
     set("sw-from", s.from_deg);
     set("sw-to", s.to_deg);
     set("sw-step", s.step_deg);
-    set("sw-gravity", s.gravity ?? "");
+    set("sw-gravity", s.gravity ?? "file");
     set("sw-amin", s.alpha_min_deg);
     set("sw-amax", s.alpha_max_deg);
     if (typeof s.qr_term === "boolean") $("sw-qr").checked = s.qr_term;
@@ -149,7 +149,7 @@ export class BranchPanel {
       qr_term: s.qr_term,
       alpha_range_deg: [s.alpha_min_deg, s.alpha_max_deg],
     };
-    if (s.gravity) args.gravity = s.gravity;
+    if (s.gravity && s.gravity !== "file") args.gravity = s.gravity;
     return args;
   }
 

@@ -93,7 +93,7 @@ export class MapPanel {
       alpha_range_deg: b.alpha_range_deg,
       [`${fixed}_deg`]: s.fixed_deg,
     };
-    if (b.gravity) args.gravity = b.gravity;
+    if (b.gravity) args.gravity = b.gravity; // sweepArgs() leaves out the file default
     const bar = $("map-progress");
     bar.hidden = false;
     bar.value = 0;

@@ -82,7 +82,8 @@ export class HistoryPanel {
   async run() {
     if (!this.app.hasAircraft()) return;
     const s = this.settings();
-    const args = { de_deg: s.de_deg, schedule: s.schedule, t_end_s: s.end_s, gravity: s.gravity, qr_term: s.qr_term, verify: s.verify };
+    const args = { de_deg: s.de_deg, schedule: s.schedule, t_end_s: s.end_s, qr_term: s.qr_term, verify: s.verify };
+    if (s.gravity !== "file") args.gravity = s.gravity;
     setStatus("history-status", "busy", [s.verify ? "Simulating and comparing with the PSS\u2026" : "Simulating\u2026"]);
     $("sim-cancel").disabled = false;
     const t0 = performance.now();

@@ -18,6 +18,7 @@ pub mod report;
 pub mod sim;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
+pub mod workspace;
 
 pub use aircraft::{parse_aircraft, Aircraft};
 pub use error::{Error, Result};

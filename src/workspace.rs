@@ -880,8 +880,16 @@ fn range_from(v: Option<&Value>, path: &str, d: Range) -> Result<Range> {
 /// The workspace of a JSON tree; `format` and `version` are required when
 /// `header` is set (files) and checked when present otherwise (page objects).
 fn from_tree(v: &Value, header: bool) -> Result<Workspace> {
-    let top = Obj::new(v, "", TOP_KEYS)?;
-    match top.get("format") {
+    // The header first: a newer file's new fields deserve "newer", not "unknown".
+    let Value::Object(map) = v else {
+        return Err(Error::invalid(
+            "(top level)",
+            None,
+            format!("expected an object, found {}", describe(v)),
+        ));
+    };
+    let header_of = |k: &str| map.get(k);
+    match header_of("format") {
         None if header => {
             return Err(Error::MissingField {
                 field: "format".into(),
@@ -897,7 +905,7 @@ fn from_tree(v: &Value, header: bool) -> Result<Workspace> {
             ))
         }
     }
-    match top.get("version") {
+    match header_of("version") {
         None if header => {
             return Err(Error::MissingField {
                 field: "version".into(),
@@ -918,6 +926,7 @@ fn from_tree(v: &Value, header: bool) -> Result<Workspace> {
             ));
         }
     }
+    let top = Obj::new(v, "", TOP_KEYS)?;
     let d = Workspace::default();
     let aircraft = match top.section("aircraft") {
         None => d.aircraft,
@@ -997,12 +1006,19 @@ fn from_tree(v: &Value, header: bool) -> Result<Workspace> {
     Ok(w)
 }
 
-fn json_syntax(e: &serde_json::Error) -> Error {
+fn json_syntax(text: &str, e: &serde_json::Error) -> Error {
     let full = e.to_string();
     // serde_json appends " at line L column C"; line and column have their own fields.
     let message = match full.rfind(" at line ") {
         Some(i) => full.get(..i).unwrap_or(&full).to_string(),
         None => full.clone(),
+    };
+    let message = if message.contains("number out of range") {
+        format!("{message} (a number too large for a 64-bit float)")
+    } else if message.contains("expected value") && at_non_finite(text, e.line(), e.column()) {
+        format!("{message}: JSON has no NaN or Infinity; give a finite number")
+    } else {
+        message
     };
     Error::Syntax {
         format: "JSON",
@@ -1010,6 +1026,18 @@ fn json_syntax(e: &serde_json::Error) -> Error {
         column: e.column(),
         message,
     }
+}
+
+/// Does the text at (1-based line, column) start with NaN or Infinity?
+fn at_non_finite(text: &str, line: usize, column: usize) -> bool {
+    let rest = text
+        .lines()
+        .nth(line.saturating_sub(1))
+        .and_then(|l| l.get(column.saturating_sub(1)..))
+        .unwrap_or("");
+    ["NaN", "nan", "Infinity", "-Infinity", "inf", "-inf"]
+        .iter()
+        .any(|t| rest.starts_with(t))
 }
 
 impl Workspace {
@@ -1033,7 +1061,7 @@ impl Workspace {
                 message: "the workspace file is empty".into(),
             });
         }
-        let Strict(v) = serde_json::from_str::<Strict>(text).map_err(|e| json_syntax(&e))?;
+        let Strict(v) = serde_json::from_str::<Strict>(text).map_err(|e| json_syntax(text, &e))?;
         from_tree(&v, true)
     }
 

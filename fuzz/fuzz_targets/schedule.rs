@@ -1,25 +1,13 @@
-//! The control-schedule parser of `jumpcalc::sim` (`Schedule::parse`, text
-//! like `0:da=18;5:da=0..30@20`) on arbitrary bytes (UTF-8-lossy). A schedule
-//! that parses is evaluated at its breakpoints and in between. Only a panic
-//! is a finding.
+//! The control-schedule parser of
+//! `jumpcalc::sim` (`Schedule::parse`, text like `0:da=18;5:da=0..30@20`) on
+//! arbitrary bytes (UTF-8-lossy). A schedule that parses is evaluated at its
+//! breakpoints and in between. Only a panic is a finding.
+//!
+//! The body lives in `bodies/schedule.rs`, shared with the stable smoke test
+//! `tests/fuzz_smoke.rs` of the main crate.
 #![no_main]
 
-use jumpcalc::model::Controls;
-use jumpcalc::sim::Schedule;
-use libfuzzer_sys::fuzz_target;
+#[path = "bodies/schedule.rs"]
+mod body;
 
-fuzz_target!(|data: &[u8]| {
-    let text = String::from_utf8_lossy(data);
-    if let Ok(s) = Schedule::parse(&text) {
-        let base = Controls::from_deg(-2.8, 0.0, 0.0);
-        let bps = s.breakpoints();
-        for w in bps.windows(2).take(64) {
-            let _ = s.at(&base, w[0]);
-            let _ = s.at(&base, 0.5 * (w[0] + w[1]));
-        }
-        if let Some(&last) = bps.last() {
-            let _ = s.at(&base, last + 1.0);
-        }
-        let _ = s.at(&base, 0.0);
-    }
-});
+libfuzzer_sys::fuzz_target!(|data: &[u8]| body::run(data));

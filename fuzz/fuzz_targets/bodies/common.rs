@@ -1,24 +1,60 @@
 //! Byte decoders shared by the solver targets. Every decoder is total: an
 //! exhausted input yields zeros, which decode to the defaults.
+//!
+//! `Input` reads integers exactly as `arbitrary::Unstructured` does
+//! (little-endian, zero-padded when the data run out), so corpora grown with
+//! it decode the same; it is here so that the bodies also build in the main
+//! crate's `tests/fuzz_smoke.rs` without the `arbitrary` crate.
 
 #![allow(dead_code)]
 
-use arbitrary::Unstructured;
 use jumpcalc::model::{Controls, Gravity, Kinematics, ModelOptions};
 use jumpcalc::pss::{PssOptions, StabilityOptions};
 
-pub fn byte(u: &mut Unstructured) -> u8 {
-    u.arbitrary().unwrap_or(0)
+/// The unread rest of a fuzz input.
+pub struct Input<'a> {
+    data: &'a [u8],
+}
+
+impl<'a> Input<'a> {
+    pub fn new(data: &'a [u8]) -> Self {
+        Input { data }
+    }
+
+    /// The next N bytes, zero-padded past the end.
+    fn take<const N: usize>(&mut self) -> [u8; N] {
+        let mut buf = [0u8; N];
+        let n = N.min(self.data.len());
+        buf[..n].copy_from_slice(&self.data[..n]);
+        self.data = &self.data[n..];
+        buf
+    }
+
+    pub fn u8(&mut self) -> u8 {
+        self.take::<1>()[0]
+    }
+
+    pub fn u32(&mut self) -> u32 {
+        u32::from_le_bytes(self.take())
+    }
+
+    pub fn u64(&mut self) -> u64 {
+        u64::from_le_bytes(self.take())
+    }
+}
+
+pub fn byte(u: &mut Input) -> u8 {
+    u.u8()
 }
 
 /// Uniform in [lo, hi] from 32 bits.
-pub fn in_range(u: &mut Unstructured, lo: f64, hi: f64) -> f64 {
-    let k: u32 = u.arbitrary().unwrap_or(0);
+pub fn in_range(u: &mut Input, lo: f64, hi: f64) -> f64 {
+    let k = u.u32();
     lo + (hi - lo) * (k as f64 / u32::MAX as f64)
 }
 
 /// Log-uniform in [lo, hi] (both > 0).
-pub fn log_range(u: &mut Unstructured, lo: f64, hi: f64) -> f64 {
+pub fn log_range(u: &mut Input, lo: f64, hi: f64) -> f64 {
     let t = in_range(u, 0.0, 1.0);
     (lo.ln() + t * (hi.ln() - lo.ln())).exp().clamp(lo, hi)
 }
@@ -26,8 +62,8 @@ pub fn log_range(u: &mut Unstructured, lo: f64, hi: f64) -> f64 {
 /// A finite value in [-bound, bound]: the raw f64 of the next 8 bytes when it
 /// is finite and within the bound (so -0.0, subnormals, 1e-300 and exact
 /// edge values occur), otherwise the bits mapped uniformly onto the interval.
-pub fn finite_within(u: &mut Unstructured, bound: f64) -> f64 {
-    let bits: u64 = u.arbitrary().unwrap_or(0);
+pub fn finite_within(u: &mut Input, bound: f64) -> f64 {
+    let bits = u.u64();
     let x = f64::from_bits(bits);
     if x.is_finite() && x.abs() <= bound {
         x
@@ -38,14 +74,14 @@ pub fn finite_within(u: &mut Unstructured, bound: f64) -> f64 {
 }
 
 /// Elevator, aileron and rudder, each finite within +-90 deg.
-pub fn controls(u: &mut Unstructured) -> Controls {
+pub fn controls(u: &mut Input) -> Controls {
     let de = finite_within(u, 90.0);
     let da = finite_within(u, 90.0);
     let dr = finite_within(u, 90.0);
     Controls::from_deg(de, da, dr)
 }
 
-pub fn model_options(u: &mut Unstructured) -> ModelOptions {
+pub fn model_options(u: &mut Input) -> ModelOptions {
     let flags = byte(u);
     ModelOptions {
         qr_term: flags & 1 != 0,
@@ -71,7 +107,7 @@ pub fn model_options(u: &mut Unstructured) -> ModelOptions {
 /// The alpha step is kept >= 0.01 deg (at most 18 000 samples) so that one
 /// input stays in the millisecond range; smaller steps only repeat the same
 /// code with more samples. The caller still checks `validate()`.
-pub fn pss_options(u: &mut Unstructured, default_range: (f64, f64)) -> PssOptions {
+pub fn pss_options(u: &mut Input, default_range: (f64, f64)) -> PssOptions {
     let flags = byte(u);
     let mut po = PssOptions {
         alpha_range_deg: default_range,

@@ -23,7 +23,7 @@ case "$secs" in
 esac
 
 CARGO_FUZZ_VERSION="0.13.2"
-TARGETS=(aircraft_json csv_import schedule pss_preset pss_const_model)
+TARGETS=(aircraft_json csv_import schedule pss_preset pss_const_model workspace)
 # One input may take this long (s) before libFuzzer reports a timeout (a hang).
 PER_INPUT_TIMEOUT=20
 

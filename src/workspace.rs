@@ -162,7 +162,7 @@ pub struct ViewSettings {
 }
 
 /// The whole state of the page.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct Workspace {
     pub aircraft: AircraftRef,
     pub sweep: SweepSettings,
@@ -219,18 +219,6 @@ impl Default for EnvelopeSettings {
             grid_counts: true,
             qr_term: false,
             gravity: GravitySetting::File,
-        }
-    }
-}
-
-impl Default for Workspace {
-    fn default() -> Self {
-        Workspace {
-            aircraft: AircraftRef::default(),
-            sweep: SweepSettings::default(),
-            sim: SimSettings::default(),
-            envelope: EnvelopeSettings::default(),
-            view: ViewSettings::default(),
         }
     }
 }
@@ -1625,10 +1613,12 @@ mod tests {
 
     #[test]
     fn query_round_trip_and_encoding() {
-        let mut w = Workspace::default();
-        w.aircraft = AircraftRef::Packed {
-            data: "q1Y-_w".into(),
-            file_name: "my plane (v2).json".into(),
+        let mut w = Workspace {
+            aircraft: AircraftRef::Packed {
+                data: "q1Y-_w".into(),
+                file_name: "my plane (v2).json".into(),
+            },
+            ..Default::default()
         };
         w.sweep.swept = Swept::Rudder;
         w.sweep.de_deg = -2.5;

@@ -316,6 +316,11 @@ fn size_limits() {
     assert_eq!(k, "InvalidValue");
     assert!(m.contains("aircraft.text") && m.contains("5242881"), "{m}");
 
+    // Deep nesting stops at serde_json's recursion limit, not the stack.
+    let deep = format!("{}{}", "[".repeat(100_000), "]".repeat(100_000));
+    let (k, m) = err(Workspace::from_json(&deep));
+    assert!(k == "SyntaxError" && m.contains("recursion limit"), "{m}");
+
     let (k, _) = err(Workspace::from_query(&format!(
         "ss={}",
         "x".repeat(MAX_QUERY_BYTES)

@@ -8,9 +8,9 @@
 //! `tests/fuzz_smoke.rs` of the main crate.
 #![no_main]
 
-#[path = "bodies/common.rs"]
-mod common;
 #[path = "bodies/pss_const_model.rs"]
 mod body;
+#[path = "bodies/common.rs"]
+mod common;
 
 libfuzzer_sys::fuzz_target!(|data: &[u8]| body::run(data));

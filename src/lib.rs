@@ -8,6 +8,7 @@
 
 pub mod aircraft;
 pub mod branch;
+pub mod cases;
 pub mod envelope;
 pub mod error;
 pub mod model;

@@ -56,38 +56,11 @@ fn run(ac: &Aircraft, de: f64) -> SweepResult {
 /// (a curve counts where its aileron range covers da, with the stability of its point nearest
 /// to da). Unlike the seed sets of `find_all` this does not depend on the solver finding every
 /// PSS at every aileron (`find_all` has known misses, see the ignored tests in tests/pss.rs).
+/// The counting is `jumpcalc::cases::curve_counts`, shared with the case verdicts.
 fn curve_counts(r: &SweepResult) -> Vec<(f64, usize, usize)> {
-    r.seeds
+    jumpcalc::cases::curve_counts(r)
         .iter()
-        .map(|s| {
-            let d = s.control_deg;
-            let (mut n, mut st) = (0, 0);
-            for b in &r.branches {
-                let lo = b
-                    .points
-                    .iter()
-                    .map(|p| p.control_deg)
-                    .fold(f64::INFINITY, f64::min);
-                let hi = b
-                    .points
-                    .iter()
-                    .map(|p| p.control_deg)
-                    .fold(f64::NEG_INFINITY, f64::max);
-                if d < lo - 1e-9 || d > hi + 1e-9 || (hi < 30.0 - 1e-9 && (d - hi).abs() < 1e-9) {
-                    continue;
-                }
-                n += 1;
-                let q = b.points.iter().min_by(|a, c| {
-                    (a.control_deg - d)
-                        .abs()
-                        .total_cmp(&(c.control_deg - d).abs())
-                });
-                if q.is_some_and(|q| q.stability == Stability::Stable) {
-                    st += 1;
-                }
-            }
-            (d, n, st)
-        })
+        .map(|c| (c.da_deg, c.count, c.stable_count))
         .collect()
 }
 

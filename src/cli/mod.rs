@@ -3,6 +3,7 @@
 //! text so that tests can call it without a process.
 
 pub mod args;
+mod cases;
 mod common;
 mod envelope;
 mod pss_cmd;
@@ -23,6 +24,8 @@ USAGE:
   jumpcalc sensitivity --aircraft A --de DEG [--da FROM:TO:STEP] [--json]
   jumpcalc compare  --aircraft A (--aircraft2 B | --scale yaw.beta=1.2) --de DEG [--da FROM:TO:STEP] [--json]
   jumpcalc check    --aircraft A
+  jumpcalc cases    [--aircraft A] [--case one-g|negative-g|positive-g] [--json]
+                    (the paper's three cases: each statement, the computed result, a verdict)
   jumpcalc presets
 
 A is a file path or a preset name (paper-fighter, f16). Angles and controls in degrees,
@@ -39,6 +42,7 @@ pub fn run(argv: &[String]) -> Result<String> {
         "pss" => pss_cmd::pss(rest),
         "sweep" => pss_cmd::sweep(rest),
         "check" => pss_cmd::check(rest),
+        "cases" => cases::run(rest),
         "simulate" => simulate::run(rest),
         "envelope" => envelope::run(rest),
         "sensitivity" => envelope::sensitivity(rest),

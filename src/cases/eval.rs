@@ -1000,34 +1000,48 @@ impl Ctx<'_> {
             .iter()
             .filter(|c| c.da_deg < u)
             .find(|c| !(c.stable_count == 1 && c.basic_stable() == Some(true)));
-        let other = r
+        let others: Vec<(usize, f64)> = r
             .branches
             .iter()
             .filter(|b| !b.basic)
             .flat_map(|b| b.points.iter().map(move |p| (b.number, p)))
             .filter(|(_, p)| p.stability == Stability::Stable && p.control_deg < u)
-            .min_by(|a, b| a.1.control_deg.total_cmp(&b.1.control_deg));
-        let first_bad = [
-            bad_seed.map(|c| c.da_deg),
-            other.map(|(_, p)| p.control_deg),
-        ]
-        .into_iter()
-        .flatten()
-        .reduce(f64::min);
+            .map(|(n, p)| (n, p.control_deg))
+            .collect();
+        let other = others.iter().map(|o| o.1).reduce(f64::min).map(|lo| {
+            // every curve stable there (two curves share a fold point)
+            let mut n: Vec<usize> = others
+                .iter()
+                .filter(|o| o.1 <= lo + 1e-6)
+                .map(|o| o.0)
+                .collect();
+            n.sort_unstable();
+            n.dedup();
+            (n, lo)
+        });
+        let first_bad = [bad_seed.map(|c| c.da_deg), other.as_ref().map(|o| o.1)]
+            .into_iter()
+            .flatten()
+            .reduce(f64::min);
         let upto = match until {
-            Until::Fold if self.fold().is_some() => format!("the fold at {}", deg(u)),
-            _ => deg(u.min(self.end())),
+            Until::Fold if self.fold().is_some() => format!("the fold at {} deg", deg(u)),
+            _ => format!("{} deg", deg(u.min(self.end()))),
         };
         let Some(fb) = first_bad else {
             return Ok((
                 Verdict::Agrees,
-                format!("only the basic solution stable at every aileron up to {upto} deg"),
+                format!("only the basic solution stable at every aileron up to {upto}"),
                 String::new(),
             ));
         };
-        let what = match (other, bad_seed) {
-            (Some((n, p)), _) if p.control_deg <= fb + 1e-12 => {
-                format!("curve {n} is stable from da = {} deg", deg(p.control_deg))
+        let what = match (&other, bad_seed) {
+            (Some((n, lo)), _) if *lo <= fb + 1e-12 => {
+                let n: Vec<String> = n.iter().map(|x| x.to_string()).collect();
+                format!(
+                    "a second stable PSS from da = {} deg (curve {})",
+                    deg(*lo),
+                    n.join("/")
+                )
             }
             (_, Some(c)) => format!(
                 "at da = {} deg {} stable PSS, basic {}",

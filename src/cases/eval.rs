@@ -414,6 +414,9 @@ fn settings(case: &Case, ac: &Aircraft) -> (ModelOptions, PssOptions, SweepOptio
     (mo, po, so, s)
 }
 
+/// Step limit of one case run (55 runs per evaluation of the three cases).
+pub const MAX_STEPS_PER_RUN: usize = 100_000;
+
 fn run_sim(
     ac: &Aircraft,
     po: &PssOptions,
@@ -431,10 +434,13 @@ fn run_sim(
         gravity,
         ..ac.defaults
     };
-    let so = SimOptions {
+    let mut so = SimOptions {
         t_end: t_end_s,
         ..Default::default()
     };
+    // The paper fighter needs under 1000 steps for 30 s; a stiff or wild user aircraft stops
+    // here (status max_steps, outcome diverging) instead of holding the page for seconds.
+    so.integrator.max_steps = MAX_STEPS_PER_RUN;
     let res = simulate(ac, &mo, &sc, po, &so)?;
     let v = verify(ac, po, &res, &VerifyOptions::default())?;
     Ok((res, v))

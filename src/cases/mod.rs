@@ -21,6 +21,7 @@ pub use eval::{
     curve_counts, evaluate, evaluate_all, run, CaseReport, CaseRun, CasesReport, CountRange,
     CurveCount, CurveMember, NearestPss, PointSummary, ScanOutcome, ScanRunOutcome,
     ScenarioOutcome, ScenarioRun, Settings, StatementResult, SweepSummary, Tally, Triple,
+    MAX_STEPS_PER_RUN,
 };
 
 use crate::model::{Controls, Gravity, ModelOptions};

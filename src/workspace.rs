@@ -67,6 +67,15 @@ pub enum AircraftRef {
     /// The text of an aircraft file (not parsed here: the page loads it and
     /// reports its own errors).
     Inline { text: String, file_name: String },
+    /// A CSV coefficient table and its metadata object (the fields of
+    /// `aircraft::CsvMeta`: geometry, mass, inertia, flight condition), as the
+    /// page's import form builds them. The metadata is validated here; the
+    /// table is loaded (and its errors reported) by the page.
+    Csv {
+        text: String,
+        meta: Value,
+        file_name: String,
+    },
     /// The file text deflated (raw) and base64url-encoded by the page, as a
     /// permalink carries it; opaque to Rust.
     Packed { data: String, file_name: String },
@@ -105,6 +114,9 @@ pub enum Panel {
     History,
     Envelope,
     Derivatives,
+    Cases,
+    Sensitivity,
+    Compare,
 }
 
 /// Branch-diagram settings (degrees).
@@ -279,6 +291,9 @@ impl Named for Panel {
         ("history", Panel::History),
         ("envelope", Panel::Envelope),
         ("derivatives", Panel::Derivatives),
+        ("cases", Panel::Cases),
+        ("sensitivity", Panel::Sensitivity),
+        ("compare", Panel::Compare),
     ];
 }
 
@@ -365,6 +380,31 @@ impl AircraftRef {
                     ));
                 }
                 Ok(())
+            }
+            AircraftRef::Csv {
+                text,
+                meta,
+                file_name: f,
+            } => {
+                if text.is_empty() || text.len() > MAX_INLINE_BYTES {
+                    return Err(Error::invalid(
+                        "aircraft.text",
+                        None,
+                        format!(
+                            "must have 1 to {MAX_INLINE_BYTES} bytes, has {}",
+                            text.len()
+                        ),
+                    ));
+                }
+                if !meta.is_object() {
+                    return Err(Error::invalid(
+                        "aircraft.meta",
+                        None,
+                        "must be an object with the CSV metadata fields".to_string(),
+                    ));
+                }
+                crate::aircraft::CsvMeta::from_json(&meta.to_string())?;
+                file_name("aircraft.file_name", f)
             }
             AircraftRef::Inline { text, file_name: f } => {
                 if text.is_empty() || text.len() > MAX_INLINE_BYTES {
@@ -818,7 +858,7 @@ fn aircraft_from(v: &Value) -> Result<AircraftRef> {
     let kind = Obj::new(
         v,
         "aircraft",
-        &["kind", "name", "text", "data", "file_name"],
+        &["kind", "name", "text", "data", "meta", "file_name"],
     )?
     .req_string("kind")?;
     let fname = |o: &Obj| -> Result<String> {
@@ -840,6 +880,19 @@ fn aircraft_from(v: &Value) -> Result<AircraftRef> {
                 file_name: fname(&o)?,
             })
         }
+        "csv" => {
+            let o = Obj::new(v, "aircraft", &["kind", "text", "meta", "file_name"])?;
+            let Some(meta) = v.get("meta") else {
+                return Err(Error::MissingField {
+                    field: "aircraft.meta".into(),
+                });
+            };
+            Ok(AircraftRef::Csv {
+                text: o.req_string("text")?.to_string(),
+                meta: meta.clone(),
+                file_name: fname(&o)?,
+            })
+        }
         "packed" => {
             let o = Obj::new(v, "aircraft", &["kind", "data", "file_name"])?;
             Ok(AircraftRef::Packed {
@@ -850,7 +903,7 @@ fn aircraft_from(v: &Value) -> Result<AircraftRef> {
         other => Err(Error::invalid(
             "aircraft.kind",
             None,
-            format!("`{}` is not one of: preset, inline, packed", shorten(other)),
+            format!("`{}` is not one of: preset, inline, csv, packed", shorten(other)),
         )),
     }
 }
@@ -1451,7 +1504,7 @@ impl Workspace {
                     kv.push(("acn", file_name.clone()));
                 }
             }
-            AircraftRef::Inline { .. } => {
+            AircraftRef::Inline { .. } | AircraftRef::Csv { .. } => {
                 return Err(Error::option(
                     "aircraft",
                     "an inline aircraft goes into a permalink packed (deflate-raw, base64url: AircraftRef::Packed)",

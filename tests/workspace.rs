@@ -91,8 +91,31 @@ fn good_files_load() {
     assert_eq!(Workspace::from_query(&pk.to_query().unwrap()).unwrap(), pk);
 }
 
+/// A CSV-imported aircraft keeps its table and metadata; its metadata is
+/// validated like the import form's; no permalink without packing.
+#[test]
+fn csv_aircraft_round_trips_and_its_metadata_is_checked() {
+    let w = Workspace::from_json(&read("good/csv.json")).unwrap();
+    let AircraftRef::Csv {
+        text,
+        meta,
+        file_name,
+    } = &w.aircraft
+    else {
+        panic!("{:?}", w.aircraft)
+    };
+    assert!(text.starts_with("alpha_deg,"));
+    assert_eq!(meta["S_ft2"], 530.0);
+    assert_eq!(file_name, "coefficients.csv");
+    assert_eq!(w.view.panel, Panel::Sensitivity);
+    assert_eq!(Workspace::from_json(&w.to_json()).unwrap(), w);
+    assert_eq!(w.to_query().unwrap_err().kind(), "InvalidOption");
+}
+
 /// Every file in bad/: (file stem, error kind, fragment of the message).
 const BAD: &[(&str, &str, &str)] = &[
+    ("csv_meta_unknown_field", "UnknownField", "Ix"),
+    ("csv_missing_meta", "MissingField", "aircraft.meta"),
     ("empty", "SyntaxError", "the workspace file is empty"),
     ("truncated", "SyntaxError", "EOF while parsing"),
     (
@@ -131,7 +154,7 @@ const BAD: &[(&str, &str, &str)] = &[
     (
         "aircraft_bad_kind",
         "InvalidValue",
-        "`aircraft.kind`: `url` is not one of: preset, inline, packed",
+        "`aircraft.kind`: `url` is not one of: preset, inline, csv, packed",
     ),
     (
         "inline_missing_text",
@@ -657,7 +680,10 @@ fn workspace() -> impl Strategy<Value = Workspace> {
             Just(Panel::Branch),
             Just(Panel::History),
             Just(Panel::Envelope),
-            Just(Panel::Derivatives)
+            Just(Panel::Derivatives),
+            Just(Panel::Cases),
+            Just(Panel::Sensitivity),
+            Just(Panel::Compare)
         ],
         any::<bool>(),
     )

@@ -13,12 +13,15 @@
 //!
 //! Submodules: `aircraft` (the `Aircraft` class: loading, summary,
 //! derivatives, CSV import, parameter scaling), `analysis` (PSS, sweeps,
-//! maps, sensitivity, comparison), `sim` (time histories), `plot` (SVG).
+//! maps, sensitivity, comparison), `sim` (time histories), `plot` (SVG),
+//! `cases` (the paper's three cases), `state` (workspace files, permalinks).
 
 mod aircraft;
 mod analysis;
+mod cases;
 mod plot;
 mod sim;
+mod state;
 
 pub use aircraft::JsAircraft;
 

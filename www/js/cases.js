@@ -1,6 +1,110 @@
-// The paper's three cases (issue 5): filled in once the core's cases module lands.
+// The paper's three cases (issue 5), one click away: each sets the branch
+// diagram and the time history to the case, evaluates the paper's statements
+// on the active aircraft (in the batch worker) and shows them beside the
+// computed results with a verdict.
+import { $, el, setStatus, panelJob, download, slug } from "./dom.js";
+import { jc } from "./wasm.js";
+import { exportButtons, json } from "./exports.js";
+
+const MARK = { agrees: "\u2713 agrees", close: "\u2248 close", disagrees: "\u2717 disagrees" };
+
 export class CasesPanel {
   constructor(app) {
     this.app = app;
+    this.cases = jc.paperCaseList();
+    this.report = null;
+    const buttons = this.cases.map((c) =>
+      el("button", {
+        type: "button",
+        className: "case-button",
+        id: `case-${c.id}`,
+        textContent: `${c.title} (Figs. ${c.figures.join(", ")})`,
+        on: { click: () => this.open(c.id) },
+      }),
+    );
+    $("case-buttons").replaceChildren(...buttons);
+    $("cases-cancel").addEventListener("click", () => this.app.batch.cancel());
+  }
+
+  byId(id) {
+    return this.cases.find((c) => c.id === id);
+  }
+
+  /** Set the page to case `id`, draw it and check the paper's statements. */
+  async open(id) {
+    const c = this.byId(id);
+    if (!c || !this.app.hasAircraft()) return;
+    this.app.branch.applySettings({
+      swept: "aileron",
+      de_deg: c.de_deg,
+      dr_deg: 0,
+      from_deg: c.sweep.da_from_deg,
+      to_deg: c.sweep.da_to_deg,
+      step_deg: c.sweep.da_step_deg,
+      qr_term: c.sweep.qr_term,
+      gravity: "file",
+      alpha_min_deg: c.sweep.alpha_range_deg[0],
+      alpha_max_deg: c.sweep.alpha_range_deg[1],
+    });
+    this.app.branch.run();
+    if (c.scenarios.length) this.scenario(c, c.scenarios[0]);
+    const report = await panelJob(
+      { status: "cases-status", run: `case-${id}`, cancel: "cases-cancel" },
+      { busy: `Checking the paper's statements for ${c.title}\u2026`, failed: "Case evaluation failed" },
+      () => this.app.batch.run("cases", { ids: [id] }),
+    );
+    if (!report) return;
+    this.report = report[0];
+    this.render(c, this.report);
+    document.body.dataset.case = id;
+    this.app.changed();
+  }
+
+  /** The case whose elevator is `de_deg` (a permalink to the cases view), if any. */
+  openMatching(de_deg) {
+    const c = this.cases.find((x) => Math.abs(x.de_deg - de_deg) < 1e-9);
+    if (c) this.open(c.id);
+  }
+
+  scenario(c, s) {
+    this.app.history.applySettings({ de_deg: c.de_deg, schedule: s.schedule, end_s: s.t_end_s, gravity: s.gravity, qr_term: false, verify: true });
+    this.app.history.run();
+  }
+
+  render(c, r) {
+    const t = r.tally;
+    setStatus("cases-status", t.disagrees === 0 && t.close === 0 ? "ok" : "info", [
+      `${r.title} on ${r.aircraft}: ${t.agrees} of the paper's statements agree, ${t.close} close, ${t.disagrees} disagree.` +
+        (r.errors.length ? ` Could not compute: ${r.errors.join("; ")}` : ""),
+    ]);
+    const head = el("tr", {}, ...["", "figure", "the paper says", "computed here", "verdict"].map((h) => el("th", { textContent: h })));
+    const rows = r.statements.map((s) =>
+      el(
+        "tr",
+        { dataset: { verdict: s.verdict, statement: s.id } },
+        el("td", { textContent: s.id }),
+        el("td", { textContent: s.figure }),
+        el("td", { className: "quote", textContent: s.paper }),
+        el("td", { textContent: s.computed, title: s.detail || "" }),
+        el("td", { className: `verdict ${s.verdict}`, textContent: MARK[s.verdict] ?? s.verdict }),
+      ),
+    );
+    const table = el("table", { className: "table cases-table" }, el("thead", {}, head), el("tbody", {}, ...rows));
+    const scen = el(
+      "p",
+      { className: "hint" },
+      "The paper's time histories: ",
+      ...c.scenarios.map((s) =>
+        el("button", { type: "button", className: "link", textContent: `Fig. ${s.figure}: ${s.title}`, on: { click: () => this.scenario(c, s) } }),
+      ),
+    );
+    const bar = el("div", { className: "exports" });
+    exportButtons(bar, [{ label: "verdicts JSON", run: () => download(`${slug(r.aircraft)}-${c.id}.json`, json(r), "application/json") }]);
+    $("cases-result").replaceChildren(
+      el("p", { className: "hint", textContent: "The default aircraft is a reconstruction of the paper's fighter: \u201cagrees\u201d means the reconstruction reproduces the statement within the stated tolerance (hover a computed result for the detail)." }),
+      table,
+      scen,
+      bar,
+    );
   }
 }

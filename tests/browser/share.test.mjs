@@ -1,0 +1,184 @@
+// Headless-Chromium tests of the paper's three cases (one click each, with
+// screenshots of each diagram and time history) and of sharing: permalinks
+// (preset and packed file aircraft), embed mode, saved workspaces, and bad
+// links or workspace files that change nothing.
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { readFile } from "node:fs/promises";
+import path from "node:path";
+import { ROOT, serve, launch, openPage, waitReady, screenshot, plotSvgText } from "./harness.mjs";
+
+let server;
+let browser;
+let origin;
+
+before(async () => {
+  server = await serve();
+  browser = await launch();
+  origin = server.url.replace(/\/$/, "");
+});
+
+after(async () => {
+  if (browser) await browser.close();
+  if (server) await server.stop();
+});
+
+const allowed = (u) => u.startsWith(origin) || u.startsWith("data:") || u.startsWith("blob:");
+
+function assertClean(problems) {
+  assert.deepEqual(problems.pageErrors, [], "uncaught page errors");
+  assert.deepEqual(problems.console, [], "console errors/warnings");
+  assert.deepEqual(problems.csp, [], "CSP violations");
+  assert.deepEqual(problems.foreign, [], "requests to another origin");
+}
+
+async function open(query = "") {
+  const { page, problems } = await openPage(browser.context, server.url + query, allowed);
+  assert.equal(await waitReady(page), "1");
+  await page.waitForFunction(() => document.body.dataset.sweep && document.body.dataset.sim, null, { timeout: 60000 });
+  return { page, problems };
+}
+
+const waitState = (page, id, state, timeout = 120000) =>
+  page.waitForFunction(([i, s]) => document.getElementById(i).dataset.state === s, [id, state], { timeout });
+
+/** Verdicts of the cases table: { statement id: verdict }. */
+const verdicts = (page) =>
+  page.$$eval("#cases-result tbody tr", (trs) => Object.fromEntries(trs.map((t) => [t.dataset.statement, t.dataset.verdict])));
+
+const CASES = [
+  // id, elevator, the paper's key statements with the verdicts tests/cases.rs pins
+  ["one-g", "-2.8", { "only-basic-stable": "agrees", "no-jump": "agrees", "five-pss": "close" }, /No jump/],
+  ["negative-g", "4", { fold: "agrees", destination: "agrees", "fig7-jump-time": "agrees", counts: "disagrees" }, /Jump at \u03b4a = (1[8-9]|2[0-1])\.\d+ deg/],
+  ["positive-g", "-10.8", { fold: "agrees", "roll-reversal": "agrees", "nothing-stable-beyond": "agrees" }, /Jump at \u03b4a = [3-5]\.\d+ deg/],
+];
+
+test("the paper's three cases, one click each: diagram, time history, statements with verdicts", async () => {
+  const { page, problems } = await open();
+  for (const [id, de, want, critical] of CASES) {
+    await page.click(`#case-${id}`);
+    await page.waitForFunction((c) => document.body.dataset.case === c, id, { timeout: 120000 });
+    await page.waitForFunction((d) => document.getElementById("sw-de").value === d && document.getElementById("branch-status").dataset.state === "ok", de);
+    await waitState(page, "history-status", "ok");
+    assert.match(await page.textContent("#branch-critical"), critical, `${id} critical inputs`);
+    assert.equal(await page.inputValue("#sim-de"), de);
+    const v = await verdicts(page);
+    for (const [k, verdict] of Object.entries(want)) assert.equal(v[k], verdict, `${id}: ${k}`);
+    const status = await page.textContent("#cases-status");
+    assert.match(status, /\d+ of the paper's statements agree/, status);
+    for (const [panel, name] of [["branch-panel", "diagram"], ["history-panel", "history"], ["cases-panel", "statements"]]) {
+      await page.locator(`#${panel}`).screenshot({ path: path.join(ROOT, "tests/browser/screenshots", `case-${id}-${name}.png`) });
+    }
+  }
+  // Another of the positive-g case's time histories from its link under the table.
+  const links = page.locator("#cases-result button", { hasText: /^Fig\. 9/ });
+  assert.ok((await links.count()) >= 2);
+  const before = await page.inputValue("#sim-schedule");
+  await links.nth(1).click();
+  await page.waitForFunction((b) => document.getElementById("sim-schedule").value !== b, before);
+  await waitState(page, "history-status", "ok");
+  assertClean(problems);
+  await page.close();
+});
+
+test("permalink: the state goes into the URL and a fresh page restores it", async () => {
+  const { page, problems } = await open();
+  await page.fill("#sw-de", "-2.8");
+  await page.click("#sw-run");
+  await page.waitForFunction(() => /\u03b4e = -2\.8 deg/.test(document.querySelector("#branch-plot img")?.alt ?? ""));
+  await page.fill("#sim-schedule", "0:da=18;5:da=24");
+  await page.fill("#sim-end", "12");
+  await page.click("#sim-run");
+  await page.waitForFunction(() => /de=-2\.8/.test(location.search) && /st=12/.test(location.search));
+  const url = page.url();
+  const fresh = await open(url.slice(server.url.length));
+  assert.equal(await fresh.page.inputValue("#sw-de"), "-2.8");
+  assert.equal(await fresh.page.inputValue("#sim-schedule"), "0:da=18;5:da=24");
+  assert.equal(await fresh.page.inputValue("#sim-end"), "12");
+  assert.match(await fresh.page.textContent("#branch-critical"), /No jump/);
+  await fresh.page.click("#ws-link");
+  await fresh.page.waitForFunction(() => document.getElementById("ws-status").dataset.state === "ok");
+  assert.equal(await fresh.page.inputValue("#ws-status input"), url);
+  assertClean(problems);
+  assertClean(fresh.problems);
+  await page.close();
+  await fresh.page.close();
+});
+
+test("permalink of a file aircraft (packed) and embed mode for iframes", async () => {
+  const { page, problems } = await open();
+  const custom = JSON.parse(await readFile(path.join(ROOT, "presets", "paper-fighter.json"), "utf8"));
+  custom.name = "Linked <i>custom</i> fighter";
+  await page.setInputFiles("#file", { name: "linked.json", mimeType: "application/json", buffer: Buffer.from(JSON.stringify(custom)) });
+  await page.waitForFunction(() => /Linked/.test(document.getElementById("ac-name").textContent));
+  await page.waitForFunction(() => /acz=/.test(location.search), null, { timeout: 20000 });
+  const q = new URL(page.url()).search;
+  assert.match(q, /acn=linked\.json/);
+  const fresh = await open(q);
+  assert.equal(await fresh.page.textContent("#ac-name"), "Linked <i>custom</i> fighter");
+  assert.match(await fresh.page.textContent("#status"), /linked\.json" from the link/);
+  await fresh.page.close();
+
+  // Embed: only the branch diagram panel, with a link to the full page.
+  const embed = await open(`${q}&embed=1`);
+  assert.equal(await embed.page.isVisible("#branch-panel"), true);
+  for (const hidden of ["#aircraft-panel", "#history-panel", "#map-panel", "header"]) {
+    assert.equal(await embed.page.isVisible(hidden), false, `${hidden} hidden in embed mode`);
+  }
+  assert.equal(await embed.page.isVisible("#embed-bar"), true);
+  const href = await embed.page.getAttribute("#embed-open", "href");
+  assert.ok(href.includes("acz=") && !href.includes("embed="), href);
+  await embed.page.setViewportSize({ width: 960, height: 720 });
+  await screenshot(embed.page, "embed-branch");
+  assertClean(problems);
+  assertClean(embed.problems);
+  await embed.page.close();
+  await page.close();
+});
+
+test("a map permalink computes the map; bad links and bad workspace files change nothing", async () => {
+  const { page, problems } = await open("?ep=da_de&e1=0:30:3&e2=-12:6:3&v=envelope");
+  await waitState(page, "map-status", "ok");
+  assert.equal(await page.evaluate(() => document.body.dataset.map), String(11 * 7));
+
+  const bad = await open("?de=1e999&zz=1");
+  const s = await bad.page.textContent("#ws-status");
+  assert.match(s, /This link could not be opened: (InvalidValue|UnknownField)/, s);
+  assert.match(s, /Showing the default aircraft/);
+  assert.match(await bad.page.textContent("#ac-name"), /Young-Schy-Johnson/);
+  const packedBomb = await open("?acz=" + "A".repeat(100) + "&acn=x.json");
+  assert.match(await packedBomb.page.textContent("#ws-status"), /could not be opened/);
+  assert.match(await packedBomb.page.textContent("#ac-name"), /Young-Schy-Johnson/);
+  await bad.page.close();
+  await packedBomb.page.close();
+
+  // Save the workspace, change things, open the saved file: everything is back.
+  await page.fill("#sw-de", "-10.8");
+  await page.click("#sw-run");
+  await waitState(page, "branch-status", "ok");
+  const [dl] = await Promise.all([page.waitForEvent("download"), page.click("#ws-save")]);
+  assert.match(dl.suggestedFilename(), /\.jumpcalc\.json$/);
+  const saved = await readFile(await dl.path(), "utf8");
+  assert.equal(JSON.parse(saved).format, "jumpcalc-workspace");
+  await page.selectOption("#preset", "f16");
+  await page.waitForFunction(() => /F-16/i.test(document.getElementById("ac-name").textContent));
+  await page.fill("#sw-de", "1");
+  await page.setInputFiles("#ws-open", { name: "saved.jumpcalc.json", mimeType: "application/json", buffer: Buffer.from(saved) });
+  await page.waitForFunction(() => /Opened workspace/.test(document.getElementById("ws-status").textContent));
+  assert.match(await page.textContent("#ac-name"), /Young-Schy-Johnson/);
+  assert.equal(await page.inputValue("#sw-de"), "-10.8");
+  assert.equal(await page.inputValue("#map-c1-step"), "3");
+
+  // A workspace file that fails validation: a clear message, nothing changes.
+  const broken = JSON.parse(saved);
+  broken.sweep.step_deg = 0;
+  await page.setInputFiles("#ws-open", { name: "broken.jumpcalc.json", mimeType: "application/json", buffer: Buffer.from(JSON.stringify(broken)) });
+  await page.waitForFunction(() => document.getElementById("ws-status").dataset.state === "error");
+  const err = await page.textContent("#ws-status");
+  assert.match(err, /Could not open workspace broken\.jumpcalc\.json: InvalidValue/, err);
+  assert.match(err, /step_deg/);
+  assert.match(err, /Nothing was changed/);
+  assert.equal(await page.inputValue("#sw-de"), "-10.8");
+  assertClean(problems);
+  await page.close();
+});

@@ -903,7 +903,10 @@ fn aircraft_from(v: &Value) -> Result<AircraftRef> {
         other => Err(Error::invalid(
             "aircraft.kind",
             None,
-            format!("`{}` is not one of: preset, inline, csv, packed", shorten(other)),
+            format!(
+                "`{}` is not one of: preset, inline, csv, packed",
+                shorten(other)
+            ),
         )),
     }
 }
@@ -1047,40 +1050,6 @@ fn from_tree(v: &Value, header: bool) -> Result<Workspace> {
     Ok(w)
 }
 
-fn json_syntax(text: &str, e: &serde_json::Error) -> Error {
-    let full = e.to_string();
-    // serde_json appends " at line L column C"; line and column have their own fields.
-    let message = match full.rfind(" at line ") {
-        Some(i) => full.get(..i).unwrap_or(&full).to_string(),
-        None => full.clone(),
-    };
-    let message = if message.contains("number out of range") {
-        format!("{message} (a number too large for a 64-bit float)")
-    } else if message.contains("expected value") && at_non_finite(text, e.line(), e.column()) {
-        format!("{message}: JSON has no NaN or Infinity; give a finite number")
-    } else {
-        message
-    };
-    Error::Syntax {
-        format: "JSON",
-        line: e.line(),
-        column: e.column(),
-        message,
-    }
-}
-
-/// Does the text at (1-based line, column) start with NaN or Infinity?
-fn at_non_finite(text: &str, line: usize, column: usize) -> bool {
-    let rest = text
-        .lines()
-        .nth(line.saturating_sub(1))
-        .and_then(|l| l.get(column.saturating_sub(1)..))
-        .unwrap_or("");
-    ["NaN", "nan", "Infinity", "-Infinity", "inf", "-inf"]
-        .iter()
-        .any(|t| rest.starts_with(t))
-}
-
 impl Workspace {
     /// Load a workspace file (`{"format": "jumpcalc-workspace", "version": 1, ...}`;
     /// missing sections and fields take their defaults). A leading byte-order
@@ -1102,7 +1071,8 @@ impl Workspace {
                 message: "the workspace file is empty".into(),
             });
         }
-        let Strict(v) = serde_json::from_str::<Strict>(text).map_err(|e| json_syntax(text, &e))?;
+        let Strict(v) = serde_json::from_str::<Strict>(text)
+            .map_err(|e| crate::aircraft::json_syntax(text, &e))?;
         from_tree(&v, true)
     }
 

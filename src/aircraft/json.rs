@@ -120,27 +120,32 @@ pub(crate) fn parse(text: &str) -> Result<Json> {
             message: "the file is empty".into(),
         });
     }
-    serde_json::from_str::<Json>(text).map_err(|e| {
-        let full = e.to_string();
-        // serde_json appends " at line L column C"; the line and column have their own fields.
-        let message = match full.rfind(" at line ") {
-            Some(i) => full.get(..i).unwrap_or(&full).to_string(),
-            None => full.clone(),
-        };
-        let message = if message.contains("number out of range") {
-            format!("{message} (a number too large for a 64-bit float)")
-        } else if message.contains("expected value") && at_non_finite(text, e.line(), e.column()) {
-            format!("{message}: JSON has no NaN or Infinity; give a finite number")
-        } else {
-            message
-        };
-        Error::Syntax {
-            format: "JSON",
-            line: e.line(),
-            column: e.column(),
-            message,
-        }
-    })
+    serde_json::from_str::<Json>(text).map_err(|e| json_syntax(text, &e))
+}
+
+/// A serde_json error as a `Syntax` error with line, column and a hint for
+/// the usual mistakes (NaN / Infinity, numbers beyond f64). Shared by every
+/// JSON input (aircraft files, CSV metadata, workspaces).
+pub(crate) fn json_syntax(text: &str, e: &serde_json::Error) -> Error {
+    let full = e.to_string();
+    // serde_json appends " at line L column C"; the line and column have their own fields.
+    let message = match full.rfind(" at line ") {
+        Some(i) => full.get(..i).unwrap_or(&full).to_string(),
+        None => full.clone(),
+    };
+    let message = if message.contains("number out of range") {
+        format!("{message} (a number too large for a 64-bit float)")
+    } else if message.contains("expected value") && at_non_finite(text, e.line(), e.column()) {
+        format!("{message}: JSON has no NaN or Infinity; give a finite number")
+    } else {
+        message
+    };
+    Error::Syntax {
+        format: "JSON",
+        line: e.line(),
+        column: e.column(),
+        message,
+    }
 }
 
 /// Does the text at (1-based line, column) start with NaN or Infinity?

@@ -4,7 +4,7 @@ import assert from "node:assert/strict";
 import { readFile, stat } from "node:fs/promises";
 import path from "node:path";
 import { pathToFileURL } from "node:url";
-import { ROOT, WWW, serve, launch, openPage, waitReady, screenshot, plotSvgText } from "./harness.mjs";
+import { ROOT, WWW, serve, launch, openPage, waitReady, screenshot, plotSvgText, sameOrigin, assertClean } from "./harness.mjs";
 
 let server;
 let browser;
@@ -20,15 +20,7 @@ after(async () => {
   if (server) await server.stop();
 });
 
-const sameOrigin = (origin) => (u) => u.startsWith(origin) || u.startsWith("data:") || u.startsWith("blob:");
 
-function assertClean(problems) {
-  assert.deepEqual(problems.pageErrors, [], "uncaught page errors");
-  assert.deepEqual(problems.console, [], "console errors/warnings");
-  assert.deepEqual(problems.csp, [], "CSP violations");
-  assert.deepEqual(problems.foreign, [], "requests to another origin");
-  assert.deepEqual(problems.failed, [], "failed requests");
-}
 
 async function presetText(name) {
   return readFile(path.join(ROOT, "presets", `${name}.json`), "utf8");

@@ -5,6 +5,7 @@ import { mkdtemp, rm, mkdir } from "node:fs/promises";
 import { tmpdir } from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
+import assert from "node:assert/strict";
 import { chromium } from "playwright-core";
 
 export const ROOT = fileURLToPath(new URL("../../", import.meta.url));
@@ -125,4 +126,24 @@ export function plotSvgText(page, panelId) {
     if (img.naturalWidth === 0) return "";
     return window.jumpcalc.svgOf(id) ?? null;
   }, panelId);
+}
+
+/** Requests a page may make: its own origin, data: and blob: URLs. */
+export const sameOrigin = (origin) => (u) => u.startsWith(origin) || u.startsWith("data:") || u.startsWith("blob:");
+
+/** No page errors, console errors or warnings, CSP violations or foreign requests. */
+export function assertClean(problems, { failed = true } = {}) {
+  assert.deepEqual(problems.pageErrors, [], "uncaught page errors");
+  assert.deepEqual(problems.console, [], "console errors/warnings");
+  assert.deepEqual(problems.csp, [], "CSP violations");
+  assert.deepEqual(problems.foreign, [], "requests to another origin");
+  if (failed) assert.deepEqual(problems.failed, [], "failed requests");
+}
+
+/** A fresh page of `url`, started, with its default diagram and time history drawn. */
+export async function openReady(context, url, allowed) {
+  const { page, problems } = await openPage(context, url, allowed);
+  assert.equal(await waitReady(page), "1");
+  await page.waitForFunction(() => document.body.dataset.sweep && document.body.dataset.sim, null, { timeout: 60000 });
+  return { page, problems };
 }

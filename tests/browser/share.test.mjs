@@ -6,16 +6,18 @@ import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { readFile } from "node:fs/promises";
 import path from "node:path";
-import { ROOT, serve, launch, openPage, waitReady, screenshot, plotSvgText } from "./harness.mjs";
+import { ROOT, serve, launch, openReady, screenshot, plotSvgText, sameOrigin, assertClean } from "./harness.mjs";
 
 let server;
 let browser;
 let origin;
+let allowed;
 
 before(async () => {
   server = await serve();
   browser = await launch();
   origin = server.url.replace(/\/$/, "");
+  allowed = sameOrigin(origin);
 });
 
 after(async () => {
@@ -23,20 +25,10 @@ after(async () => {
   if (server) await server.stop();
 });
 
-const allowed = (u) => u.startsWith(origin) || u.startsWith("data:") || u.startsWith("blob:");
 
-function assertClean(problems) {
-  assert.deepEqual(problems.pageErrors, [], "uncaught page errors");
-  assert.deepEqual(problems.console, [], "console errors/warnings");
-  assert.deepEqual(problems.csp, [], "CSP violations");
-  assert.deepEqual(problems.foreign, [], "requests to another origin");
-}
 
-async function open(query = "") {
-  const { page, problems } = await openPage(browser.context, server.url + query, allowed);
-  assert.equal(await waitReady(page), "1");
-  await page.waitForFunction(() => document.body.dataset.sweep && document.body.dataset.sim, null, { timeout: 60000 });
-  return { page, problems };
+function open(query = "") {
+  return openReady(browser.context, server.url + query, allowed);
 }
 
 const waitState = (page, id, state, timeout = 120000) =>

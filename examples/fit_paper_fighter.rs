@@ -288,46 +288,12 @@ fn run(ac: &jumpcalc::Aircraft, de: f64, to: f64, step: f64) -> Option<SweepResu
     .ok()
 }
 
-/// (da, number of PSS, number stable) at every seed aileron, counted on the traced curves:
-/// a curve (single-valued between folds) counts where its aileron range covers da, with the
-/// stability of its point nearest to da. This does not depend on `find_all` finding every
-/// PSS at every aileron (it has known misses: two resultant zeros in one alpha step), only on
-/// every curve being seeded somewhere.
+/// (da, number of PSS, number stable) at every seed aileron, counted on the traced curves
+/// (`jumpcalc::cases::curve_counts`, the counting of tests/paper.rs and `jumpcalc cases`).
 fn curve_counts(r: &SweepResult) -> Vec<(f64, usize, usize)> {
-    r.seeds
-        .iter()
-        .map(|s| {
-            let d = s.control_deg;
-            let mut n = 0;
-            let mut st = 0;
-            for b in &r.branches {
-                let lo = b
-                    .points
-                    .iter()
-                    .map(|p| p.control_deg)
-                    .fold(f64::INFINITY, f64::min);
-                let hi = b
-                    .points
-                    .iter()
-                    .map(|p| p.control_deg)
-                    .fold(f64::NEG_INFINITY, f64::max);
-                // a fold point belongs to one side only: half-open at the curve's upper end
-                // when that is a fold inside the range
-                if d < lo - 1e-9 || d > hi + 1e-9 || (hi < 30.0 - 1e-9 && (d - hi).abs() < 1e-9) {
-                    continue;
-                }
-                n += 1;
-                let q = b.points.iter().min_by(|a, c| {
-                    (a.control_deg - d)
-                        .abs()
-                        .total_cmp(&(c.control_deg - d).abs())
-                });
-                if q.is_some_and(|q| q.stability == Stability::Stable) {
-                    st += 1;
-                }
-            }
-            (d, n, st)
-        })
+    jumpcalc::cases::curve_counts(r)
+        .into_iter()
+        .map(|c| (c.da_deg, c.count, c.stable_count))
         .collect()
 }
 

@@ -9,6 +9,9 @@ const STYLE_OF = { stable: "solid", oscillatory: "dashed", divergent: "dotted" }
 const LEGEND_OF = { stable: "stable", oscillatory: "oscillatory (unstable)", divergent: "divergent (unstable)" };
 export const CONTROL_NAME = { da: "aileron", de: "elevator", dr: "rudder" };
 const SWEPT_KEY = { aileron: "da", elevator: "de", rudder: "dr" };
+/** Curve colours: the palette without reddish purple (4), kept for the simulated trajectory. */
+const CURVE_COLOURS = [0, 1, 2, 3, 5];
+const TRAJECTORY_COLOUR = 4;
 const VARS = [
   { key: "p_radps", plot: "branch-plot", label: "roll rate p (rad/s)", name: "p", height: 420, width: 900 },
   { key: "alpha_deg", plot: "branch-plot-alpha", label: "angle of attack \u03b1 (deg)", name: "alpha", height: 300, width: 520 },
@@ -43,7 +46,7 @@ export function branchSeries(report, key, opts = {}) {
         name: "",
         points: r.points,
         style: opts.style ?? STYLE_OF[r.stability] ?? "solid",
-        colour: opts.colour ?? ci % 6,
+        colour: opts.colour ?? CURVE_COLOURS[ci % CURVE_COLOURS.length],
         label: r === longest ? `${opts.prefix ?? ""}${curve.number}` : null,
       });
     }
@@ -218,7 +221,7 @@ export class BranchPanel {
       const series = branchSeries(r, v.key);
       const t = this.trajectory;
       if (t && t.control === c) {
-        series.push({ name: "simulated trajectory", points: t.points(v.key), style: "solid", colour: 6 });
+        series.push({ name: "simulated trajectory", points: t.points(v.key), style: "solid", colour: TRAJECTORY_COLOUR });
       }
       this.views[i].render({
         title: i === 0 ? `${shorten(this.app.label(), 50)}: ${fixed}${extra}` : `${v.name} against ${CONTROL_NAME[c]}`,

@@ -7,9 +7,9 @@
 //! lambda are passed without special treatment: that is the point of
 //! arclength parametrisation.
 
-use crate::model::equations::{jacobian, pss_residual, JacobianKind};
-use crate::model::{Controls, Model, ModelOptions, State5, DEG};
-use crate::pss::solve::scaled_residual;
+use crate::model::equations::{jacobian_at, pss_residual_at, JacobianKind};
+use crate::model::{CoeffSource, Coeffs, Controls, FastCoeffs, Model, ModelOptions, State5, DEG};
+use crate::pss::solve::scaled_residual_from;
 use nalgebra::{Matrix5, Matrix6, SMatrix, Vector5, Vector6};
 use serde::{Deserialize, Serialize};
 
@@ -33,6 +33,8 @@ pub struct Problem<'a> {
     pub opts: &'a ModelOptions,
     pub base: Controls,
     pub swept: Swept,
+    /// The model's curves in fast form (same values), when the caller has them.
+    pub fast: Option<&'a FastCoeffs>,
 }
 
 /// Why a traced path ended.
@@ -100,22 +102,37 @@ impl<'a> Problem<'a> {
         Vector6::new(a[0], a[1], a[2], a[3], a[4], lambda)
     }
 
+    /// Where the coefficients come from.
+    pub fn src(&self) -> CoeffSource<'a> {
+        CoeffSource {
+            model: self.model,
+            fast: self.fast,
+        }
+    }
+
     fn f(&self, y: &Vector6<f64>) -> Vector5<f64> {
         let (x, l) = Self::state(y);
-        Vector5::from(pss_residual(self.model, self.opts, &x, &self.controls(l)))
+        let c = self.src().coeffs(x.alpha);
+        Vector5::from(pss_residual_at(self.model, self.opts, &c, &x, &self.controls(l)).0)
     }
 
     pub fn residual(&self, y: &Vector6<f64>) -> f64 {
         let (x, l) = Self::state(y);
-        scaled_residual(self.model, self.opts, &x, &self.controls(l))
+        scaled_residual_from(&self.src(), self.opts, &x, &self.controls(l))
     }
 
     /// dF/dy (5 x 6): the PSS Jacobian and the control column.
     pub fn jac(&self, y: &Vector6<f64>) -> SMatrix<f64, 5, 6> {
+        let (x, _) = Self::state(y);
+        let (c, d) = self.src().coeffs_with_slopes(x.alpha);
+        self.jac_with(y, &c, &d)
+    }
+
+    /// [`Problem::jac`] with the coefficients and slopes at y's alpha given.
+    fn jac_with(&self, y: &Vector6<f64>, c: &Coeffs, d: &Coeffs) -> SMatrix<f64, 5, 6> {
         let (x, l) = Self::state(y);
         let u = self.controls(l);
-        let j = jacobian(self.model, self.opts, &x, &u, JacobianKind::Pss);
-        let c = self.model.coeffs(x.alpha);
+        let j = jacobian_at(self.model, self.opts, c, d, &x, &u, JacobianKind::Pss);
         let col = match self.swept {
             Swept::Aileron => [c.n_da, 0.0, 0.0, c.y_da, c.l_da],
             Swept::Elevator => [0.0, c.m_de, c.z_de, 0.0, 0.0],
@@ -126,7 +143,11 @@ impl<'a> Problem<'a> {
 
     /// The Jacobian in scaled coordinates.
     fn jac_z(&self, y: &Vector6<f64>) -> SMatrix<f64, 5, 6> {
-        let mut j = self.jac(y);
+        let j = self.jac(y);
+        Self::scale_jac(j)
+    }
+
+    fn scale_jac(mut j: SMatrix<f64, 5, 6>) -> SMatrix<f64, 5, 6> {
         for k in 0..6 {
             for i in 0..5 {
                 j[(i, k)] *= SCALE[k];
@@ -173,11 +194,15 @@ impl<'a> Problem<'a> {
         let mut z = *zp;
         for it in 0..10 {
             let y = unscale(&z);
-            let f = self.f(&y);
+            // one coefficient evaluation for the residual and the Jacobian
+            let (x, l) = Self::state(&y);
+            let (c, d) = self.src().coeffs_with_slopes(x.alpha);
+            let f =
+                Vector5::from(pss_residual_at(self.model, self.opts, &c, &x, &self.controls(l)).0);
             if f.iter().any(|v| !v.is_finite()) {
                 return None;
             }
-            let j = self.jac_z(&y);
+            let j = Self::scale_jac(self.jac_with(&y, &c, &d));
             let mut m = Matrix6::zeros();
             m.fixed_view_mut::<5, 6>(0, 0).copy_from(&j);
             m.fixed_view_mut::<1, 6>(5, 0).copy_from(&t.transpose());
@@ -213,9 +238,12 @@ impl<'a> Problem<'a> {
                 return Some(y);
             }
             let (x, l) = Self::state(&y);
-            let j = jacobian(
+            let (c, d) = self.src().coeffs_with_slopes(x.alpha);
+            let j = jacobian_at(
                 self.model,
                 self.opts,
+                &c,
+                &d,
                 &x,
                 &self.controls(l),
                 JacobianKind::Pss,

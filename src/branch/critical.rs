@@ -8,7 +8,7 @@
 use super::continuation::{scale, Path, Problem};
 use super::{swept_name, Branch, BranchPoint, SweepOptions};
 use crate::model::{State5, DEG};
-use crate::pss::stability::eigenvalues;
+use crate::pss::stability::eigenvalues_from;
 use crate::pss::{self, Stability};
 use crate::report::PssReport;
 use crate::Result;
@@ -98,7 +98,7 @@ struct Seg {
 fn report_of(pb: &Problem, so: &SweepOptions, y: &Vector6<f64>) -> (PssReport, BranchPoint) {
     let (x, l) = Problem::state(y);
     let u = pb.controls(l);
-    let p = pss::solve::make_pss(pb.model, pb.opts, &u, x, pb.residual(y), &so.pss.stability);
+    let p = pss::solve::make_pss_with(&pb.src(), pb.opts, &u, x, pb.residual(y), &so.pss.stability);
     let bp = BranchPoint {
         control_deg: l / DEG,
         state: x,
@@ -114,7 +114,7 @@ fn report_of(pb: &Problem, so: &SweepOptions, y: &Vector6<f64>) -> (PssReport, B
 /// (unstable real count, unstable complex count) at y.
 fn counts(pb: &Problem, so: &SweepOptions, y: &Vector6<f64>) -> Option<(usize, usize)> {
     let (x, l) = Problem::state(y);
-    let ev = eigenvalues(pb.model, pb.opts, &x, &pb.controls(l), &so.pss.stability)?;
+    let ev = eigenvalues_from(&pb.src(), pb.opts, &x, &pb.controls(l), &so.pss.stability)?;
     Some(counts_of(&ev, so))
 }
 
@@ -133,6 +133,7 @@ fn counts_of(ev: &[(f64, f64)], so: &SweepOptions) -> (usize, usize) {
 
 pub(super) fn analyse(
     pb: &Problem,
+    scan: &pss::AlphaScan,
     so: &SweepOptions,
     paths: Vec<(Path, bool)>,
     basic_seed: Option<Vector6<f64>>,
@@ -364,7 +365,7 @@ pub(super) fn analyse(
             };
             let dir = inner.map(|y| (yf[5] - y[5]).signum()).unwrap_or(1.0);
             let probe = yf[5] + dir * (0.02 * so.step_deg).max(1e-3) * DEG;
-            let set = pss::find_all(pb.model, pb.opts, &pb.controls(probe), &so.pss)?;
+            let set = pss::find_all_in(scan, pb.model, pb.opts, &pb.controls(probe), &so.pss)?;
             let destinations = set
                 .states
                 .iter()

@@ -154,11 +154,14 @@ pub fn sweep(
     so: &SweepOptions,
 ) -> Result<SweepResult> {
     let n = so.validate()?;
+    let scan = pss::AlphaScan::new(model, &so.pss)?;
+    let src = scan.coeff_source(model);
     let pb = Problem {
         model,
         opts: mopts,
         base: *base,
         swept: so.swept,
+        fast: src.fast,
     };
     let lam: Vec<f64> = (0..n)
         .map(|k| (so.from_deg + so.step_deg * k as f64).min(so.to_deg) * DEG)
@@ -172,7 +175,6 @@ pub fn sweep(
         .collect();
     let mut warnings = Vec::new();
     // complete PSS sets
-    let scan = pss::AlphaScan::new(model, &so.pss)?;
     let mut sets = Vec::with_capacity(lam.len());
     for &l in &lam {
         sets.push(pss::find_all_in(&scan, model, mopts, &pb.controls(l), &so.pss)?.states);
@@ -268,7 +270,7 @@ pub fn sweep(
         }
     }
 
-    let (branches, critical) = critical::analyse(&pb, so, paths, basic_seed, (lo, hi))?;
+    let (branches, critical) = critical::analyse(&pb, &scan, so, paths, basic_seed, (lo, hi))?;
     Ok(SweepResult {
         swept: so.swept,
         branches,

@@ -104,6 +104,7 @@ pub fn basic_row(
         opts: sys.opts,
         base,
         swept: sys.c1,
+        fast: None,
     };
     let mut row = Row {
         c2,

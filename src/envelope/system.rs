@@ -368,6 +368,7 @@ impl<'a> Sys<'a> {
                     opts: self.opts,
                     base,
                     swept: self.c1,
+                    fast: None,
                 };
                 let (v, _) = self.null_vectors(&s.y)?;
                 let t = Vector6::new(v[0], v[1], v[2], v[3], v[4], 0.0);

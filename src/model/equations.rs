@@ -38,6 +38,18 @@ fn aero_terms(c: &Coeffs, x: &State5, u: &Controls) -> [f64; 5] {
 /// Time derivatives of the 7 states, Eqs. (A1)-(A7), with the chosen gravity
 /// option. `theta0` is used by `Gravity::Constant`.
 pub fn rates7(model: &Model, opts: &ModelOptions, x: &State7, u: &Controls) -> State7 {
+    rates7_from(&super::CoeffSource::plain(model), opts, x, u)
+}
+
+/// [`rates7`] with the coefficients from `src`.
+#[inline]
+pub fn rates7_from(
+    src: &super::CoeffSource,
+    opts: &ModelOptions,
+    x: &State7,
+    u: &Controls,
+) -> State7 {
+    let model = src.model;
     let s5 = State5 {
         r: x[0],
         q: x[1],
@@ -46,7 +58,7 @@ pub fn rates7(model: &Model, opts: &ModelOptions, x: &State7, u: &Controls) -> S
         p: x[4],
     };
     let (phi, theta) = (x[5], x[6]);
-    let c = model.coeffs(s5.alpha);
+    let c = src.coeffs(s5.alpha);
     let t = aero_terms(&c, &s5, u);
     let (sa, ca, _, _) = kin(opts.kinematics, s5.alpha);
     let (gz, gy) = match opts.gravity {
@@ -182,6 +194,19 @@ pub fn jacobian(
     kind: JacobianKind,
 ) -> [[f64; 5]; 5] {
     let (c, d) = model.coeffs_with_slopes(x.alpha);
+    jacobian_at(model, opts, &c, &d, x, u, kind)
+}
+
+/// [`jacobian`] with the coefficients `c` and their alpha-slopes `d` at `x.alpha`.
+pub fn jacobian_at(
+    model: &Model,
+    opts: &ModelOptions,
+    c: &Coeffs,
+    d: &Coeffs,
+    x: &State5,
+    u: &Controls,
+    kind: JacobianKind,
+) -> [[f64; 5]; 5] {
     let (sa, ca, dsa, dca) = kin(opts.kinematics, x.alpha);
     let (r, q, b, p) = (x.r, x.q, x.beta, x.p);
     let (de, da, dr) = (u.de_rad, u.da_rad, u.dr_rad);
@@ -192,7 +217,7 @@ pub fn jacobian(
     };
     let jxq = if keep_qr { jx } else { 0.0 };
     // alpha-derivative column (column 3 of Eq. 13): n', m', Z', Y', l'.
-    let dt = aero_terms(&d, x, u);
+    let dt = aero_terms(d, x, u);
     let n_a = dt[0];
     let m_a = d.m0 + d.m_q * q + d.m_de * de;
     let z_a = d.z0 + d.z_de * de;
@@ -224,7 +249,7 @@ pub fn jacobian(
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::model::{AlphaDerivs, BetaDerivs, Curve, PitchDerivs, RollDerivs, YawDerivs};
 

@@ -10,8 +10,13 @@
 
 pub mod curve;
 pub mod equations;
+pub mod fast;
 
 pub use curve::{Curve, Extrapolation, Interpolation, Table};
+pub use fast::{CoeffSource, FastCoeffs};
+
+/// Number of coefficient curves of a [`Model`].
+pub(crate) const NSLOTS: usize = 25;
 
 use serde::{Deserialize, Serialize};
 
@@ -116,49 +121,88 @@ pub struct Coeffs {
 }
 
 impl Model {
+    /// The curves in slot order: the 21 plain derivatives in the field order
+    /// of [`Coeffs`] (without m0, z0), then pitch.constant, pitch.alpha,
+    /// alpha.constant, alpha.alpha (see [`Model::assemble`]).
+    pub(crate) fn slot_curves(&self) -> [&Curve; NSLOTS] {
+        [
+            &self.roll.beta,
+            &self.roll.p,
+            &self.roll.q,
+            &self.roll.r,
+            &self.roll.da,
+            &self.roll.dr,
+            &self.pitch.q,
+            &self.pitch.alphadot,
+            &self.pitch.de,
+            &self.yaw.beta,
+            &self.yaw.p,
+            &self.yaw.q,
+            &self.yaw.r,
+            &self.yaw.da,
+            &self.yaw.dr,
+            &self.alpha.de,
+            &self.beta.beta,
+            &self.beta.p,
+            &self.beta.r,
+            &self.beta.da,
+            &self.beta.dr,
+            &self.pitch.constant,
+            &self.pitch.alpha,
+            &self.alpha.constant,
+            &self.alpha.alpha,
+        ]
+    }
+
+    /// Coefficients from the values `v` and slopes `d` of the slot curves.
+    #[inline]
+    pub(crate) fn assemble(v: &[f64; NSLOTS], d: &[f64; NSLOTS], alpha: f64) -> (Coeffs, Coeffs) {
+        let mk = |x: &[f64; NSLOTS]| Coeffs {
+            l_b: x[0],
+            l_p: x[1],
+            l_q: x[2],
+            l_r: x[3],
+            l_da: x[4],
+            l_dr: x[5],
+            m0: 0.0,
+            m_q: x[6],
+            m_ad: x[7],
+            m_de: x[8],
+            n_b: x[9],
+            n_p: x[10],
+            n_q: x[11],
+            n_r: x[12],
+            n_da: x[13],
+            n_dr: x[14],
+            z0: 0.0,
+            z_de: x[15],
+            y_b: x[16],
+            y_p: x[17],
+            y_r: x[18],
+            y_da: x[19],
+            y_dr: x[20],
+        };
+        let mut cv = mk(v);
+        let mut cd = mk(d);
+        // Totals with an explicit alpha-proportional part: f = c(a) + k(a) a.
+        let (c, dc, k, dk) = (v[21], d[21], v[22], d[22]);
+        cv.m0 = c + k * alpha;
+        cd.m0 = dc + k + dk * alpha;
+        let (c, dc, k, dk) = (v[23], d[23], v[24], d[24]);
+        cv.z0 = c + k * alpha;
+        cd.z0 = dc + k + dk * alpha;
+        (cv, cd)
+    }
+
     /// Values and alpha-slopes of every derivative at `alpha` (radians).
     pub fn coeffs_with_slopes(&self, alpha: f64) -> (Coeffs, Coeffs) {
-        let e = |c: &Curve| c.eval(alpha);
-        let mut v = Coeffs::default();
-        let mut d = Coeffs::default();
-        macro_rules! set {
-            ($field:ident, $curve:expr) => {{
-                let (a, b) = e(&$curve);
-                v.$field = a;
-                d.$field = b;
-            }};
+        let curves = self.slot_curves();
+        let mut v = [0.0; NSLOTS];
+        let mut d = [0.0; NSLOTS];
+        for k in 0..NSLOTS {
+            (v[k], d[k]) = curves[k].eval(alpha);
         }
-        set!(l_b, self.roll.beta);
-        set!(l_p, self.roll.p);
-        set!(l_q, self.roll.q);
-        set!(l_r, self.roll.r);
-        set!(l_da, self.roll.da);
-        set!(l_dr, self.roll.dr);
-        set!(m_q, self.pitch.q);
-        set!(m_ad, self.pitch.alphadot);
-        set!(m_de, self.pitch.de);
-        set!(n_b, self.yaw.beta);
-        set!(n_p, self.yaw.p);
-        set!(n_q, self.yaw.q);
-        set!(n_r, self.yaw.r);
-        set!(n_da, self.yaw.da);
-        set!(n_dr, self.yaw.dr);
-        set!(z_de, self.alpha.de);
-        set!(y_b, self.beta.beta);
-        set!(y_p, self.beta.p);
-        set!(y_r, self.beta.r);
-        set!(y_da, self.beta.da);
-        set!(y_dr, self.beta.dr);
-        // Totals with an explicit alpha-proportional part: f = c(a) + k(a) a.
-        let (c, dc) = e(&self.pitch.constant);
-        let (k, dk) = e(&self.pitch.alpha);
-        v.m0 = c + k * alpha;
-        d.m0 = dc + k + dk * alpha;
-        let (c, dc) = e(&self.alpha.constant);
-        let (k, dk) = e(&self.alpha.alpha);
-        v.z0 = c + k * alpha;
-        d.z0 = dc + k + dk * alpha;
-        (v, d)
+        Self::assemble(&v, &d, alpha)
     }
 
     /// Values only at `alpha` (radians).

@@ -2,10 +2,12 @@
 
 use super::elimination::{eliminate, Elimination};
 use super::resultant::{deflated_resultant, deflated_resultant_with_t};
-use super::stability::{classify, eigenvalues, StabilityOptions};
+use super::stability::{classify, eigenvalues_from, StabilityOptions};
 use super::Pss;
-use crate::model::equations::{jacobian, pss_residual_at, JacobianKind};
-use crate::model::{Coeffs, Controls, Curve, Model, ModelOptions, State5, DEG};
+use crate::model::equations::{jacobian_at, pss_residual_at, JacobianKind};
+use crate::model::{
+    CoeffSource, Coeffs, Controls, Curve, FastCoeffs, Model, ModelOptions, State5, DEG,
+};
 use crate::{Error, Result};
 use nalgebra::{Matrix5, Vector5};
 use serde::{Deserialize, Serialize};
@@ -119,6 +121,8 @@ pub struct AlphaScan {
     /// the left of samples on table breakpoints (slope discontinuities) and of the last one.
     plus: Vec<Coeffs>,
     minus: Vec<Option<Coeffs>>,
+    /// The model's curves in piecewise-linear form (for evaluations between samples).
+    fast: FastCoeffs,
 }
 
 impl AlphaScan {
@@ -127,8 +131,11 @@ impl AlphaScan {
         let lo = po.alpha_range_deg.0 * DEG;
         let hi = po.alpha_range_deg.1 * DEG;
         let grid = alpha_grid(model, lo, hi, po.alpha_step_deg * DEG);
+        let fast = FastCoeffs::new(model);
+        let model_ = model;
+        let model = &fast;
         let coeffs = grid.iter().map(|&a| model.coeffs(a)).collect();
-        let kinks = model.breakpoints();
+        let kinks = model_.breakpoints();
         let n = grid.len();
         let plus = grid
             .iter()
@@ -149,7 +156,13 @@ impl AlphaScan {
             coeffs,
             plus,
             minus,
+            fast,
         })
+    }
+
+    /// The coefficients of `model` (the model this scan was built from), evaluated fast.
+    pub fn coeff_source<'a>(&'a self, model: &'a Model) -> CoeffSource<'a> {
+        CoeffSource::new(model, &self.fast)
     }
 
     /// Whether this scan was prepared for the alpha range and step of `po`.
@@ -210,9 +223,10 @@ pub fn find_all_in(
     let grid = &sc.grid;
     let mirror = is_mirror_symmetric(model, u);
     let mut evals = 0usize;
+    let src = sc.coeff_source(model);
 
     let elim_with = |c: &Coeffs, a: f64| -> Elimination { eliminate(model, mopts, c, a, u) };
-    let elim_at = |a: f64| -> Elimination { elim_with(&model.coeffs(a), a) };
+    let elim_at = |a: f64| -> Elimination { elim_with(&src.coeffs(a), a) };
     let resultant_at = |e: &Elimination| -> f64 {
         if mirror {
             deflated_resultant(
@@ -275,10 +289,10 @@ pub fn find_all_in(
             (m0 - c.m_q * z0) / if scale > 0.0 { scale } else { 1.0 }
         };
         let (tv, tg_r, tg_l) = sc.sample(&|c, _| trim(c));
-        let mut g = |a: f64| trim(&model.coeffs(a));
+        let mut g = |a: f64| trim(&src.coeffs(a));
         roots = scan(&mut g, grid, &tv, &tg_r, &tg_l);
         for &alpha in &roots {
-            let c = model.coeffs(alpha);
+            let c = src.coeffs(alpha);
             let z0 = c.z0 + c.z_de * u.de_rad + mopts.pss_gravity(model);
             cands.push(State5 {
                 r: 0.0,
@@ -292,7 +306,7 @@ pub fn find_all_in(
 
     let mut found: Vec<(State5, f64)> = Vec::new();
     for x0 in cands {
-        let Some((x, res)) = newton(model, mopts, u, x0, po.residual_tol) else {
+        let Some((x, res)) = newton_with(&src, mopts, u, x0, po.residual_tol) else {
             continue;
         };
         let tol_a = 1e-9;
@@ -311,13 +325,13 @@ pub fn find_all_in(
     // look for the partner by deflated Newton from both sides.
     let mut partners = Vec::new();
     for (x, _) in &found {
-        let Some(v) = near_fold_direction(model, mopts, u, x) else {
+        let Some(v) = near_fold_direction(&src, mopts, u, x) else {
             continue;
         };
         for sgn in [1.0, -1.0] {
             let xa = x.to_array();
             let x0 = State5::from_array(std::array::from_fn(|k| xa[k] + sgn * 1e-4 * v[k]));
-            if let Some((y, res)) = newton_deflated(model, mopts, u, x0, x, po.residual_tol) {
+            if let Some((y, res)) = newton_deflated(&src, mopts, u, x0, x, po.residual_tol) {
                 let inside =
                     y.alpha >= lo - 1e-9 && y.alpha <= hi + 1e-9 && y.p.abs() <= po.p_max_radps;
                 if inside
@@ -340,7 +354,7 @@ pub fn find_all_in(
     });
     let states = found
         .into_iter()
-        .map(|(x, residual)| make_pss(model, mopts, u, x, residual, &po.stability))
+        .map(|(x, residual)| make_pss_with(&src, mopts, u, x, residual, &po.stability))
         .collect();
     Ok(PssSet {
         states,
@@ -358,7 +372,19 @@ pub fn make_pss(
     residual: f64,
     so: &StabilityOptions,
 ) -> Pss {
-    let ev = eigenvalues(model, mopts, &x, u, so).unwrap_or_default();
+    make_pss_with(&CoeffSource::plain(model), mopts, u, x, residual, so)
+}
+
+/// [`make_pss`] with the coefficients from `src`.
+pub fn make_pss_with(
+    src: &CoeffSource,
+    mopts: &ModelOptions,
+    u: &Controls,
+    x: State5,
+    residual: f64,
+    so: &StabilityOptions,
+) -> Pss {
+    let ev = eigenvalues_from(src, mopts, &x, u, so).unwrap_or_default();
     let (stability, potential_attractor) = if ev.is_empty() {
         (super::Stability::Divergent, false)
     } else {
@@ -539,9 +565,19 @@ fn hermite_check(iv: &Interval) -> (usize, f64) {
     (changes, hmin)
 }
 
+/// For ends of equal sign: true when the Hermite cubic provably stays above half
+/// the smaller end value in magnitude, so that [`hermite_check`] would find no
+/// sign change and a minimum above `0.5 * small`. With the basis functions
+/// h00 + h01 = 1 (both in [0, 1]) and |h10|, |h11| <= 4/27 on [0, 1],
+/// sign(fa) H >= small - (4/27) h (|ga| + |gb|).
+#[inline]
+fn hermite_surely_clean(iv: &Interval, small: f64) -> bool {
+    let bound = (4.0 / 27.0) * (iv.b - iv.a) * (iv.ga.abs() + iv.gb.abs());
+    iv.fa * iv.fb > 0.0 && bound * (1.0 + 1e-6) < 0.5 * small
+}
+
 fn refine(f: &mut dyn FnMut(f64) -> f64, iv: Interval, depth: u32, out: &mut Vec<f64>) {
     let opposite = iv.fa * iv.fb < 0.0;
-    let (changes, hmin) = hermite_check(&iv);
     let small = iv.fa.abs().min(iv.fb.abs());
     // A dip can also hide next to an end where the function is small and
     // heading towards zero: the tangent line there reaches zero inside the
@@ -550,9 +586,14 @@ fn refine(f: &mut dyn FnMut(f64) -> f64, iv: Interval, depth: u32, out: &mut Vec
     let tangent_dips =
         (iv.ga * iv.fa < 0.0 && -iv.fa / iv.ga < h) || (iv.gb * iv.fb > 0.0 && iv.fb / iv.gb < h);
     let clean = if opposite {
-        changes <= 1
+        hermite_check(&iv).0 <= 1
+    } else if tangent_dips {
+        false
+    } else if hermite_surely_clean(&iv, small) {
+        true
     } else {
-        changes == 0 && hmin > 0.5 * small && !tangent_dips
+        let (changes, hmin) = hermite_check(&iv);
+        changes == 0 && hmin > 0.5 * small
     };
     if clean || depth == 0 {
         if opposite {
@@ -737,12 +778,28 @@ fn golden_min(f: &mut dyn FnMut(f64) -> f64, a: f64, b: f64) -> (f64, f64) {
 
 /// Scaled residual: max over equations of |f_i| / max(sum |terms_i|, floor_i).
 pub fn scaled_residual(model: &Model, mopts: &ModelOptions, x: &State5, u: &Controls) -> f64 {
-    residual_eval(model, mopts, x, u).1
+    residual_eval(&CoeffSource::plain(model), mopts, x, u).1
+}
+
+/// [`scaled_residual`] with the coefficients from `src`.
+pub fn scaled_residual_from(
+    src: &CoeffSource,
+    mopts: &ModelOptions,
+    x: &State5,
+    u: &Controls,
+) -> f64 {
+    residual_eval(src, mopts, x, u).1
 }
 
 /// The five residuals and the scaled residual, with one coefficient evaluation.
-fn residual_eval(model: &Model, mopts: &ModelOptions, x: &State5, u: &Controls) -> ([f64; 5], f64) {
-    let c = model.coeffs(x.alpha);
+fn residual_eval(
+    src: &CoeffSource,
+    mopts: &ModelOptions,
+    x: &State5,
+    u: &Controls,
+) -> ([f64; 5], f64) {
+    let model = src.model;
+    let c = src.coeffs(x.alpha);
     let (f, s) = pss_residual_at(model, mopts, &c, x, u);
     // floor: the size of the terms for a 1e-9 rad (rad/s) perturbation
     let fl = [
@@ -761,12 +818,12 @@ fn residual_eval(model: &Model, mopts: &ModelOptions, x: &State5, u: &Controls) 
 /// When the PSS Jacobian at `x` is nearly singular (a fold is close), the unit
 /// direction of its smallest singular value.
 fn near_fold_direction(
-    model: &Model,
+    src: &CoeffSource,
     mopts: &ModelOptions,
     u: &Controls,
     x: &State5,
 ) -> Option<[f64; 5]> {
-    let j = jacobian(model, mopts, x, u, JacobianKind::Pss);
+    let j = pss_jacobian(src, mopts, x, u);
     let m = Matrix5::from_fn(|i, k| j[i][k]);
     let svd = nalgebra::linalg::SVD::try_new(m, false, true, f64::EPSILON, 200)?;
     let sv = &svd.singular_values;
@@ -782,7 +839,7 @@ fn near_fold_direction(
 /// Newton on the deflated system M(x) F(x) = 0, M = 1/|x - avoid|^2 + 1, which
 /// has the roots of F except `avoid`: finds a second PSS next to a known one.
 fn newton_deflated(
-    model: &Model,
+    src: &CoeffSource,
     mopts: &ModelOptions,
     u: &Controls,
     x0: State5,
@@ -792,7 +849,7 @@ fn newton_deflated(
     let av = avoid.to_array();
     let mut x = x0;
     for _ in 0..60 {
-        let (f, r) = residual_eval(model, mopts, &x, u);
+        let (f, r) = residual_eval(src, mopts, &x, u);
         let xa = x.to_array();
         let d: [f64; 5] = std::array::from_fn(|k| xa[k] - av[k]);
         let nd2: f64 = d.iter().map(|v| v * v).sum();
@@ -804,7 +861,7 @@ fn newton_deflated(
         }
         let m = 1.0 / nd2 + 1.0;
         let gm: [f64; 5] = std::array::from_fn(|k| -2.0 * d[k] / (nd2 * nd2));
-        let j = jacobian(model, mopts, &x, u, JacobianKind::Pss);
+        let j = pss_jacobian(src, mopts, &x, u);
         let jg = Matrix5::from_fn(|i, k| m * j[i][k] + f[i] * gm[k]);
         let rhs = Vector5::from_fn(|i, _| -m * f[i]);
         let dx = jg.lu().solve(&rhs)?;
@@ -813,8 +870,19 @@ fn newton_deflated(
         }
         x = State5::from_array(std::array::from_fn(|k| xa[k] + dx[k]));
     }
-    let (_, r) = residual_eval(model, mopts, &x, u);
+    let (_, r) = residual_eval(src, mopts, &x, u);
     (r < tol && !same_state(&x, avoid)).then_some((x, r))
+}
+
+/// The PSS Jacobian with the coefficients from `src`.
+fn pss_jacobian(
+    src: &CoeffSource,
+    mopts: &ModelOptions,
+    x: &State5,
+    u: &Controls,
+) -> [[f64; 5]; 5] {
+    let (c, d) = src.coeffs_with_slopes(x.alpha);
+    jacobian_at(src.model, mopts, &c, &d, x, u, JacobianKind::Pss)
 }
 
 /// Newton's method on the five PSS equations (1)-(5) with the analytic
@@ -827,9 +895,20 @@ pub fn newton(
     x0: State5,
     tol: f64,
 ) -> Option<(State5, f64)> {
+    newton_with(&CoeffSource::plain(model), mopts, u, x0, tol)
+}
+
+/// [`newton`] with the coefficients from `src`.
+pub fn newton_with(
+    src: &CoeffSource,
+    mopts: &ModelOptions,
+    u: &Controls,
+    x0: State5,
+    tol: f64,
+) -> Option<(State5, f64)> {
     let mut x = x0;
     let res = |x: &State5| -> (Vector5<f64>, f64) {
-        let (f, r) = residual_eval(model, mopts, x, u);
+        let (f, r) = residual_eval(src, mopts, x, u);
         (Vector5::from_column_slice(&f), r)
     };
     let (mut f, mut r) = res(&x);
@@ -840,7 +919,7 @@ pub fn newton(
         if r < tol * 1e-4 {
             break;
         }
-        let j = jacobian(model, mopts, &x, u, JacobianKind::Pss);
+        let j = pss_jacobian(src, mopts, &x, u);
         let jm = Matrix5::from_fn(|i, k| j[i][k]);
         let dx = jm.lu().solve(&(-f))?;
         if dx.iter().any(|v| !v.is_finite()) {

@@ -1,8 +1,8 @@
 //! Stability of a PSS: eigenvalues of the linearised first five
 //! time-history equations (paper, Eq. 13) and the paper's classification.
 
-use crate::model::equations::{jacobian, JacobianKind};
-use crate::model::{Controls, Model, ModelOptions, State5};
+use crate::model::equations::{jacobian_at, JacobianKind};
+use crate::model::{CoeffSource, Controls, Model, ModelOptions, State5};
 use nalgebra::Matrix5;
 use serde::{Deserialize, Serialize};
 
@@ -52,12 +52,24 @@ pub fn eigenvalues(
     u: &Controls,
     so: &StabilityOptions,
 ) -> Option<Vec<(f64, f64)>> {
+    eigenvalues_from(&CoeffSource::plain(model), opts, x, u, so)
+}
+
+/// [`eigenvalues`] with the coefficients from `src`.
+pub fn eigenvalues_from(
+    src: &CoeffSource,
+    opts: &ModelOptions,
+    x: &State5,
+    u: &Controls,
+    so: &StabilityOptions,
+) -> Option<Vec<(f64, f64)>> {
     let kind = if so.paper_matrix {
         JacobianKind::Paper
     } else {
         JacobianKind::Exact
     };
-    let a = jacobian(model, opts, x, u, kind);
+    let (c, d) = src.coeffs_with_slopes(x.alpha);
+    let a = jacobian_at(src.model, opts, &c, &d, x, u, kind);
     eig5(&a)
 }
 

@@ -19,8 +19,8 @@ pub mod verify;
 pub use dopri::{DopriOptions, DopriStatus, Stats, StepControl};
 pub use schedule::Schedule;
 
-use crate::model::equations::{rates7, State7};
-use crate::model::{Controls, Gravity, Model, ModelOptions, State5, DEG};
+use crate::model::equations::{rates7_from, State7};
+use crate::model::{CoeffSource, Controls, FastCoeffs, Gravity, Model, ModelOptions, State5, DEG};
 use crate::pss::{find_all, PssOptions};
 use crate::{Aircraft, Error, Result};
 use dopri::Dopri5;
@@ -454,6 +454,9 @@ fn run_from(
     trim: Option<Trim>,
 ) -> Result<SimResult> {
     let model = &ac.model;
+    // the right-hand side evaluates every coefficient curve: once, fast
+    let fast = FastCoeffs::new(model);
+    let src = CoeffSource::new(model, &fast);
     let sched = &sc.schedule;
     let base = sc.base;
     let t_end = so.t_end;
@@ -521,7 +524,7 @@ fn run_from(
     let mut stats = Stats::default();
     'segments: for &seg_end in &bps {
         let ts = seg_start;
-        let mut f = |t: f64, x: &State7| rates7(model, mo, x, &sched.piece_at(&base, ts, t));
+        let mut f = |t: f64, x: &State7| rates7_from(&src, mo, x, &sched.piece_at(&base, ts, t));
         let st = match stepper.as_mut() {
             None => match Dopri5::new(&mut f, seg_start, y, so.integrator) {
                 Ok(s) => stepper.insert(s),

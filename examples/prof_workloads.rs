@@ -19,10 +19,16 @@ fn main() {
     let out: usize = match which.as_str() {
         "w1" => {
             let scan = AlphaScan::new(&ac.model, &po).unwrap();
-            find_all_in(&scan, &ac.model, &mo, &Controls::from_deg(4.0, 18.0, 0.0), &po)
-                .unwrap()
-                .states
-                .len()
+            find_all_in(
+                &scan,
+                &ac.model,
+                &mo,
+                &Controls::from_deg(4.0, 18.0, 0.0),
+                &po,
+            )
+            .unwrap()
+            .states
+            .len()
         }
         "w1cold" => find_all(&ac.model, &mo, &Controls::from_deg(4.0, 18.0, 0.0), &po)
             .unwrap()

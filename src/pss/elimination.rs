@@ -40,9 +40,26 @@ pub fn eliminate(
     alpha: f64,
     u: &Controls,
 ) -> Elimination {
+    let sc = match opts.kinematics {
+        Kinematics::Exact => alpha.sin_cos(),
+        Kinematics::SmallAngle => (alpha, 1.0),
+    };
+    eliminate_sc(model, opts, c, alpha, sc, u)
+}
+
+/// [`eliminate`] with `alpha.sin_cos()` given (`sin_cos`, used with exact kinematics).
+#[inline]
+pub fn eliminate_sc(
+    model: &Model,
+    opts: &ModelOptions,
+    c: &Coeffs,
+    alpha: f64,
+    sin_cos: (f64, f64),
+    u: &Controls,
+) -> Elimination {
     let (jx, jy, jz) = (model.jx, model.jy, model.jz);
     let (sa, ca) = match opts.kinematics {
-        Kinematics::Exact => alpha.sin_cos(),
+        Kinematics::Exact => sin_cos,
         Kinematics::SmallAngle => (alpha, 1.0),
     };
     let n0 = c.n_da * u.da_rad + c.n_dr * u.dr_rad;

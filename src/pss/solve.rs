@@ -1,6 +1,6 @@
 //! The complete PSS search for one control setting.
 
-use super::elimination::{eliminate, Elimination};
+use super::elimination::{eliminate, eliminate_sc, Elimination};
 use super::resultant::{deflated_resultant, deflated_resultant_with_t};
 use super::stability::{classify, eigenvalues_from, StabilityOptions};
 use super::Pss;
@@ -121,6 +121,10 @@ pub struct AlphaScan {
     /// the left of samples on table breakpoints (slope discontinuities) and of the last one.
     plus: Vec<Coeffs>,
     minus: Vec<Option<Coeffs>>,
+    /// sin_cos of the sample alphas and of the points beside them.
+    sc: Vec<(f64, f64)>,
+    sc_plus: Vec<(f64, f64)>,
+    sc_minus: Vec<(f64, f64)>,
     /// The model's curves in piecewise-linear form (for evaluations between samples).
     fast: FastCoeffs,
 }
@@ -132,24 +136,34 @@ impl AlphaScan {
         let hi = po.alpha_range_deg.1 * DEG;
         let grid = alpha_grid(model, lo, hi, po.alpha_step_deg * DEG);
         let fast = FastCoeffs::new(model);
-        let model_ = model;
-        let model = &fast;
-        let coeffs = grid.iter().map(|&a| model.coeffs(a)).collect();
-        let kinks = model_.breakpoints();
+        let coeffs = grid.iter().map(|&a| fast.coeffs(a)).collect();
+        let kinks = model.breakpoints();
         let n = grid.len();
         let plus = grid
             .iter()
-            .map(|&a| model.coeffs(a + slope_step(a)))
+            .map(|&a| fast.coeffs(a + slope_step(a)))
             .collect();
         let minus = grid
             .iter()
             .enumerate()
             .map(|(i, &a)| {
                 let kink = kinks.iter().any(|k| (k - a).abs() < 1e-12);
-                (i > 0 && (kink || i + 1 == n)).then(|| model.coeffs(a - slope_step(a)))
+                (i > 0 && (kink || i + 1 == n)).then(|| fast.coeffs(a - slope_step(a)))
             })
             .collect();
+        let sc = grid.iter().map(|a| a.sin_cos()).collect();
+        let sc_plus = grid
+            .iter()
+            .map(|a| (a + slope_step(*a)).sin_cos())
+            .collect();
+        let sc_minus = grid
+            .iter()
+            .map(|a| (a - slope_step(*a)).sin_cos())
+            .collect();
         Ok(AlphaScan {
+            sc,
+            sc_plus,
+            sc_minus,
             alpha_range_deg: po.alpha_range_deg,
             alpha_step_deg: po.alpha_step_deg,
             grid,
@@ -171,17 +185,22 @@ impl AlphaScan {
     }
 
     /// Values of `f` at the samples and its one-sided slopes (right, left).
-    fn sample(&self, f: &dyn Fn(&Coeffs, f64) -> f64) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    fn sample(
+        &self,
+        f: &dyn Fn(&Coeffs, f64, (f64, f64)) -> f64,
+    ) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
         let n = self.grid.len();
-        let v: Vec<f64> = (0..n).map(|i| f(&self.coeffs[i], self.grid[i])).collect();
+        let v: Vec<f64> = (0..n)
+            .map(|i| f(&self.coeffs[i], self.grid[i], self.sc[i]))
+            .collect();
         let mut g_r = vec![0.0; n];
         let mut g_l = vec![0.0; n];
         for i in 0..n {
             let a = self.grid[i];
             let h = slope_step(a);
-            g_r[i] = (f(&self.plus[i], a + h) - v[i]) / h;
+            g_r[i] = (f(&self.plus[i], a + h, self.sc_plus[i]) - v[i]) / h;
             g_l[i] = match &self.minus[i] {
-                Some(c) => (v[i] - f(c, a - h)) / h,
+                Some(c) => (v[i] - f(c, a - h, self.sc_minus[i])) / h,
                 None => g_r[i],
             };
         }
@@ -240,7 +259,8 @@ pub fn find_all_in(
         }
     };
 
-    let (samples, g_r, g_l) = sc.sample(&|c, a| resultant_at(&elim_with(c, a)));
+    let (samples, g_r, g_l) =
+        sc.sample(&|c, a, s| resultant_at(&eliminate_sc(model, mopts, c, a, s, u)));
     evals += 2 * samples.len();
     // Degenerate data (e.g. every lateral derivative zero): the resultant vanishes
     // identically, every alpha would be a root and no PSS is isolated. Refuse
@@ -288,7 +308,7 @@ pub fn find_all_in(
             let scale = (m0 * m0 + (c.m_q * z0).powi(2)).sqrt();
             (m0 - c.m_q * z0) / if scale > 0.0 { scale } else { 1.0 }
         };
-        let (tv, tg_r, tg_l) = sc.sample(&|c, _| trim(c));
+        let (tv, tg_r, tg_l) = sc.sample(&|c, _, _| trim(c));
         let mut g = |a: f64| trim(&src.coeffs(a));
         roots = scan(&mut g, grid, &tv, &tg_r, &tg_l);
         for &alpha in &roots {

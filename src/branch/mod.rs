@@ -176,8 +176,11 @@ pub fn sweep(
     let mut warnings = Vec::new();
     // complete PSS sets
     let mut sets = Vec::with_capacity(lam.len());
-    for &l in &lam {
-        sets.push(pss::find_all_in(&scan, model, mopts, &pb.controls(l), &so.pss)?.states);
+    // the scan function of every setting at once, interpolated in the swept control
+    let pre = pss::solve::presample_sweep(&scan, model, mopts, &lam, &|l| pb.controls(l));
+    for (&l, pre) in lam.iter().zip(pre) {
+        let u = pb.controls(l);
+        sets.push(pss::solve::find_all_presampled(&scan, model, mopts, &u, &so.pss, pre)?.states);
     }
     let seeds: Vec<SeedSet> = lam
         .iter()

@@ -58,6 +58,67 @@ pub fn deflated_resultant_with_t(
     }
 }
 
+/// R~ of (ka A, kb B) with fixed scale factors `ka`, `kb` instead of the
+/// polynomials' own norms, and with the trim factor (t, t_scale): the Bezout
+/// path where T is not small, as in [`deflated_resultant_with_t`]. With the
+/// factors fixed this is a polynomial in any quantity the coefficients are
+/// polynomial in (the controls: degree 8 for two quartics, 14 for the
+/// quartic and the sextic), which a sweep uses to interpolate it in the control.
+pub fn deflated_resultant_scaled(
+    a: &Poly,
+    b: &Poly,
+    a0_free: f64,
+    b0_free: f64,
+    (t, t_scale): (f64, f64),
+    ka: f64,
+    kb: f64,
+) -> f64 {
+    if a.deg() == 4 && b.deg() == 4 && t.abs() > 1e-3 * t_scale {
+        return bezout_det4(a, b, ka, kb) / t;
+    }
+    match a.deg() + b.deg() {
+        8 => deflated_k::<8>(a, b, a0_free, b0_free, ka, kb),
+        10 => deflated_k::<10>(a, b, a0_free, b0_free, ka, kb),
+        s if s > 0 && s <= N => deflated_k::<N>(a, b, a0_free, b0_free, ka, kb),
+        _ => f64::NAN,
+    }
+}
+
+/// The scale factors [`deflated_resultant_with_t`] uses: 1 / the coefficient
+/// norms of A and B with their T-free constants.
+pub fn norm_factors(a: &Poly, b: &Poly, a0_free: f64, b0_free: f64) -> (f64, f64) {
+    (
+        1.0 / norm_with_free(a, a0_free),
+        1.0 / norm_with_free(b, b0_free),
+    )
+}
+
+fn deflated_k<const M: usize>(
+    a: &Poly,
+    b: &Poly,
+    a0_free: f64,
+    b0_free: f64,
+    ka: f64,
+    kb: f64,
+) -> f64 {
+    let (m, n) = (a.deg(), b.deg());
+    let size = m + n;
+    let mut s = [[0.0f64; M]; M];
+    for i in 0..n {
+        for k in 0..=m {
+            s[i][i + k] = a.coef(m - k) * ka;
+        }
+    }
+    for i in 0..m {
+        for k in 0..=n {
+            s[n + i][i + k] = b.coef(n - k) * kb;
+        }
+    }
+    s[n - 1][size - 1] = a0_free * ka;
+    s[n + m - 1][size - 1] = b0_free * kb;
+    det(&mut s, size)
+}
+
 fn deflated_n<const M: usize>(a: &Poly, b: &Poly, a0_free: f64, b0_free: f64) -> f64 {
     let (m, n) = (a.deg(), b.deg());
     let size = m + n;

@@ -1,7 +1,9 @@
 //! The complete PSS search for one control setting.
 
 use super::elimination::{eliminate, eliminate_sc, Elimination};
-use super::resultant::{deflated_resultant, deflated_resultant_with_t};
+use super::resultant::{
+    deflated_resultant, deflated_resultant_scaled, deflated_resultant_with_t, norm_factors,
+};
 use super::stability::{classify, eigenvalues_from, StabilityOptions};
 use super::Pss;
 use crate::model::equations::{jacobian_at, pss_residual_at, JacobianKind};
@@ -227,6 +229,31 @@ pub fn find_all_in(
     u: &Controls,
     po: &PssOptions,
 ) -> Result<PssSet> {
+    find_all_presampled(sc, model, mopts, u, po, None)
+}
+
+/// Samples of the scan function at one control setting, computed by the
+/// caller (a sweep, see [`presample_sweep`]): the deflated resultant with the
+/// polynomials scaled by their norms at the reference controls `u_ref`
+/// (instead of their own), with its one-sided slopes.
+#[derive(Debug, Clone)]
+pub(crate) struct Presampled {
+    v: Vec<f64>,
+    g_r: Vec<f64>,
+    g_l: Vec<f64>,
+    u_ref: Controls,
+}
+
+/// [`find_all_in`], with the scan function's samples given (they are used
+/// unless the controls are mirror symmetric).
+pub(crate) fn find_all_presampled(
+    sc: &AlphaScan,
+    model: &Model,
+    mopts: &ModelOptions,
+    u: &Controls,
+    po: &PssOptions,
+    pre: Option<Presampled>,
+) -> Result<PssSet> {
     po.validate()?;
     if !sc.matches(po) {
         return Err(Error::option(
@@ -243,6 +270,8 @@ pub fn find_all_in(
     let mirror = is_mirror_symmetric(model, u);
     let mut evals = 0usize;
     let src = sc.coeff_source(model);
+    let pre = pre.filter(|p| !mirror && p.v.len() == grid.len());
+    let u_ref = pre.as_ref().map(|p| p.u_ref);
 
     let elim_with = |c: &Coeffs, a: f64| -> Elimination { eliminate(model, mopts, c, a, u) };
     let elim_at = |a: f64| -> Elimination { elim_with(&src.coeffs(a), a) };
@@ -259,8 +288,31 @@ pub fn find_all_in(
         }
     };
 
-    let (samples, g_r, g_l) =
-        sc.sample(&|c, a, s| resultant_at(&eliminate_sc(model, mopts, c, a, s, u)));
+    // the scan function at alpha (refinement between the samples)
+    let scan_fn = |a: f64| -> f64 {
+        let c = src.coeffs(a);
+        let e = elim_with(&c, a);
+        match &u_ref {
+            None => resultant_at(&e),
+            Some(ur) => {
+                let er = eliminate(model, mopts, &c, a, ur);
+                let (ka, kb) = norm_factors(&er.a, &er.b, er.a0_free, er.b0_free);
+                deflated_resultant_scaled(
+                    &e.a,
+                    &e.b,
+                    e.a0_free,
+                    e.b0_free,
+                    (e.t, e.t_scale),
+                    ka,
+                    kb,
+                )
+            }
+        }
+    };
+    let (samples, g_r, g_l) = match pre {
+        Some(p) => (p.v, p.g_r, p.g_l),
+        None => sc.sample(&|c, a, s| resultant_at(&eliminate_sc(model, mopts, c, a, s, u))),
+    };
     evals += 2 * samples.len();
     // Degenerate data (e.g. every lateral derivative zero): the resultant vanishes
     // identically, every alpha would be a root and no PSS is isolated. Refuse
@@ -280,7 +332,7 @@ pub fn find_all_in(
     let mut roots = {
         let mut f = |a: f64| {
             evals += 1;
-            resultant_at(&elim_at(a))
+            scan_fn(a)
         };
         scan(&mut f, grid, &samples, &g_r, &g_l)
     };
@@ -381,6 +433,127 @@ pub fn find_all_in(
         alpha_samples: grid.len(),
         resultant_evals: evals,
     })
+}
+
+/// For a sweep over the controls `us` (values `lam` of the swept control, with
+/// `at(lambda)` the controls): the scan-function samples of every setting
+/// that is not mirror symmetric, by interpolation in the swept control.
+/// With the polynomials scaled by factors that do not depend on the control,
+/// the deflated resultant is a polynomial in it of degree at most 8 (14 with
+/// the qr term), so its values at that many + 1 Chebyshev points of the swept
+/// range give it exactly (barycentric formula, up to rounding) at every
+/// setting: 9 (15) evaluations per alpha sample instead of one per setting.
+/// None for a setting (or all) where that would not pay.
+pub(crate) fn presample_sweep(
+    sc: &AlphaScan,
+    model: &Model,
+    mopts: &ModelOptions,
+    lam: &[f64],
+    at: &dyn Fn(f64) -> Controls,
+) -> Vec<Option<Presampled>> {
+    let mut out: Vec<Option<Presampled>> = vec![None; lam.len()];
+    let idx: Vec<usize> = (0..lam.len())
+        .filter(|&k| lam[k].is_finite() && !is_mirror_symmetric(model, &at(lam[k])))
+        .collect();
+    let deg = if mopts.qr_term { 14 } else { 8 };
+    if idx.len() < 2 * (deg + 1) {
+        return out;
+    }
+    let lo = idx.iter().map(|&k| lam[k]).fold(f64::INFINITY, f64::min);
+    let hi = idx
+        .iter()
+        .map(|&k| lam[k])
+        .fold(f64::NEG_INFINITY, f64::max);
+    if !(hi > lo) {
+        return out;
+    }
+    let (mid, half) = (0.5 * (lo + hi), 0.5 * (hi - lo));
+    let nodes: Vec<f64> = (0..=deg)
+        .map(|j| mid + half * (std::f64::consts::PI * j as f64 / deg as f64).cos())
+        .collect();
+    let w: Vec<f64> = (0..=deg)
+        .map(|j| {
+            let s = if j % 2 == 0 { 1.0 } else { -1.0 };
+            if j == 0 || j == deg {
+                0.5 * s
+            } else {
+                s
+            }
+        })
+        .collect();
+    let un: Vec<Controls> = nodes.iter().map(|&x| at(x)).collect();
+    let u_ref = at(mid);
+    // barycentric weights of every setting
+    let coef: Vec<Vec<f64>> = idx
+        .iter()
+        .map(|&k| {
+            let l = lam[k];
+            if let Some(j) = nodes.iter().position(|&x| x == l) {
+                return (0..=deg).map(|i| if i == j { 1.0 } else { 0.0 }).collect();
+            }
+            let t: Vec<f64> = (0..=deg).map(|j| w[j] / (l - nodes[j])).collect();
+            let sum: f64 = t.iter().sum();
+            t.iter().map(|x| x / sum).collect()
+        })
+        .collect();
+    let n = sc.grid.len();
+    let node_values = |c: &Coeffs, a: f64, s: (f64, f64), f: &mut [f64]| {
+        let er = eliminate_sc(model, mopts, c, a, s, &u_ref);
+        let (ka, kb) = norm_factors(&er.a, &er.b, er.a0_free, er.b0_free);
+        for (fj, uj) in f.iter_mut().zip(&un) {
+            let e = eliminate_sc(model, mopts, c, a, s, uj);
+            *fj = deflated_resultant_scaled(
+                &e.a,
+                &e.b,
+                e.a0_free,
+                e.b0_free,
+                (e.t, e.t_scale),
+                ka,
+                kb,
+            );
+        }
+    };
+    let interp = |f: &[f64], dst: &mut Vec<Vec<f64>>, i: usize| {
+        for (row, cf) in dst.iter_mut().zip(&coef) {
+            row[i] = cf.iter().zip(f).map(|(c, v)| c * v).sum();
+        }
+    };
+    let mut v = vec![vec![0.0; n]; idx.len()];
+    let mut vp = vec![vec![0.0; n]; idx.len()];
+    let mut vm = vec![vec![f64::NAN; n]; idx.len()];
+    let mut f = vec![0.0; deg + 1];
+    for i in 0..n {
+        let a = sc.grid[i];
+        let h = slope_step(a);
+        node_values(&sc.coeffs[i], a, sc.sc[i], &mut f);
+        interp(&f, &mut v, i);
+        node_values(&sc.plus[i], a + h, sc.sc_plus[i], &mut f);
+        interp(&f, &mut vp, i);
+        if let Some(c) = &sc.minus[i] {
+            node_values(c, a - h, sc.sc_minus[i], &mut f);
+            interp(&f, &mut vm, i);
+        }
+    }
+    for (r, &k) in idx.iter().enumerate() {
+        let mut g_r = vec![0.0; n];
+        let mut g_l = vec![0.0; n];
+        for i in 0..n {
+            let h = slope_step(sc.grid[i]);
+            g_r[i] = (vp[r][i] - v[r][i]) / h;
+            g_l[i] = if sc.minus[i].is_some() {
+                (v[r][i] - vm[r][i]) / h
+            } else {
+                g_r[i]
+            };
+        }
+        out[k] = Some(Presampled {
+            v: std::mem::take(&mut v[r]),
+            g_r,
+            g_l,
+            u_ref,
+        });
+    }
+    out
 }
 
 /// Attach stability to a converged state.
@@ -978,6 +1151,96 @@ pub fn newton_with(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A sweep's interpolated scan-function samples find the same PSS as the
+    /// direct search at every setting, for each swept control, with and
+    /// without the qr term; and they equal direct evaluations of the same function.
+    #[test]
+    fn presampled_sweep_finds_the_same_pss_as_direct_searches() {
+        let ac = crate::parse_aircraft(crate::presets::preset("paper-fighter").unwrap()).unwrap();
+        let m = &ac.model;
+        let po = PssOptions {
+            alpha_range_deg: ac.alpha_range_deg,
+            ..Default::default()
+        };
+        let sc = AlphaScan::new(m, &po).unwrap();
+        let cases: [(usize, Controls, f64, f64, f64); 5] = [
+            (1, Controls::from_deg(4.0, 0.0, 0.0), 0.0, 30.0, 0.5),
+            (1, Controls::from_deg(-10.8, 0.0, 2.0), 0.0, 30.0, 0.5),
+            (0, Controls::from_deg(0.0, 12.0, 0.0), -12.0, 6.0, 0.4),
+            (2, Controls::from_deg(-2.8, 10.0, 0.0), -10.0, 10.0, 0.5),
+            (1, Controls::from_deg(-2.8, 0.0, 0.0), -30.0, 30.0, 1.0),
+        ];
+        let mut compared = 0;
+        for qr in [false, true] {
+            let mo = ModelOptions {
+                qr_term: qr,
+                ..Default::default()
+            };
+            for (which, base, from, to, step) in cases {
+                let at = |l: f64| {
+                    let mut u = base;
+                    match which {
+                        0 => u.de_rad = l,
+                        1 => u.da_rad = l,
+                        _ => u.dr_rad = l,
+                    }
+                    u
+                };
+                let n = ((to - from) / step).round() as usize;
+                let lam: Vec<f64> = (0..=n).map(|k| (from + step * k as f64) * DEG).collect();
+                let pre = presample_sweep(&sc, m, &mo, &lam, &at);
+                assert!(pre.iter().filter(|p| p.is_some()).count() + 1 >= lam.len() - 1);
+                for (&l, p) in lam.iter().zip(pre) {
+                    let u = at(l);
+                    let direct = find_all_in(&sc, m, &mo, &u, &po).unwrap();
+                    if let Some(p) = &p {
+                        // the samples equal direct evaluations of the scaled resultant
+                        let src = sc.coeff_source(m);
+                        let scale = p.v.iter().fold(0.0f64, |s, x| s.max(x.abs()));
+                        for i in (0..sc.grid.len()).step_by(7) {
+                            let a = sc.grid[i];
+                            let c = src.coeffs(a);
+                            let e = eliminate(m, &mo, &c, a, &u);
+                            let er = eliminate(m, &mo, &c, a, &p.u_ref);
+                            let (ka, kb) = norm_factors(&er.a, &er.b, er.a0_free, er.b0_free);
+                            let want = deflated_resultant_scaled(
+                                &e.a,
+                                &e.b,
+                                e.a0_free,
+                                e.b0_free,
+                                (e.t, e.t_scale),
+                                ka,
+                                kb,
+                            );
+                            assert!(
+                                (want - p.v[i]).abs() <= 1e-11 * scale,
+                                "qr {qr} case {which} lambda {l} alpha {a}: {want} vs {}",
+                                p.v[i]
+                            );
+                        }
+                    }
+                    let got = find_all_presampled(&sc, m, &mo, &u, &po, p).unwrap();
+                    assert_eq!(
+                        got.states.len(),
+                        direct.states.len(),
+                        "qr {qr} case {which} lambda {l}"
+                    );
+                    for (x, y) in got.states.iter().zip(&direct.states) {
+                        assert!(
+                            same_state(&x.state, &y.state),
+                            "{:?} {:?}",
+                            x.state,
+                            y.state
+                        );
+                        assert_eq!(x.stability, y.stability);
+                    }
+                    compared += got.states.len();
+                }
+            }
+        }
+        assert!(compared > 500, "{compared}");
+    }
 
     #[test]
     fn an_all_zero_model_is_refused_quickly() {

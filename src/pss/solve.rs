@@ -187,10 +187,7 @@ impl AlphaScan {
     }
 
     /// Values of `f` at the samples and its one-sided slopes (right, left).
-    fn sample(
-        &self,
-        f: &dyn Fn(&Coeffs, f64, (f64, f64)) -> f64,
-    ) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    fn sample(&self, f: &SampleFn) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
         let n = self.grid.len();
         let v: Vec<f64> = (0..n)
             .map(|i| f(&self.coeffs[i], self.grid[i], self.sc[i]))
@@ -209,6 +206,9 @@ impl AlphaScan {
         (v, g_r, g_l)
     }
 }
+
+/// A function of the coefficients, alpha and (sin, cos) alpha at a sample.
+type SampleFn<'a> = dyn Fn(&Coeffs, f64, (f64, f64)) -> f64 + 'a;
 
 /// Find every PSS with alpha in `po.alpha_range_deg` and |p| <= `po.p_max_radps`.
 pub fn find_all(
@@ -464,8 +464,8 @@ pub(crate) fn presample_sweep(
         .iter()
         .map(|&k| lam[k])
         .fold(f64::NEG_INFINITY, f64::max);
-    if !(hi > lo) {
-        return out;
+    if hi <= lo {
+        return out; // (finite: the settings are filtered)
     }
     let (mid, half) = (0.5 * (lo + hi), 0.5 * (hi - lo));
     let nodes: Vec<f64> = (0..=deg)

@@ -103,6 +103,7 @@ pub fn eig5_schur(a: &[[f64; 5]; 5]) -> Option<Vec<(f64, f64)>> {
 /// the largest entry, Householder reduction to Hessenberg form, and the
 /// Francis double-shift QR iteration (EISPACK `hqr`). None when it does not
 /// converge (the caller then uses the Schur decomposition).
+#[allow(clippy::needless_range_loop)] // index arithmetic as in the reference algorithm
 fn hqr5(a0: &[[f64; 5]; 5]) -> Option<[(f64, f64); 5]> {
     const N: usize = 5;
     let amax = a0.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));

@@ -47,8 +47,42 @@ pub fn eliminate(
     eliminate_sc(model, opts, c, alpha, sc, u)
 }
 
-/// [`eliminate`] with `alpha.sin_cos()` given (`sin_cos`, used with exact kinematics).
+/// The two polynomials (10) and (11)/(12) with the trim factor and the T-free
+/// constants: what the resultant needs.
+#[derive(Debug, Clone, Copy)]
+pub struct Pair {
+    pub a: Poly,
+    pub b: Poly,
+    pub t: f64,
+    pub t_scale: f64,
+    pub a0_free: f64,
+    pub b0_free: f64,
+}
+
+/// Only the [`Pair`] of [`eliminate_sc`] (the same numbers; the numerators of
+/// q, r, beta are not assembled).
 #[inline]
+pub fn eliminate_pair(
+    model: &Model,
+    opts: &ModelOptions,
+    c: &Coeffs,
+    alpha: f64,
+    sin_cos: (f64, f64),
+    u: &Controls,
+) -> Pair {
+    let e = eliminate_sc(model, opts, c, alpha, sin_cos, u);
+    Pair {
+        a: e.a,
+        b: e.b,
+        t: e.t,
+        t_scale: e.t_scale,
+        a0_free: e.a0_free,
+        b0_free: e.b0_free,
+    }
+}
+
+/// [`eliminate`] with `alpha.sin_cos()` given (`sin_cos`, used with exact kinematics).
+#[inline(always)]
 pub fn eliminate_sc(
     model: &Model,
     opts: &ModelOptions,

@@ -1,6 +1,6 @@
 //! The complete PSS search for one control setting.
 
-use super::elimination::{eliminate, eliminate_sc, Elimination};
+use super::elimination::{eliminate, eliminate_pair, Elimination, Pair};
 use super::resultant::{
     deflated_resultant, deflated_resultant_scaled, deflated_resultant_with_t, norm_factors,
 };
@@ -275,7 +275,7 @@ pub(crate) fn find_all_presampled(
 
     let elim_with = |c: &Coeffs, a: f64| -> Elimination { eliminate(model, mopts, c, a, u) };
     let elim_at = |a: f64| -> Elimination { elim_with(&src.coeffs(a), a) };
-    let resultant_at = |e: &Elimination| -> f64 {
+    let resultant_at = |e: &Pair| -> f64 {
         if mirror {
             deflated_resultant(
                 &e.a.even_part_in_square(),
@@ -291,11 +291,12 @@ pub(crate) fn find_all_presampled(
     // the scan function at alpha (refinement between the samples)
     let scan_fn = |a: f64| -> f64 {
         let c = src.coeffs(a);
-        let e = elim_with(&c, a);
+        let s = a.sin_cos();
+        let e = eliminate_pair(model, mopts, &c, a, s, u);
         match &u_ref {
             None => resultant_at(&e),
             Some(ur) => {
-                let er = eliminate(model, mopts, &c, a, ur);
+                let er = eliminate_pair(model, mopts, &c, a, s, ur);
                 let (ka, kb) = norm_factors(&er.a, &er.b, er.a0_free, er.b0_free);
                 deflated_resultant_scaled(
                     &e.a,
@@ -311,7 +312,7 @@ pub(crate) fn find_all_presampled(
     };
     let (samples, g_r, g_l) = match pre {
         Some(p) => (p.v, p.g_r, p.g_l),
-        None => sc.sample(&|c, a, s| resultant_at(&eliminate_sc(model, mopts, c, a, s, u))),
+        None => sc.sample(&|c, a, s| resultant_at(&eliminate_pair(model, mopts, c, a, s, u))),
     };
     evals += 2 * samples.len();
     // Degenerate data (e.g. every lateral derivative zero): the resultant vanishes
@@ -498,10 +499,10 @@ pub(crate) fn presample_sweep(
         .collect();
     let n = sc.grid.len();
     let node_values = |c: &Coeffs, a: f64, s: (f64, f64), f: &mut [f64]| {
-        let er = eliminate_sc(model, mopts, c, a, s, &u_ref);
+        let er = eliminate_pair(model, mopts, c, a, s, &u_ref);
         let (ka, kb) = norm_factors(&er.a, &er.b, er.a0_free, er.b0_free);
         for (fj, uj) in f.iter_mut().zip(&un) {
-            let e = eliminate_sc(model, mopts, c, a, s, uj);
+            let e = eliminate_pair(model, mopts, c, a, s, uj);
             *fj = deflated_resultant_scaled(
                 &e.a,
                 &e.b,

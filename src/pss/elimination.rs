@@ -40,9 +40,60 @@ pub fn eliminate(
     alpha: f64,
     u: &Controls,
 ) -> Elimination {
+    let sc = match opts.kinematics {
+        Kinematics::Exact => alpha.sin_cos(),
+        Kinematics::SmallAngle => (alpha, 1.0),
+    };
+    eliminate_sc(model, opts, c, alpha, sc, u)
+}
+
+/// The two polynomials (10) and (11)/(12) with the trim factor and the T-free
+/// constants: what the resultant needs.
+#[derive(Debug, Clone, Copy)]
+pub struct Pair {
+    pub a: Poly,
+    pub b: Poly,
+    pub t: f64,
+    pub t_scale: f64,
+    pub a0_free: f64,
+    pub b0_free: f64,
+}
+
+/// Only the [`Pair`] of [`eliminate_sc`] (the same numbers; the numerators of
+/// q, r, beta are not assembled).
+#[inline]
+pub fn eliminate_pair(
+    model: &Model,
+    opts: &ModelOptions,
+    c: &Coeffs,
+    alpha: f64,
+    sin_cos: (f64, f64),
+    u: &Controls,
+) -> Pair {
+    let e = eliminate_sc(model, opts, c, alpha, sin_cos, u);
+    Pair {
+        a: e.a,
+        b: e.b,
+        t: e.t,
+        t_scale: e.t_scale,
+        a0_free: e.a0_free,
+        b0_free: e.b0_free,
+    }
+}
+
+/// [`eliminate`] with `alpha.sin_cos()` given (`sin_cos`, used with exact kinematics).
+#[inline(always)]
+pub fn eliminate_sc(
+    model: &Model,
+    opts: &ModelOptions,
+    c: &Coeffs,
+    alpha: f64,
+    sin_cos: (f64, f64),
+    u: &Controls,
+) -> Elimination {
     let (jx, jy, jz) = (model.jx, model.jy, model.jz);
     let (sa, ca) = match opts.kinematics {
-        Kinematics::Exact => alpha.sin_cos(),
+        Kinematics::Exact => sin_cos,
         Kinematics::SmallAngle => (alpha, 1.0),
     };
     let n0 = c.n_da * u.da_rad + c.n_dr * u.dr_rad;

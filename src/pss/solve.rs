@@ -1,11 +1,15 @@
 //! The complete PSS search for one control setting.
 
-use super::elimination::{eliminate, Elimination};
-use super::resultant::{deflated_resultant, deflated_resultant_with_t};
-use super::stability::{classify, eigenvalues, StabilityOptions};
+use super::elimination::{eliminate, eliminate_pair, Elimination, Pair};
+use super::resultant::{
+    deflated_resultant, deflated_resultant_scaled, deflated_resultant_with_t, norm_factors,
+};
+use super::stability::{classify, eigenvalues_from, StabilityOptions};
 use super::Pss;
-use crate::model::equations::{jacobian, pss_residual_at, JacobianKind};
-use crate::model::{Coeffs, Controls, Curve, Model, ModelOptions, State5, DEG};
+use crate::model::equations::{jacobian_at, pss_residual_at, JacobianKind};
+use crate::model::{
+    CoeffSource, Coeffs, Controls, Curve, FastCoeffs, Model, ModelOptions, State5, DEG,
+};
 use crate::{Error, Result};
 use nalgebra::{Matrix5, Vector5};
 use serde::{Deserialize, Serialize};
@@ -119,6 +123,12 @@ pub struct AlphaScan {
     /// the left of samples on table breakpoints (slope discontinuities) and of the last one.
     plus: Vec<Coeffs>,
     minus: Vec<Option<Coeffs>>,
+    /// sin_cos of the sample alphas and of the points beside them.
+    sc: Vec<(f64, f64)>,
+    sc_plus: Vec<(f64, f64)>,
+    sc_minus: Vec<(f64, f64)>,
+    /// The model's curves in piecewise-linear form (for evaluations between samples).
+    fast: FastCoeffs,
 }
 
 impl AlphaScan {
@@ -127,29 +137,48 @@ impl AlphaScan {
         let lo = po.alpha_range_deg.0 * DEG;
         let hi = po.alpha_range_deg.1 * DEG;
         let grid = alpha_grid(model, lo, hi, po.alpha_step_deg * DEG);
-        let coeffs = grid.iter().map(|&a| model.coeffs(a)).collect();
+        let fast = FastCoeffs::new(model);
+        let coeffs = grid.iter().map(|&a| fast.coeffs(a)).collect();
         let kinks = model.breakpoints();
         let n = grid.len();
         let plus = grid
             .iter()
-            .map(|&a| model.coeffs(a + slope_step(a)))
+            .map(|&a| fast.coeffs(a + slope_step(a)))
             .collect();
         let minus = grid
             .iter()
             .enumerate()
             .map(|(i, &a)| {
                 let kink = kinks.iter().any(|k| (k - a).abs() < 1e-12);
-                (i > 0 && (kink || i + 1 == n)).then(|| model.coeffs(a - slope_step(a)))
+                (i > 0 && (kink || i + 1 == n)).then(|| fast.coeffs(a - slope_step(a)))
             })
             .collect();
+        let sc = grid.iter().map(|a| a.sin_cos()).collect();
+        let sc_plus = grid
+            .iter()
+            .map(|a| (a + slope_step(*a)).sin_cos())
+            .collect();
+        let sc_minus = grid
+            .iter()
+            .map(|a| (a - slope_step(*a)).sin_cos())
+            .collect();
         Ok(AlphaScan {
+            sc,
+            sc_plus,
+            sc_minus,
             alpha_range_deg: po.alpha_range_deg,
             alpha_step_deg: po.alpha_step_deg,
             grid,
             coeffs,
             plus,
             minus,
+            fast,
         })
+    }
+
+    /// The coefficients of `model` (the model this scan was built from), evaluated fast.
+    pub fn coeff_source<'a>(&'a self, model: &'a Model) -> CoeffSource<'a> {
+        CoeffSource::new(model, &self.fast)
     }
 
     /// Whether this scan was prepared for the alpha range and step of `po`.
@@ -158,23 +187,28 @@ impl AlphaScan {
     }
 
     /// Values of `f` at the samples and its one-sided slopes (right, left).
-    fn sample(&self, f: &dyn Fn(&Coeffs, f64) -> f64) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    fn sample(&self, f: &SampleFn) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
         let n = self.grid.len();
-        let v: Vec<f64> = (0..n).map(|i| f(&self.coeffs[i], self.grid[i])).collect();
+        let v: Vec<f64> = (0..n)
+            .map(|i| f(&self.coeffs[i], self.grid[i], self.sc[i]))
+            .collect();
         let mut g_r = vec![0.0; n];
         let mut g_l = vec![0.0; n];
         for i in 0..n {
             let a = self.grid[i];
             let h = slope_step(a);
-            g_r[i] = (f(&self.plus[i], a + h) - v[i]) / h;
+            g_r[i] = (f(&self.plus[i], a + h, self.sc_plus[i]) - v[i]) / h;
             g_l[i] = match &self.minus[i] {
-                Some(c) => (v[i] - f(c, a - h)) / h,
+                Some(c) => (v[i] - f(c, a - h, self.sc_minus[i])) / h,
                 None => g_r[i],
             };
         }
         (v, g_r, g_l)
     }
 }
+
+/// A function of the coefficients, alpha and (sin, cos) alpha at a sample.
+type SampleFn<'a> = dyn Fn(&Coeffs, f64, (f64, f64)) -> f64 + 'a;
 
 /// Find every PSS with alpha in `po.alpha_range_deg` and |p| <= `po.p_max_radps`.
 pub fn find_all(
@@ -195,6 +229,31 @@ pub fn find_all_in(
     u: &Controls,
     po: &PssOptions,
 ) -> Result<PssSet> {
+    find_all_presampled(sc, model, mopts, u, po, None)
+}
+
+/// Samples of the scan function at one control setting, computed by the
+/// caller (a sweep, see [`presample_sweep`]): the deflated resultant with the
+/// polynomials scaled by their norms at the reference controls `u_ref`
+/// (instead of their own), with its one-sided slopes.
+#[derive(Debug, Clone)]
+pub(crate) struct Presampled {
+    v: Vec<f64>,
+    g_r: Vec<f64>,
+    g_l: Vec<f64>,
+    u_ref: Controls,
+}
+
+/// [`find_all_in`], with the scan function's samples given (they are used
+/// unless the controls are mirror symmetric).
+pub(crate) fn find_all_presampled(
+    sc: &AlphaScan,
+    model: &Model,
+    mopts: &ModelOptions,
+    u: &Controls,
+    po: &PssOptions,
+    pre: Option<Presampled>,
+) -> Result<PssSet> {
     po.validate()?;
     if !sc.matches(po) {
         return Err(Error::option(
@@ -210,10 +269,13 @@ pub fn find_all_in(
     let grid = &sc.grid;
     let mirror = is_mirror_symmetric(model, u);
     let mut evals = 0usize;
+    let src = sc.coeff_source(model);
+    let pre = pre.filter(|p| !mirror && p.v.len() == grid.len());
+    let u_ref = pre.as_ref().map(|p| p.u_ref);
 
     let elim_with = |c: &Coeffs, a: f64| -> Elimination { eliminate(model, mopts, c, a, u) };
-    let elim_at = |a: f64| -> Elimination { elim_with(&model.coeffs(a), a) };
-    let resultant_at = |e: &Elimination| -> f64 {
+    let elim_at = |a: f64| -> Elimination { elim_with(&src.coeffs(a), a) };
+    let resultant_at = |e: &Pair| -> f64 {
         if mirror {
             deflated_resultant(
                 &e.a.even_part_in_square(),
@@ -226,7 +288,32 @@ pub fn find_all_in(
         }
     };
 
-    let (samples, g_r, g_l) = sc.sample(&|c, a| resultant_at(&elim_with(c, a)));
+    // the scan function at alpha (refinement between the samples)
+    let scan_fn = |a: f64| -> f64 {
+        let c = src.coeffs(a);
+        let s = a.sin_cos();
+        let e = eliminate_pair(model, mopts, &c, a, s, u);
+        match &u_ref {
+            None => resultant_at(&e),
+            Some(ur) => {
+                let er = eliminate_pair(model, mopts, &c, a, s, ur);
+                let (ka, kb) = norm_factors(&er.a, &er.b, er.a0_free, er.b0_free);
+                deflated_resultant_scaled(
+                    &e.a,
+                    &e.b,
+                    e.a0_free,
+                    e.b0_free,
+                    (e.t, e.t_scale),
+                    ka,
+                    kb,
+                )
+            }
+        }
+    };
+    let (samples, g_r, g_l) = match pre {
+        Some(p) => (p.v, p.g_r, p.g_l),
+        None => sc.sample(&|c, a, s| resultant_at(&eliminate_pair(model, mopts, c, a, s, u))),
+    };
     evals += 2 * samples.len();
     // Degenerate data (e.g. every lateral derivative zero): the resultant vanishes
     // identically, every alpha would be a root and no PSS is isolated. Refuse
@@ -246,7 +333,7 @@ pub fn find_all_in(
     let mut roots = {
         let mut f = |a: f64| {
             evals += 1;
-            resultant_at(&elim_at(a))
+            scan_fn(a)
         };
         scan(&mut f, grid, &samples, &g_r, &g_l)
     };
@@ -274,11 +361,11 @@ pub fn find_all_in(
             let scale = (m0 * m0 + (c.m_q * z0).powi(2)).sqrt();
             (m0 - c.m_q * z0) / if scale > 0.0 { scale } else { 1.0 }
         };
-        let (tv, tg_r, tg_l) = sc.sample(&|c, _| trim(c));
-        let mut g = |a: f64| trim(&model.coeffs(a));
+        let (tv, tg_r, tg_l) = sc.sample(&|c, _, _| trim(c));
+        let mut g = |a: f64| trim(&src.coeffs(a));
         roots = scan(&mut g, grid, &tv, &tg_r, &tg_l);
         for &alpha in &roots {
-            let c = model.coeffs(alpha);
+            let c = src.coeffs(alpha);
             let z0 = c.z0 + c.z_de * u.de_rad + mopts.pss_gravity(model);
             cands.push(State5 {
                 r: 0.0,
@@ -292,7 +379,7 @@ pub fn find_all_in(
 
     let mut found: Vec<(State5, f64)> = Vec::new();
     for x0 in cands {
-        let Some((x, res)) = newton(model, mopts, u, x0, po.residual_tol) else {
+        let Some((x, res)) = newton_with(&src, mopts, u, x0, po.residual_tol) else {
             continue;
         };
         let tol_a = 1e-9;
@@ -311,13 +398,13 @@ pub fn find_all_in(
     // look for the partner by deflated Newton from both sides.
     let mut partners = Vec::new();
     for (x, _) in &found {
-        let Some(v) = near_fold_direction(model, mopts, u, x) else {
+        let Some(v) = near_fold_direction(&src, mopts, u, x) else {
             continue;
         };
         for sgn in [1.0, -1.0] {
             let xa = x.to_array();
             let x0 = State5::from_array(std::array::from_fn(|k| xa[k] + sgn * 1e-4 * v[k]));
-            if let Some((y, res)) = newton_deflated(model, mopts, u, x0, x, po.residual_tol) {
+            if let Some((y, res)) = newton_deflated(&src, mopts, u, x0, x, po.residual_tol) {
                 let inside =
                     y.alpha >= lo - 1e-9 && y.alpha <= hi + 1e-9 && y.p.abs() <= po.p_max_radps;
                 if inside
@@ -340,13 +427,134 @@ pub fn find_all_in(
     });
     let states = found
         .into_iter()
-        .map(|(x, residual)| make_pss(model, mopts, u, x, residual, &po.stability))
+        .map(|(x, residual)| make_pss_with(&src, mopts, u, x, residual, &po.stability))
         .collect();
     Ok(PssSet {
         states,
         alpha_samples: grid.len(),
         resultant_evals: evals,
     })
+}
+
+/// For a sweep over the controls `us` (values `lam` of the swept control, with
+/// `at(lambda)` the controls): the scan-function samples of every setting
+/// that is not mirror symmetric, by interpolation in the swept control.
+/// With the polynomials scaled by factors that do not depend on the control,
+/// the deflated resultant is a polynomial in it of degree at most 8 (14 with
+/// the qr term), so its values at that many + 1 Chebyshev points of the swept
+/// range give it exactly (barycentric formula, up to rounding) at every
+/// setting: 9 (15) evaluations per alpha sample instead of one per setting.
+/// None for a setting (or all) where that would not pay.
+pub(crate) fn presample_sweep(
+    sc: &AlphaScan,
+    model: &Model,
+    mopts: &ModelOptions,
+    lam: &[f64],
+    at: &dyn Fn(f64) -> Controls,
+) -> Vec<Option<Presampled>> {
+    let mut out: Vec<Option<Presampled>> = vec![None; lam.len()];
+    let idx: Vec<usize> = (0..lam.len())
+        .filter(|&k| lam[k].is_finite() && !is_mirror_symmetric(model, &at(lam[k])))
+        .collect();
+    let deg = if mopts.qr_term { 14 } else { 8 };
+    if idx.len() < 2 * (deg + 1) {
+        return out;
+    }
+    let lo = idx.iter().map(|&k| lam[k]).fold(f64::INFINITY, f64::min);
+    let hi = idx
+        .iter()
+        .map(|&k| lam[k])
+        .fold(f64::NEG_INFINITY, f64::max);
+    if hi <= lo {
+        return out; // (finite: the settings are filtered)
+    }
+    let (mid, half) = (0.5 * (lo + hi), 0.5 * (hi - lo));
+    let nodes: Vec<f64> = (0..=deg)
+        .map(|j| mid + half * (std::f64::consts::PI * j as f64 / deg as f64).cos())
+        .collect();
+    let w: Vec<f64> = (0..=deg)
+        .map(|j| {
+            let s = if j % 2 == 0 { 1.0 } else { -1.0 };
+            if j == 0 || j == deg {
+                0.5 * s
+            } else {
+                s
+            }
+        })
+        .collect();
+    let un: Vec<Controls> = nodes.iter().map(|&x| at(x)).collect();
+    let u_ref = at(mid);
+    // barycentric weights of every setting
+    let coef: Vec<Vec<f64>> = idx
+        .iter()
+        .map(|&k| {
+            let l = lam[k];
+            if let Some(j) = nodes.iter().position(|&x| x == l) {
+                return (0..=deg).map(|i| if i == j { 1.0 } else { 0.0 }).collect();
+            }
+            let t: Vec<f64> = (0..=deg).map(|j| w[j] / (l - nodes[j])).collect();
+            let sum: f64 = t.iter().sum();
+            t.iter().map(|x| x / sum).collect()
+        })
+        .collect();
+    let n = sc.grid.len();
+    let node_values = |c: &Coeffs, a: f64, s: (f64, f64), f: &mut [f64]| {
+        let er = eliminate_pair(model, mopts, c, a, s, &u_ref);
+        let (ka, kb) = norm_factors(&er.a, &er.b, er.a0_free, er.b0_free);
+        for (fj, uj) in f.iter_mut().zip(&un) {
+            let e = eliminate_pair(model, mopts, c, a, s, uj);
+            *fj = deflated_resultant_scaled(
+                &e.a,
+                &e.b,
+                e.a0_free,
+                e.b0_free,
+                (e.t, e.t_scale),
+                ka,
+                kb,
+            );
+        }
+    };
+    let interp = |f: &[f64], dst: &mut Vec<Vec<f64>>, i: usize| {
+        for (row, cf) in dst.iter_mut().zip(&coef) {
+            row[i] = cf.iter().zip(f).map(|(c, v)| c * v).sum();
+        }
+    };
+    let mut v = vec![vec![0.0; n]; idx.len()];
+    let mut vp = vec![vec![0.0; n]; idx.len()];
+    let mut vm = vec![vec![f64::NAN; n]; idx.len()];
+    let mut f = vec![0.0; deg + 1];
+    for i in 0..n {
+        let a = sc.grid[i];
+        let h = slope_step(a);
+        node_values(&sc.coeffs[i], a, sc.sc[i], &mut f);
+        interp(&f, &mut v, i);
+        node_values(&sc.plus[i], a + h, sc.sc_plus[i], &mut f);
+        interp(&f, &mut vp, i);
+        if let Some(c) = &sc.minus[i] {
+            node_values(c, a - h, sc.sc_minus[i], &mut f);
+            interp(&f, &mut vm, i);
+        }
+    }
+    for (r, &k) in idx.iter().enumerate() {
+        let mut g_r = vec![0.0; n];
+        let mut g_l = vec![0.0; n];
+        for i in 0..n {
+            let h = slope_step(sc.grid[i]);
+            g_r[i] = (vp[r][i] - v[r][i]) / h;
+            g_l[i] = if sc.minus[i].is_some() {
+                (v[r][i] - vm[r][i]) / h
+            } else {
+                g_r[i]
+            };
+        }
+        out[k] = Some(Presampled {
+            v: std::mem::take(&mut v[r]),
+            g_r,
+            g_l,
+            u_ref,
+        });
+    }
+    out
 }
 
 /// Attach stability to a converged state.
@@ -358,7 +566,19 @@ pub fn make_pss(
     residual: f64,
     so: &StabilityOptions,
 ) -> Pss {
-    let ev = eigenvalues(model, mopts, &x, u, so).unwrap_or_default();
+    make_pss_with(&CoeffSource::plain(model), mopts, u, x, residual, so)
+}
+
+/// [`make_pss`] with the coefficients from `src`.
+pub fn make_pss_with(
+    src: &CoeffSource,
+    mopts: &ModelOptions,
+    u: &Controls,
+    x: State5,
+    residual: f64,
+    so: &StabilityOptions,
+) -> Pss {
+    let ev = eigenvalues_from(src, mopts, &x, u, so).unwrap_or_default();
     let (stability, potential_attractor) = if ev.is_empty() {
         (super::Stability::Divergent, false)
     } else {
@@ -539,9 +759,19 @@ fn hermite_check(iv: &Interval) -> (usize, f64) {
     (changes, hmin)
 }
 
+/// For ends of equal sign: true when the Hermite cubic provably stays above half
+/// the smaller end value in magnitude, so that [`hermite_check`] would find no
+/// sign change and a minimum above `0.5 * small`. With the basis functions
+/// h00 + h01 = 1 (both in [0, 1]) and |h10|, |h11| <= 4/27 on [0, 1],
+/// sign(fa) H >= small - (4/27) h (|ga| + |gb|).
+#[inline]
+fn hermite_surely_clean(iv: &Interval, small: f64) -> bool {
+    let bound = (4.0 / 27.0) * (iv.b - iv.a) * (iv.ga.abs() + iv.gb.abs());
+    iv.fa * iv.fb > 0.0 && bound * (1.0 + 1e-6) < 0.5 * small
+}
+
 fn refine(f: &mut dyn FnMut(f64) -> f64, iv: Interval, depth: u32, out: &mut Vec<f64>) {
     let opposite = iv.fa * iv.fb < 0.0;
-    let (changes, hmin) = hermite_check(&iv);
     let small = iv.fa.abs().min(iv.fb.abs());
     // A dip can also hide next to an end where the function is small and
     // heading towards zero: the tangent line there reaches zero inside the
@@ -550,9 +780,14 @@ fn refine(f: &mut dyn FnMut(f64) -> f64, iv: Interval, depth: u32, out: &mut Vec
     let tangent_dips =
         (iv.ga * iv.fa < 0.0 && -iv.fa / iv.ga < h) || (iv.gb * iv.fb > 0.0 && iv.fb / iv.gb < h);
     let clean = if opposite {
-        changes <= 1
+        hermite_check(&iv).0 <= 1
+    } else if tangent_dips {
+        false
+    } else if hermite_surely_clean(&iv, small) {
+        true
     } else {
-        changes == 0 && hmin > 0.5 * small && !tangent_dips
+        let (changes, hmin) = hermite_check(&iv);
+        changes == 0 && hmin > 0.5 * small
     };
     if clean || depth == 0 {
         if opposite {
@@ -737,12 +972,28 @@ fn golden_min(f: &mut dyn FnMut(f64) -> f64, a: f64, b: f64) -> (f64, f64) {
 
 /// Scaled residual: max over equations of |f_i| / max(sum |terms_i|, floor_i).
 pub fn scaled_residual(model: &Model, mopts: &ModelOptions, x: &State5, u: &Controls) -> f64 {
-    residual_eval(model, mopts, x, u).1
+    residual_eval(&CoeffSource::plain(model), mopts, x, u).1
+}
+
+/// [`scaled_residual`] with the coefficients from `src`.
+pub fn scaled_residual_from(
+    src: &CoeffSource,
+    mopts: &ModelOptions,
+    x: &State5,
+    u: &Controls,
+) -> f64 {
+    residual_eval(src, mopts, x, u).1
 }
 
 /// The five residuals and the scaled residual, with one coefficient evaluation.
-fn residual_eval(model: &Model, mopts: &ModelOptions, x: &State5, u: &Controls) -> ([f64; 5], f64) {
-    let c = model.coeffs(x.alpha);
+fn residual_eval(
+    src: &CoeffSource,
+    mopts: &ModelOptions,
+    x: &State5,
+    u: &Controls,
+) -> ([f64; 5], f64) {
+    let model = src.model;
+    let c = src.coeffs(x.alpha);
     let (f, s) = pss_residual_at(model, mopts, &c, x, u);
     // floor: the size of the terms for a 1e-9 rad (rad/s) perturbation
     let fl = [
@@ -761,12 +1012,12 @@ fn residual_eval(model: &Model, mopts: &ModelOptions, x: &State5, u: &Controls) 
 /// When the PSS Jacobian at `x` is nearly singular (a fold is close), the unit
 /// direction of its smallest singular value.
 fn near_fold_direction(
-    model: &Model,
+    src: &CoeffSource,
     mopts: &ModelOptions,
     u: &Controls,
     x: &State5,
 ) -> Option<[f64; 5]> {
-    let j = jacobian(model, mopts, x, u, JacobianKind::Pss);
+    let j = pss_jacobian(src, mopts, x, u);
     let m = Matrix5::from_fn(|i, k| j[i][k]);
     let svd = nalgebra::linalg::SVD::try_new(m, false, true, f64::EPSILON, 200)?;
     let sv = &svd.singular_values;
@@ -782,7 +1033,7 @@ fn near_fold_direction(
 /// Newton on the deflated system M(x) F(x) = 0, M = 1/|x - avoid|^2 + 1, which
 /// has the roots of F except `avoid`: finds a second PSS next to a known one.
 fn newton_deflated(
-    model: &Model,
+    src: &CoeffSource,
     mopts: &ModelOptions,
     u: &Controls,
     x0: State5,
@@ -792,7 +1043,7 @@ fn newton_deflated(
     let av = avoid.to_array();
     let mut x = x0;
     for _ in 0..60 {
-        let (f, r) = residual_eval(model, mopts, &x, u);
+        let (f, r) = residual_eval(src, mopts, &x, u);
         let xa = x.to_array();
         let d: [f64; 5] = std::array::from_fn(|k| xa[k] - av[k]);
         let nd2: f64 = d.iter().map(|v| v * v).sum();
@@ -804,7 +1055,7 @@ fn newton_deflated(
         }
         let m = 1.0 / nd2 + 1.0;
         let gm: [f64; 5] = std::array::from_fn(|k| -2.0 * d[k] / (nd2 * nd2));
-        let j = jacobian(model, mopts, &x, u, JacobianKind::Pss);
+        let j = pss_jacobian(src, mopts, &x, u);
         let jg = Matrix5::from_fn(|i, k| m * j[i][k] + f[i] * gm[k]);
         let rhs = Vector5::from_fn(|i, _| -m * f[i]);
         let dx = jg.lu().solve(&rhs)?;
@@ -813,8 +1064,19 @@ fn newton_deflated(
         }
         x = State5::from_array(std::array::from_fn(|k| xa[k] + dx[k]));
     }
-    let (_, r) = residual_eval(model, mopts, &x, u);
+    let (_, r) = residual_eval(src, mopts, &x, u);
     (r < tol && !same_state(&x, avoid)).then_some((x, r))
+}
+
+/// The PSS Jacobian with the coefficients from `src`.
+fn pss_jacobian(
+    src: &CoeffSource,
+    mopts: &ModelOptions,
+    x: &State5,
+    u: &Controls,
+) -> [[f64; 5]; 5] {
+    let (c, d) = src.coeffs_with_slopes(x.alpha);
+    jacobian_at(src.model, mopts, &c, &d, x, u, JacobianKind::Pss)
 }
 
 /// Newton's method on the five PSS equations (1)-(5) with the analytic
@@ -827,9 +1089,20 @@ pub fn newton(
     x0: State5,
     tol: f64,
 ) -> Option<(State5, f64)> {
+    newton_with(&CoeffSource::plain(model), mopts, u, x0, tol)
+}
+
+/// [`newton`] with the coefficients from `src`.
+pub fn newton_with(
+    src: &CoeffSource,
+    mopts: &ModelOptions,
+    u: &Controls,
+    x0: State5,
+    tol: f64,
+) -> Option<(State5, f64)> {
     let mut x = x0;
     let res = |x: &State5| -> (Vector5<f64>, f64) {
-        let (f, r) = residual_eval(model, mopts, x, u);
+        let (f, r) = residual_eval(src, mopts, x, u);
         (Vector5::from_column_slice(&f), r)
     };
     let (mut f, mut r) = res(&x);
@@ -840,7 +1113,7 @@ pub fn newton(
         if r < tol * 1e-4 {
             break;
         }
-        let j = jacobian(model, mopts, &x, u, JacobianKind::Pss);
+        let j = pss_jacobian(src, mopts, &x, u);
         let jm = Matrix5::from_fn(|i, k| j[i][k]);
         let dx = jm.lu().solve(&(-f))?;
         if dx.iter().any(|v| !v.is_finite()) {
@@ -879,6 +1152,96 @@ pub fn newton(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A sweep's interpolated scan-function samples find the same PSS as the
+    /// direct search at every setting, for each swept control, with and
+    /// without the qr term; and they equal direct evaluations of the same function.
+    #[test]
+    fn presampled_sweep_finds_the_same_pss_as_direct_searches() {
+        let ac = crate::parse_aircraft(crate::presets::preset("paper-fighter").unwrap()).unwrap();
+        let m = &ac.model;
+        let po = PssOptions {
+            alpha_range_deg: ac.alpha_range_deg,
+            ..Default::default()
+        };
+        let sc = AlphaScan::new(m, &po).unwrap();
+        let cases: [(usize, Controls, f64, f64, f64); 5] = [
+            (1, Controls::from_deg(4.0, 0.0, 0.0), 0.0, 30.0, 0.5),
+            (1, Controls::from_deg(-10.8, 0.0, 2.0), 0.0, 30.0, 0.5),
+            (0, Controls::from_deg(0.0, 12.0, 0.0), -12.0, 6.0, 0.4),
+            (2, Controls::from_deg(-2.8, 10.0, 0.0), -10.0, 10.0, 0.5),
+            (1, Controls::from_deg(-2.8, 0.0, 0.0), -30.0, 30.0, 1.0),
+        ];
+        let mut compared = 0;
+        for qr in [false, true] {
+            let mo = ModelOptions {
+                qr_term: qr,
+                ..Default::default()
+            };
+            for (which, base, from, to, step) in cases {
+                let at = |l: f64| {
+                    let mut u = base;
+                    match which {
+                        0 => u.de_rad = l,
+                        1 => u.da_rad = l,
+                        _ => u.dr_rad = l,
+                    }
+                    u
+                };
+                let n = ((to - from) / step).round() as usize;
+                let lam: Vec<f64> = (0..=n).map(|k| (from + step * k as f64) * DEG).collect();
+                let pre = presample_sweep(&sc, m, &mo, &lam, &at);
+                assert!(pre.iter().filter(|p| p.is_some()).count() + 1 >= lam.len() - 1);
+                for (&l, p) in lam.iter().zip(pre) {
+                    let u = at(l);
+                    let direct = find_all_in(&sc, m, &mo, &u, &po).unwrap();
+                    if let Some(p) = &p {
+                        // the samples equal direct evaluations of the scaled resultant
+                        let src = sc.coeff_source(m);
+                        let scale = p.v.iter().fold(0.0f64, |s, x| s.max(x.abs()));
+                        for i in (0..sc.grid.len()).step_by(7) {
+                            let a = sc.grid[i];
+                            let c = src.coeffs(a);
+                            let e = eliminate(m, &mo, &c, a, &u);
+                            let er = eliminate(m, &mo, &c, a, &p.u_ref);
+                            let (ka, kb) = norm_factors(&er.a, &er.b, er.a0_free, er.b0_free);
+                            let want = deflated_resultant_scaled(
+                                &e.a,
+                                &e.b,
+                                e.a0_free,
+                                e.b0_free,
+                                (e.t, e.t_scale),
+                                ka,
+                                kb,
+                            );
+                            assert!(
+                                (want - p.v[i]).abs() <= 1e-11 * scale,
+                                "qr {qr} case {which} lambda {l} alpha {a}: {want} vs {}",
+                                p.v[i]
+                            );
+                        }
+                    }
+                    let got = find_all_presampled(&sc, m, &mo, &u, &po, p).unwrap();
+                    assert_eq!(
+                        got.states.len(),
+                        direct.states.len(),
+                        "qr {qr} case {which} lambda {l}"
+                    );
+                    for (x, y) in got.states.iter().zip(&direct.states) {
+                        assert!(
+                            same_state(&x.state, &y.state),
+                            "{:?} {:?}",
+                            x.state,
+                            y.state
+                        );
+                        assert_eq!(x.stability, y.stability);
+                    }
+                    compared += got.states.len();
+                }
+            }
+        }
+        assert!(compared > 500, "{compared}");
+    }
 
     #[test]
     fn an_all_zero_model_is_refused_quickly() {

@@ -215,10 +215,8 @@ mod tests {
         let mut alphas: Vec<f64> = (0..=4000).map(|k| -1.7 + 3.4 * k as f64 / 4000.0).collect();
         for b in m.breakpoints() {
             alphas.extend([b, b + 1e-9, b - 1e-9, b + 1e-15, b - 1e-15]);
-            alphas.extend([
-                f64::from_bits(b.to_bits() + 1),
-                f64::from_bits(b.to_bits() - 1),
-            ]);
+            // the neighbouring floats (to_bits() +- 1 is wrong at 0 and for negative b)
+            alphas.extend([b.next_up(), b.next_down()]);
         }
         alphas.extend([f64::NAN, f64::INFINITY, 0.0, -0.0]);
         for a in alphas {

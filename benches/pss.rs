@@ -1,8 +1,10 @@
-//! Standard workloads W1-W3 and W5 (issue "performance") on the default
-//! aircraft. W4 (time history) is in benches/sim.rs. Run `cargo bench --bench pss`.
+//! Standard workloads W1-W3, W5 and W6 (issues "performance" and "beyond the
+//! paper") on the default aircraft. W4 (time history) is in benches/sim.rs.
+//! Run `cargo bench --bench pss`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use jumpcalc::branch::{sweep, SweepOptions};
+use jumpcalc::envelope::{envelope, ControlPair, EnvelopeOptions, Range};
 use jumpcalc::model::{Controls, ModelOptions};
 use jumpcalc::pss::{find_all, find_all_in, AlphaScan, PssOptions, Stability};
 use std::hint::black_box;
@@ -93,6 +95,23 @@ fn benches(c: &mut Criterion) {
                 }
             }
             n
+        })
+    });
+    g.finish();
+    // W6: the page's default da-de map: grid counts plus the fold and Hopf
+    // boundaries continued exactly (tests/bench/workloads.mjs has the same).
+    let mut g = c.benchmark_group("W6");
+    g.sample_size(10);
+    let eo = EnvelopeOptions::new(
+        ControlPair::DaDe,
+        Range::new(0.0, 30.0, 1.0),
+        Range::new(-12.0, 6.0, 1.0),
+        po,
+    );
+    g.bench_function("W6 da-de map 31x19 with fold and Hopf curves", |b| {
+        b.iter(|| {
+            let e = envelope(&ac.model, &mo, &Controls::default(), &eo).unwrap();
+            black_box(e.grid.len() + e.fold_curves.len())
         })
     });
     g.finish();

@@ -81,13 +81,24 @@ test("permalink: the state goes into the URL and a fresh page restores it", asyn
   await page.fill("#sim-schedule", "0:da=18;5:da=24");
   await page.fill("#sim-end", "12");
   await page.click("#sim-run");
-  await page.waitForFunction(() => /de=-2\.8/.test(location.search) && /st=12/.test(location.search));
+  await page.waitForFunction(() => /de=-2\.8/.test(location.hash) && /st=12/.test(location.hash));
+  assert.equal(new URL(page.url()).search, "", "the state is in the fragment, never sent to a server");
   const url = page.url();
   const fresh = await open(url.slice(server.url.length));
   assert.equal(await fresh.page.inputValue("#sw-de"), "-2.8");
   assert.equal(await fresh.page.inputValue("#sim-schedule"), "0:da=18;5:da=24");
   assert.equal(await fresh.page.inputValue("#sim-end"), "12");
   assert.match(await fresh.page.textContent("#branch-critical"), /No jump/);
+  // A permalink pasted into the same tab (only the fragment changes) is applied too.
+  await fresh.page.evaluate(() => {
+    location.hash = location.hash.replace("de=-2.8", "de=-10.8");
+  });
+  await fresh.page.waitForFunction(() => document.getElementById("sw-de").value === "-10.8");
+  await fresh.page.waitForFunction(() => /\u03b4e = -10\.8 deg/.test(document.querySelector("#branch-plot img")?.alt ?? ""));
+  await fresh.page.evaluate(() => {
+    location.hash = location.hash.replace("de=-10.8", "de=-2.8");
+  });
+  await fresh.page.waitForFunction(() => document.getElementById("sw-de").value === "-2.8");
   await fresh.page.click("#ws-link");
   await fresh.page.waitForFunction(() => document.getElementById("ws-status").dataset.state === "ok");
   assert.equal(await fresh.page.inputValue("#ws-status input"), url);
@@ -103,8 +114,8 @@ test("permalink of a file aircraft (packed) and embed mode for iframes", async (
   custom.name = "Linked <i>custom</i> fighter";
   await page.setInputFiles("#file", { name: "linked.json", mimeType: "application/json", buffer: Buffer.from(JSON.stringify(custom)) });
   await page.waitForFunction(() => /Linked/.test(document.getElementById("ac-name").textContent));
-  await page.waitForFunction(() => /acz=/.test(location.search), null, { timeout: 20000 });
-  const q = new URL(page.url()).search;
+  await page.waitForFunction(() => /acz=/.test(location.hash), null, { timeout: 20000 });
+  const q = new URL(page.url()).hash;
   assert.match(q, /acn=linked\.json/);
   const fresh = await open(q);
   assert.equal(await fresh.page.textContent("#ac-name"), "Linked <i>custom</i> fighter");
@@ -129,16 +140,17 @@ test("permalink of a file aircraft (packed) and embed mode for iframes", async (
 });
 
 test("a map permalink computes the map; bad links and bad workspace files change nothing", async () => {
+  // a hand-made link may use the query instead of the fragment
   const { page, problems } = await open("?ep=da_de&e1=0:30:3&e2=-12:6:3&v=envelope");
   await waitState(page, "map-status", "ok");
   assert.equal(await page.evaluate(() => document.body.dataset.map), String(11 * 7));
 
-  const bad = await open("?de=1e999&zz=1");
+  const bad = await open("#de=1e999&zz=1");
   const s = await bad.page.textContent("#ws-status");
   assert.match(s, /This link could not be opened: (InvalidValue|UnknownField)/, s);
   assert.match(s, /Showing the default aircraft/);
   assert.match(await bad.page.textContent("#ac-name"), /Young-Schy-Johnson/);
-  const packedBomb = await open("?acz=" + "A".repeat(100) + "&acn=x.json");
+  const packedBomb = await open("#acz=" + "A".repeat(100) + "&acn=x.json");
   assert.match(await packedBomb.page.textContent("#ws-status"), /could not be opened/);
   assert.match(await packedBomb.page.textContent("#ac-name"), /Young-Schy-Johnson/);
   await bad.page.close();

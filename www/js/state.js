@@ -1,7 +1,9 @@
 // The whole page state as a workspace (issue 4 "Share and keep"): saved to
 // and opened from a JSON file, and kept in the URL (permalink). Both are
 // validated by the core (src/workspace.rs) like aircraft files; a state that
-// fails to load changes nothing. An aircraft from a file travels in the link
+// fails to load changes nothing. The state lives in the URL's fragment (#...),
+// which browsers never send to a server: a reload does not hand the user's
+// aircraft to the static host. An aircraft from a file travels in the link
 // deflated and base64url-encoded (`acz`); Rust only checks the encoding, the
 // page inflates it with a size limit and loads it like any file.
 import { $, el, setStatus, errorParts, download, slug } from "./dom.js";
@@ -81,6 +83,11 @@ export class Workspace {
     document.addEventListener("pointerdown", (e) => this.track(e.target));
     $("ws-save").addEventListener("click", () => this.save());
     $("ws-link").addEventListener("click", () => this.copyLink());
+    // A permalink pasted into this tab changes only the fragment: no reload, so apply it here.
+    window.addEventListener("hashchange", () => {
+      const q = location.hash.replace(/^#/, "");
+      if (q !== this.written) this.openLink(q);
+    });
     const input = $("ws-open");
     input.addEventListener("change", async () => {
       await this.openFile(input.files && input.files[0]);
@@ -131,7 +138,7 @@ export class Workspace {
 
   link(query) {
     const base = location.href.split(/[?#]/)[0];
-    return query ? `${base}?${query}` : base;
+    return query ? `${base}#${query}` : base;
   }
 
   /** Keep the URL in step with the state (debounced; never adds history entries). */
@@ -141,6 +148,7 @@ export class Workspace {
     this.timer = setTimeout(async () => {
       try {
         const q = await this.query();
+        this.written = q;
         history.replaceState(null, "", this.link(q));
         document.body.dataset.permalink = q;
       } catch (err) {
@@ -159,7 +167,7 @@ export class Workspace {
       return;
     }
     const shown = el("input", { type: "text", readOnly: true, value: url, className: "link-field", ariaLabel: "permalink" });
-    const embedUrl = url + (url.includes("?") ? "&" : "?") + "embed=1";
+    const embedUrl = url + (url.includes("#") ? "&" : "#") + "embed=1";
     let copied = false;
     try {
       await navigator.clipboard.writeText(url);
@@ -254,14 +262,28 @@ export class Workspace {
     $("embed-bar").hidden = !on;
     if (on) {
       $("embed-title").textContent = `jumpcalc: ${this.app.label()}`;
-      const q = location.search.replace(/^\?/, "").split("&").filter((kv) => kv && !/^embed=/.test(kv)).join("&");
+      const q = this.urlState().split("&").filter((kv) => kv && !/^embed=/.test(kv)).join("&");
       $("embed-open").href = this.link(q);
     }
   }
 
+  async openLink(q) {
+    try {
+      const w = jc.workspaceFromQuery(q);
+      if (await this.apply(w, "link")) setStatus("ws-status", "ok", ["Opened the link."]);
+    } catch (err) {
+      setStatus("ws-status", "error", [...errorParts("This link could not be opened", err), "\nNothing was changed."]);
+    }
+  }
+
+  /** The state part of the URL: the fragment, or (links made by hand) the query. */
+  urlState() {
+    return location.hash.replace(/^#/, "") || location.search.replace(/^\?/, "");
+  }
+
   /** Start-up: the URL's state, or the default aircraft. A bad link is reported, not fatal. */
   async start() {
-    const q = location.search.replace(/^\?/, "");
+    const q = this.urlState();
     try {
       if (q) {
         const w = jc.workspaceFromQuery(q);

@@ -165,6 +165,75 @@ pub struct EnvelopeSettings {
     pub gravity: GravitySetting,
 }
 
+/// What configuration B of a comparison is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum CompareKind {
+    /// The active aircraft with one parameter scaled.
+    #[default]
+    Scaled,
+    /// A built-in aircraft.
+    Preset,
+}
+
+/// Comparison settings (configuration B; A is the active aircraft).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CompareSettings {
+    pub kind: CompareKind,
+    /// A name of `envelope::parameter_names()` (scaled).
+    pub parameter: String,
+    /// Its scale factor (scaled), finite, |factor| <= 1000.
+    pub factor: f64,
+    /// A built-in aircraft (preset).
+    pub preset: String,
+}
+
+impl Default for CompareSettings {
+    fn default() -> Self {
+        CompareSettings {
+            kind: CompareKind::Scaled,
+            parameter: "yaw.beta".into(),
+            factor: 1.2,
+            preset: crate::presets::DEFAULT_PRESET.into(),
+        }
+    }
+}
+
+impl CompareSettings {
+    pub fn validate(&self) -> Result<()> {
+        if !crate::envelope::parameter_names().contains(&self.parameter.as_str()) {
+            return Err(Error::invalid(
+                "compare.parameter",
+                None,
+                format!(
+                    "`{}` is not one of: {}",
+                    shorten(&self.parameter),
+                    crate::envelope::parameter_names().join(", ")
+                ),
+            ));
+        }
+        if !(self.factor.is_finite() && self.factor.abs() <= 1000.0) {
+            return Err(Error::invalid(
+                "compare.factor",
+                Some(self.factor),
+                "must be finite, within +-1000".to_string(),
+            ));
+        }
+        if crate::presets::preset(&self.preset).is_none() {
+            return Err(Error::invalid(
+                "compare.preset",
+                None,
+                format!(
+                    "unknown preset `{}` (known: {})",
+                    shorten(&self.preset),
+                    crate::presets::preset_names().join(", ")
+                ),
+            ));
+        }
+        Ok(())
+    }
+}
+
 /// What is shown.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Default)]
 pub struct ViewSettings {
@@ -180,6 +249,7 @@ pub struct Workspace {
     pub sweep: SweepSettings,
     pub sim: SimSettings,
     pub envelope: EnvelopeSettings,
+    pub compare: CompareSettings,
     pub view: ViewSettings,
 }
 
@@ -281,6 +351,13 @@ impl Named for GravitySetting {
         ("varying", GravitySetting::Varying),
         ("constant", GravitySetting::Constant),
         ("none", GravitySetting::None),
+    ];
+}
+
+impl Named for CompareKind {
+    const ALL: &'static [(&'static str, Self)] = &[
+        ("scaled", CompareKind::Scaled),
+        ("preset", CompareKind::Preset),
     ];
 }
 
@@ -640,7 +717,8 @@ impl Workspace {
         self.aircraft.validate()?;
         self.sweep.validate()?;
         self.sim.validate()?;
-        self.envelope.validate()
+        self.envelope.validate()?;
+        self.compare.validate()
     }
 }
 
@@ -648,13 +726,14 @@ impl Workspace {
 
 impl Serialize for Workspace {
     fn serialize<S: Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
-        let mut st = s.serialize_struct("Workspace", 7)?;
+        let mut st = s.serialize_struct("Workspace", 8)?;
         st.serialize_field("format", FORMAT)?;
         st.serialize_field("version", &VERSION)?;
         st.serialize_field("aircraft", &self.aircraft)?;
         st.serialize_field("sweep", &self.sweep)?;
         st.serialize_field("sim", &self.sim)?;
         st.serialize_field("envelope", &self.envelope)?;
+        st.serialize_field("compare", &self.compare)?;
         st.serialize_field("view", &self.view)?;
         st.end()
     }
@@ -826,7 +905,7 @@ impl<'a> Obj<'a> {
 }
 
 const TOP_KEYS: &[&str] = &[
-    "format", "version", "aircraft", "sweep", "sim", "envelope", "view",
+    "format", "version", "aircraft", "sweep", "sim", "envelope", "compare", "view",
 ];
 const SWEEP_KEYS: &[&str] = &[
     "swept",
@@ -853,6 +932,7 @@ const ENVELOPE_KEYS: &[&str] = &[
 ];
 const RANGE_KEYS: &[&str] = &["from_deg", "to_deg", "step_deg"];
 const VIEW_KEYS: &[&str] = &["panel", "embed"];
+const COMPARE_KEYS: &[&str] = &["kind", "parameter", "factor", "preset"];
 
 fn aircraft_from(v: &Value) -> Result<AircraftRef> {
     let kind = Obj::new(
@@ -1029,6 +1109,22 @@ fn from_tree(v: &Value, header: bool) -> Result<Workspace> {
             }
         }
     };
+    let compare = match top.section("compare") {
+        None => d.compare.clone(),
+        Some(s) => {
+            let o = Obj::new(s, "compare", COMPARE_KEYS)?;
+            let d = d.compare.clone();
+            CompareSettings {
+                kind: o.named("kind", d.kind)?,
+                parameter: o
+                    .string("parameter")?
+                    .map(str::to_string)
+                    .unwrap_or(d.parameter),
+                factor: o.num("factor", d.factor)?,
+                preset: o.string("preset")?.map(str::to_string).unwrap_or(d.preset),
+            }
+        }
+    };
     let view = match top.section("view") {
         None => d.view,
         Some(s) => {
@@ -1044,6 +1140,7 @@ fn from_tree(v: &Value, header: bool) -> Result<Workspace> {
         sweep,
         sim,
         envelope,
+        compare,
         view,
     };
     w.validate()?;
@@ -1095,7 +1192,7 @@ impl Workspace {
 /// Query keys, in the order `to_query` writes them (docs/workspace.md).
 pub const QUERY_KEYS: &[&str] = &[
     "ac", "acz", "acn", "sw", "de", "da", "dr", "sr", "qr", "g", "al", "sde", "ss", "st", "sqr",
-    "sg", "ep", "e1", "e2", "ef", "egc", "eqr", "eg", "v", "embed",
+    "sg", "ep", "e1", "e2", "ef", "egc", "eqr", "eg", "ck", "cp", "cf", "cb", "v", "embed",
 ];
 
 /// The query key of a JSON path (for messages).
@@ -1127,6 +1224,10 @@ fn query_key_of(path: &str) -> Option<&'static str> {
         ("envelope.grid_counts", "egc"),
         ("envelope.qr_term", "eqr"),
         ("envelope.gravity", "eg"),
+        ("compare.kind", "ck"),
+        ("compare.parameter", "cp"),
+        ("compare.factor", "cf"),
+        ("compare.preset", "cb"),
     ];
     MAP.iter()
         .find(|(p, _)| path == *p || path.strip_prefix(p).is_some_and(|r| r.starts_with('.')))
@@ -1428,6 +1529,19 @@ impl Workspace {
         if let Some(v) = get("eg") {
             e.gravity = v.named()?;
         }
+        let c = &mut w.compare;
+        if let Some(v) = get("ck") {
+            c.kind = v.named()?;
+        }
+        if let Some(v) = get("cp") {
+            c.parameter = v.text.to_string();
+        }
+        if let Some(v) = get("cf") {
+            c.factor = v.num()?;
+        }
+        if let Some(v) = get("cb") {
+            c.preset = v.text.to_string();
+        }
         if let Some(v) = get("v") {
             w.view.panel = v.named()?;
         }
@@ -1561,6 +1675,19 @@ impl Workspace {
         }
         if e.gravity != de.gravity {
             kv.push(("eg", e.gravity.name().into()));
+        }
+        let (c, dc) = (&self.compare, &d.compare);
+        if c.kind != dc.kind {
+            kv.push(("ck", c.kind.name().into()));
+        }
+        if c.parameter != dc.parameter {
+            kv.push(("cp", c.parameter.clone()));
+        }
+        if c.factor != dc.factor {
+            kv.push(("cf", fmt_num(c.factor)));
+        }
+        if c.preset != dc.preset {
+            kv.push(("cb", c.preset.clone()));
         }
         if self.view.panel != d.view.panel {
             kv.push(("v", self.view.panel.name().into()));

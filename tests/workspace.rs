@@ -114,6 +114,11 @@ fn csv_aircraft_round_trips_and_its_metadata_is_checked() {
 
 /// Every file in bad/: (file stem, error kind, fragment of the message).
 const BAD: &[(&str, &str, &str)] = &[
+    (
+        "compare_unknown_parameter",
+        "InvalidValue",
+        "compare.parameter",
+    ),
     ("csv_meta_unknown_field", "UnknownField", "Ix"),
     ("csv_missing_meta", "MissingField", "aircraft.meta"),
     ("empty", "SyntaxError", "the workspace file is empty"),
@@ -688,15 +693,35 @@ fn workspace() -> impl Strategy<Value = Workspace> {
         any::<bool>(),
     )
         .prop_map(|(panel, embed)| jumpcalc::workspace::ViewSettings { panel, embed });
-    (aircraft(), sweep, sim, env, view).prop_map(|(aircraft, sweep, sim, envelope, view)| {
-        Workspace {
+    let names = jumpcalc::envelope::parameter_names();
+    let compare = (
+        any::<bool>(),
+        0..names.len(),
+        within(-1000.0, 1000.0),
+        prop_oneof![Just("paper-fighter"), Just("f16")],
+    )
+        .prop_map(
+            move |(scaled, i, factor, preset)| jumpcalc::workspace::CompareSettings {
+                kind: if scaled {
+                    jumpcalc::workspace::CompareKind::Scaled
+                } else {
+                    jumpcalc::workspace::CompareKind::Preset
+                },
+                parameter: names[i].to_string(),
+                factor,
+                preset: preset.to_string(),
+            },
+        );
+    (aircraft(), sweep, sim, env, compare, view).prop_map(
+        |(aircraft, sweep, sim, envelope, compare, view)| Workspace {
             aircraft,
             sweep,
             sim,
             envelope,
+            compare,
             view,
-        }
-    })
+        },
+    )
 }
 
 proptest! {

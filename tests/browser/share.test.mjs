@@ -156,6 +156,15 @@ test("a map permalink computes the map; bad links and bad workspace files change
   await bad.page.close();
   await packedBomb.page.close();
 
+  // A comparison permalink: B is Cn_beta x 1.3, computed on opening.
+  const cmp = await open("#ck=scaled&cp=yaw.beta&cf=1.3&v=compare");
+  await waitState(cmp.page, "cmp-status", "ok");
+  assert.equal(await cmp.page.inputValue("#cmp-factor"), "1.3");
+  const rows = await cmp.page.$$eval("#cmp-table tbody tr", (trs) => trs.map((t) => t.textContent));
+  assert.ok(rows.some((r) => /^jump/.test(r)), rows.join("\n"));
+  assertClean(cmp.problems);
+  await cmp.page.close();
+
   // Save the workspace, change things, open the saved file: everything is back.
   await page.fill("#sw-de", "-10.8");
   await page.click("#sw-run");

@@ -115,6 +115,7 @@ export class Workspace {
       sweep: { ...b, da_deg: 0 },
       sim: { de_deg: h.de_deg, schedule: h.schedule, t_end_s: h.end_s, qr_term: h.qr_term, gravity: h.gravity },
       envelope: { pair: m.pair, c1: finite(m.c1), c2: finite(m.c2), fixed_deg: m.fixed_deg, grid_counts: m.grid_counts, qr_term: b.qr_term, gravity: b.gravity },
+      compare: this.app.compare.settings(),
       view: { panel: this.panel, embed: this.embed },
     });
   }
@@ -244,6 +245,7 @@ export class Workspace {
     app.branch.applySettings({ ...s, gravity: s.gravity });
     app.history.applySettings({ de_deg: w.sim.de_deg, schedule: w.sim.schedule, end_s: w.sim.t_end_s, gravity: w.sim.gravity, qr_term: w.sim.qr_term });
     app.map.applySettings(w.envelope);
+    app.compare.applySettings(w.compare);
     this.panel = w.view.panel;
     this.setEmbed(w.view.embed);
     app.branch.run();

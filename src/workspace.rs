@@ -296,7 +296,7 @@ impl Default for EnvelopeSettings {
         EnvelopeSettings {
             pair: ControlPair::DaDe,
             c1: Range::new(0.0, 30.0, 1.0),
-            c2: Range::new(-12.0, 6.0, 0.5),
+            c2: Range::new(-12.0, 6.0, 1.0),
             fixed_deg: 0.0,
             grid_counts: true,
             qr_term: false,

@@ -175,6 +175,21 @@ test("da-de map with boundary, sensitivity ranking, comparison; cancel keeps the
   await page.waitForFunction(() => /cancelled/.test(document.getElementById("map-status").textContent));
   await page.click("#sim-run");
   await waitState(page, "history-status", "ok");
+
+  // A wasm trap in a worker (there is none to trigger; it is simulated) restarts
+  // that worker with the same aircraft instead of leaving a broken instance.
+  const trap = await page.evaluate(async () => {
+    const lane = window.jumpcalc.app.batch;
+    await lane.ready;
+    const p = lane.post({ type: "run", method: "findAll", args: { de_deg: 4 } });
+    lane.onMessage({ id: lane.nextId - 1, type: "error", name: "RuntimeError", message: "unreachable (simulated)" });
+    const err = await p.catch((e) => e);
+    const after = await lane.run("findAll", { de_deg: 4, da_deg: 18 });
+    return { name: err.name, message: err.message, count: after.count, worker: lane.usesWorker };
+  });
+  assert.equal(trap.name, "InternalError", trap.message);
+  assert.match(trap.message, /restarted/);
+  assert.ok(trap.count >= 1 && trap.worker, JSON.stringify(trap));
   assertClean(problems);
   await page.close();
 });

@@ -70,8 +70,27 @@ export class Lane {
       return;
     }
     this.pending.delete(m.id);
-    if (m.type === "result") p.resolve(m.value);
-    else p.reject(Object.assign(new Error(m.message), { name: m.name }));
+    if (m.type === "result") {
+      p.resolve(m.value);
+      return;
+    }
+    if (m.name === "RuntimeError") {
+      // A wasm trap (there should be none): the instance may be inconsistent
+      // after it, so this lane starts afresh with the same aircraft.
+      p.reject(Object.assign(new Error(`internal error in the computation (${m.message}); it was restarted, please report this input`), { name: "InternalError" }));
+      this.restart();
+      return;
+    }
+    p.reject(Object.assign(new Error(m.message), { name: m.name }));
+  }
+
+  /** Terminate the worker and start a fresh one; pending jobs reject with `reason`. */
+  restart(reason = cancelled()) {
+    if (!this.worker) return;
+    this.worker.terminate();
+    this.worker = null;
+    this.failAll(reason);
+    this.ready = this.start();
   }
 
   failAll(err) {
@@ -132,10 +151,6 @@ export class Lane {
   cancel() {
     for (const q of this.queued.values()) q.reject(cancelled());
     this.queued.clear();
-    if (!this.worker) return; // main-thread jobs cannot be interrupted
-    this.worker.terminate();
-    this.worker = null;
-    this.failAll(cancelled());
-    this.ready = this.start();
+    this.restart(); // main-thread jobs (no worker) cannot be interrupted
   }
 }

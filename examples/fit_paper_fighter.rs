@@ -355,16 +355,7 @@ fn evaluate(ac: &jumpcalc::Aircraft, step: f64) -> (f64, Metrics) {
         .iter()
         .filter(|b| !b.basic)
         .map(|b| {
-            let lo = b
-                .points
-                .iter()
-                .map(|p| p.control_deg)
-                .fold(f64::INFINITY, f64::min);
-            let hi = b
-                .points
-                .iter()
-                .map(|p| p.control_deg)
-                .fold(f64::NEG_INFINITY, f64::max);
+            let (lo, hi) = b.control_range_deg();
             let mut e = 0.0;
             if hi < 30.0 - 1e-6 {
                 e += hi - lo;

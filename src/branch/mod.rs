@@ -84,6 +84,18 @@ pub struct Branch {
     pub points: Vec<BranchPoint>,
 }
 
+impl Branch {
+    /// The swept-control interval the curve covers, degrees (min, max);
+    /// (inf, -inf) for a curve without points.
+    pub fn control_range_deg(&self) -> (f64, f64) {
+        self.points
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+                (lo.min(p.control_deg), hi.max(p.control_deg))
+            })
+    }
+}
+
 /// Size of one complete PSS set of the seeding grid.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SeedSet {

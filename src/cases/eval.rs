@@ -60,16 +60,7 @@ pub fn curve_counts(r: &SweepResult) -> Vec<CurveCount> {
             let d = s.control_deg;
             let mut members = Vec::new();
             for b in &r.branches {
-                let lo = b
-                    .points
-                    .iter()
-                    .map(|p| p.control_deg)
-                    .fold(f64::INFINITY, f64::min);
-                let hi = b
-                    .points
-                    .iter()
-                    .map(|p| p.control_deg)
-                    .fold(f64::NEG_INFINITY, f64::max);
+                let (lo, hi) = b.control_range_deg();
                 if d < lo - 1e-9 || d > hi + 1e-9 || (hi < end - 1e-9 && (d - hi).abs() < 1e-9) {
                     continue;
                 }

@@ -15,12 +15,13 @@ import { CasesPanel } from "./js/cases.js";
 import { Workspace } from "./js/state.js";
 
 class App {
-  constructor(module) {
+  /** `lanes`: the two compute lanes, started before the page's own module. */
+  constructor(module, lanes) {
     this.module = module;
     this.current = null; // { source, summary, label }
     this.loadToken = 0;
-    this.live = new Lane("live", module);
-    this.batch = new Lane("batch", module);
+    this.live = lanes.live;
+    this.batch = lanes.batch;
     this.aircraft = new AircraftPanel(this);
     this.branch = new BranchPanel(this);
     this.history = new HistoryPanel(this);
@@ -114,8 +115,12 @@ function wireDrop(app) {
 
 async function main() {
   let module;
+  // The workers start now: their scripts load while the wasm compiles.
+  const compiled = compileWasm();
+  compiled.catch(() => {}); // reported below
+  const lanes = { live: new Lane("live", compiled), batch: new Lane("batch", compiled) };
   try {
-    module = await compileWasm();
+    module = await compiled;
     performance.mark("jumpcalc:compiled");
     await init({ module_or_path: module });
     performance.mark("jumpcalc:started");
@@ -125,7 +130,7 @@ async function main() {
     return;
   }
   $("version").textContent = `v${jc.version()}`;
-  const app = new App(module);
+  const app = new App(module, lanes);
   app.aircraft.enable();
   wireDrop(app);
   for (const id of ["sw-run", "sim-run", "map-run", "sens-run", "cmp-run"]) $(id).disabled = false;

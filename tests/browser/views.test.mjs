@@ -105,6 +105,18 @@ test("hover shows a PSS with its eigenvalues; the elevator slider redraws live; 
   assert.deepEqual([...png.bytes.subarray(0, 4)], [0x89, 0x50, 0x4e, 0x47], "PNG signature");
   const crit = await exportOf(page, "branch-exports", "critical inputs CSV");
   assert.match(crit.bytes.toString("utf8"), /^what,da_deg,curve/);
+
+  // An elevator sweep at a fixed aileron: the aileron input appears and is used.
+  assert.equal(await page.isVisible("#sw-da"), false);
+  await page.selectOption("#sw-swept", "elevator");
+  assert.equal(await page.isVisible("#sw-da"), true);
+  await page.fill("#sw-from", "-12");
+  await page.fill("#sw-to", "6");
+  await page.fill("#sw-da", "10");
+  await page.click("#sw-run");
+  await page.waitForFunction(() => /\u03b4a = 10 deg/.test(document.querySelector("#branch-plot img")?.alt ?? ""));
+  await waitState(page, "branch-status", "ok");
+  assert.ok((await plotSvgText(page, "branch-plot")).includes("elevator deflection"));
   assertClean(problems);
   await page.close();
 });

@@ -98,6 +98,8 @@ export class BranchPanel {
       live();
     });
     $("sw-dr").addEventListener("input", live);
+    $("sw-da").addEventListener("input", live);
+    $("sw-swept").addEventListener("change", () => this.fixedInputs());
     for (const id of ["sw-swept", "sw-qr", "sw-gravity"]) $(id).addEventListener("change", () => this.run());
     $("sweep-form").addEventListener("submit", (e) => {
       e.preventDefault();
@@ -106,11 +108,17 @@ export class BranchPanel {
     $("sw-cancel").addEventListener("click", () => this.app.live.cancel());
   }
 
+  /** A fixed aileron input only when another control is swept. */
+  fixedInputs() {
+    $("sw-da-box").hidden = $("sw-swept").value === "aileron";
+  }
+
   /** The settings of the form (workspace "sweep" section). */
   settings() {
     return {
       swept: $("sw-swept").value,
       de_deg: num("sw-de"),
+      da_deg: num("sw-da", 0),
       dr_deg: num("sw-dr", 0),
       from_deg: num("sw-from"),
       to_deg: num("sw-to"),
@@ -130,6 +138,7 @@ export class BranchPanel {
     set("sw-de", s.de_deg);
     set("sw-de-slider", s.de_deg);
     set("sw-dr", s.dr_deg);
+    set("sw-da", s.da_deg);
     set("sw-from", s.from_deg);
     set("sw-to", s.to_deg);
     set("sw-step", s.step_deg);
@@ -137,6 +146,7 @@ export class BranchPanel {
     set("sw-amin", s.alpha_min_deg);
     set("sw-amax", s.alpha_max_deg);
     if (typeof s.qr_term === "boolean") $("sw-qr").checked = s.qr_term;
+    this.fixedInputs();
   }
 
   /** The binding's sweep arguments of the current settings. */
@@ -144,6 +154,7 @@ export class BranchPanel {
     const s = this.settings();
     const args = {
       de_deg: s.de_deg,
+      da_deg: s.swept === "aileron" ? 0 : s.da_deg,
       dr_deg: s.dr_deg,
       swept: s.swept,
       from_deg: s.from_deg,
@@ -215,7 +226,7 @@ export class BranchPanel {
     const r = this.report;
     const a = this.args;
     const c = r.swept_control;
-    const fixed = c === "da" ? `\u03b4e = ${a.de_deg} deg` : c === "de" ? `\u03b4a = 0 deg` : `\u03b4e = ${a.de_deg} deg`;
+    const fixed = c === "de" ? `\u03b4a = ${a.da_deg} deg` : `\u03b4e = ${a.de_deg} deg${c === "dr" && a.da_deg ? `, \u03b4a = ${a.da_deg} deg` : ""}`;
     const extra = `${a.dr_deg && c !== "dr" ? `, \u03b4r = ${a.dr_deg} deg` : ""}${a.qr_term ? ", qr term kept" : ""}`;
     VARS.forEach((v, i) => {
       const series = branchSeries(r, v.key);

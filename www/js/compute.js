@@ -18,6 +18,8 @@ function createWorker() {
 }
 
 export class Lane {
+  /** `module`: a compiled WebAssembly.Module, or a promise of one (the worker's
+   * scripts then load while the wasm still compiles). */
   constructor(name, module) {
     this.name = name;
     this.module = module;
@@ -36,6 +38,7 @@ export class Lane {
       this.worker = createWorker();
       this.worker.onmessage = (e) => this.onMessage(e.data);
       this.worker.onerror = (e) => this.failAll({ name: "WorkerError", message: e.message || "the worker failed" });
+      this.module = await this.module;
       await this.post({ type: "init", module: this.module });
       for (const slot of ["a", "b"]) {
         if (this.sources[slot]) await this.post({ type: "aircraft", slot, source: this.sources[slot] });

@@ -112,7 +112,7 @@ export class Workspace {
     const m = this.app.map.settings();
     return finite({
       aircraft,
-      sweep: { ...b, da_deg: 0 },
+      sweep: b,
       sim: { de_deg: h.de_deg, schedule: h.schedule, t_end_s: h.end_s, qr_term: h.qr_term, gravity: h.gravity },
       envelope: { pair: m.pair, c1: finite(m.c1), c2: finite(m.c2), fixed_deg: m.fixed_deg, grid_counts: m.grid_counts, qr_term: b.qr_term, gravity: b.gravity },
       compare: this.app.compare.settings(),

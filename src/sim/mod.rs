@@ -312,7 +312,7 @@ pub fn trim(
                 "de",
                 Some(de_rad / DEG),
                 format!(
-                    "no symmetric trim (p = 0 PSS at da = dr = 0) in alpha {}..{} deg",
+                    "no symmetric trim (p = 0 PSS at da = dr = 0) in alpha {:.2}..{:.2} deg",
                     po.alpha_range_deg.0, po.alpha_range_deg.1
                 ),
             )

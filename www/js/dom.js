@@ -39,7 +39,7 @@ export function setStatus(target, kind, parts) {
 export function errorParts(what, err) {
   const name = err && typeof err.name === "string" ? err.name : "Error";
   const message = err && typeof err.message === "string" ? err.message : String(err);
-  return [`${what}: `, { cls: "err-name", text: name }, message];
+  return [`${what}: `, { cls: "err-name", text: name }, " ", message];
 }
 
 export function shorten(text, n) {

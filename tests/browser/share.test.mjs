@@ -6,7 +6,7 @@ import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { readFile } from "node:fs/promises";
 import path from "node:path";
-import { ROOT, serve, launch, openReady, screenshot, plotSvgText, sameOrigin, assertClean } from "./harness.mjs";
+import { ROOT, serve, launch, openReady, screenshot, sameOrigin, assertClean } from "./harness.mjs";
 
 let server;
 let browser;

@@ -140,3 +140,27 @@ test("plot returns the SVG and the frame that maps pixels to data", () => {
   throwsKind(() => jc.plot({ title: "", x_label: "", y_label: "", cells: [{ x: 0, y: 0, w: 1, h: 1 }] }), "InvalidOption");
   throwsKind(() => jc.plot({ title: "", x_label: "", y_label: "", cells: [{ x: 0, y: 0, w: 1, h: 1, shade: 0, fill: 1 }] }), "UnknownField");
 });
+
+test("the page's chunked map job (www/js/jobs.js) gives the same map as one call, with progress to the end", async () => {
+  const { JOBS } = await import("../../www/js/jobs.js");
+  const args = { pair: "da_de", c1: { from_deg: 0, to_deg: 30, step_deg: 5 }, c2: { from_deg: -12, to_deg: 6, step_deg: 2 } };
+  const whole = paper.envelope(args);
+  const seen = [];
+  const chunked = JOBS.envelope(paper, args, (done, total) => seen.push([done, total]));
+  assert.equal(whole.rows.length, 10);
+  assert.ok(seen.length > 2, `progress reports: ${JSON.stringify(seen)}`);
+  const [lastDone, lastTotal] = seen[seen.length - 1];
+  assert.equal(lastDone, lastTotal);
+  for (let i = 1; i < seen.length; i++) assert.ok(seen[i][0] >= seen[i - 1][0], "progress only grows");
+  assert.equal(chunked.grid.length, whole.grid.length);
+  whole.grid.forEach((c, i) => {
+    const d = chunked.grid[i];
+    near(d.da_deg, c.da_deg, 1e-9, "da");
+    near(d.de_deg, c.de_deg, 1e-9, "de");
+    assert.deepEqual([d.basic_exists, d.count, d.stable_count], [c.basic_exists, c.count, c.stable_count], `cell ${i}`);
+  });
+  assert.deepEqual(chunked.fold_curves, whole.fold_curves);
+  // a map without PSS counts is the outline itself
+  const plain = JOBS.envelope(paper, { ...args, grid_counts: false }, () => {});
+  assert.deepEqual(plain, paper.envelope({ ...args, grid_counts: false }));
+});

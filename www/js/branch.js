@@ -8,7 +8,6 @@ import { plotExports, sweepCsv, criticalCsv, json } from "./exports.js";
 const STYLE_OF = { stable: "solid", oscillatory: "dashed", divergent: "dotted" };
 const LEGEND_OF = { stable: "stable", oscillatory: "oscillatory (unstable)", divergent: "divergent (unstable)" };
 export const CONTROL_NAME = { da: "aileron", de: "elevator", dr: "rudder" };
-const SWEPT_KEY = { aileron: "da", elevator: "de", rudder: "dr" };
 /** Curve colours: the palette without reddish purple (4), kept for the simulated trajectory. */
 const CURVE_COLOURS = [0, 1, 2, 3, 5];
 const TRAJECTORY_COLOUR = 4;
@@ -325,4 +324,3 @@ export class BranchPanel {
   }
 }
 
-export { SWEPT_KEY };

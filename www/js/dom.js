@@ -72,11 +72,6 @@ export function slug(text) {
   );
 }
 
-/** Let the browser paint before more work on the main thread. */
-export function nextPaint() {
-  return new Promise((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0)));
-}
-
 /** A number input's value, or `fallback` when it is empty or not a number. */
 export function num(id, fallback = NaN) {
   const v = $(id).valueAsNumber;

@@ -74,13 +74,13 @@ export function criticalCsv(r) {
   return csv(["what", `${r.swept_control}_deg`, "curve", "other_curve", "p_radps", "alpha_deg", "beta_deg", "detail"], rows);
 }
 
-export const HISTORY_COLUMNS = ["t_s", "p_radps", "q_radps", "r_radps", "alpha_deg", "beta_deg", "phi_deg", "theta_deg", "da_deg", "de_deg", "dr_deg", "nz_g"];
-
+/** The samples' columns in the binding's order (that of `jumpcalc simulate --csv`). */
 export function historyCsv(run) {
   const s = run.samples;
+  const cols = Object.keys(s);
   const rows = [];
-  for (let i = 0; i < s.t_s.length; i++) rows.push(HISTORY_COLUMNS.map((c) => s[c][i]));
-  return csv(HISTORY_COLUMNS, rows);
+  for (let i = 0; i < s.t_s.length; i++) rows.push(cols.map((c) => s[c][i]));
+  return csv(cols, rows);
 }
 
 export function mapCsv(env) {

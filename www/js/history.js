@@ -6,7 +6,7 @@ import { $, el, setStatus, errorParts, fmt, num } from "./dom.js";
 import { PlotView } from "./plots.js";
 import { plotExports, historyCsv, json } from "./exports.js";
 
-export const SCENARIOS = {
+const SCENARIOS = {
   fig7: { de_deg: 4, schedule: "0:da=18;5:da=24", end_s: 30, gravity: "varying" },
   step: { schedule: "1:da=25", end_s: 20 },
   ramp: { schedule: "1:da=0..30@30", end_s: 32 },

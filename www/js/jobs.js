@@ -13,43 +13,35 @@ function cancelled() {
   return e;
 }
 
-/** The values of a range as the core computes them (src/envelope Range::values). */
-function rangeValues(r) {
-  const n = Math.floor((r.to_deg - r.from_deg) / r.step_deg) + 1;
-  const v = [];
-  for (let k = 0; k < n && k < 100_000; k++) v.push(Math.min(r.from_deg + r.step_deg * k, r.to_deg));
-  if (!v.length || Math.abs(v[v.length - 1] - r.to_deg) > 1e-9) v.push(r.to_deg);
-  return v;
-}
-
 /**
- * A two-control map in chunks of rows (progress after each), then the
- * boundary curves in one call without the per-cell PSS sets.
+ * A two-control map: first its rows and boundary curves without the per-cell
+ * PSS sets (one call, which also validates the request), then the grid in
+ * chunks of rows with progress after each. The chunks' elevator (c2) values
+ * are the rows' own, as the core computed them.
  */
 function envelopeJob(ac, args, progress) {
-  // Validate everything once, cheaply: the curves-only call below checks the
-  // whole request; a bad range fails here before any chunk runs.
-  const c2 = args.c2;
-  const valid = c2 && Number.isFinite(c2.from_deg) && Number.isFinite(c2.to_deg) && c2.step_deg > 0 && c2.from_deg < c2.to_deg;
-  const values = valid ? rangeValues(c2) : [];
-  if (args.grid_counts === false || values.length < 2 * MAP_ROWS_PER_CHUNK) {
+  const c2 = args.c2 || {};
+  const rowsAbout = Math.floor((c2.to_deg - c2.from_deg) / c2.step_deg) + 1; // only to choose the path
+  if (args.grid_counts !== false && !(rowsAbout >= 2 * MAP_ROWS_PER_CHUNK)) {
     progress(0, 1, "map");
     const r = ac.envelope(args);
     progress(1, 1, "map");
     return r;
   }
+  progress(0, 1, "boundary curves");
+  const outline = ac.envelope({ ...args, grid_counts: false });
+  if (args.grid_counts === false) {
+    progress(1, 1, "map");
+    return outline;
+  }
+  const values = outline.rows.map((r) => r[`${outline.c2}_deg`]);
   const chunks = [];
   for (let i = 0; i < values.length; i += MAP_ROWS_PER_CHUNK) chunks.push(values.slice(i, i + MAP_ROWS_PER_CHUNK));
-  if (chunks.length > 1 && chunks[chunks.length - 1].length < 2) {
-    const last = chunks.pop();
-    chunks[chunks.length - 1].push(...last);
-  }
+  if (chunks.length > 1 && chunks[chunks.length - 1].length < 2) chunks[chunks.length - 2].push(...chunks.pop());
   const total = chunks.length + 1;
-  progress(0, total, "grid");
-  const outline = ac.envelope({ ...args, grid_counts: false }); // rows, boundary curves: validates args
-  progress(1, total, "boundary curves");
+  progress(1, total, "grid");
   const grid = [];
-  const warnings = [...(outline.warnings || [])];
+  const warnings = [...outline.warnings];
   chunks.forEach((rows, k) => {
     const part = ac.envelope({
       ...args,
@@ -58,7 +50,7 @@ function envelopeJob(ac, args, progress) {
       hopf_curves: false,
     });
     grid.push(...part.grid);
-    for (const w of part.warnings || []) if (!warnings.includes(w)) warnings.push(w);
+    for (const w of part.warnings) if (!warnings.includes(w)) warnings.push(w);
     progress(k + 2, total, "grid");
   });
   return { ...outline, grid, warnings };
@@ -66,7 +58,6 @@ function envelopeJob(ac, args, progress) {
 
 /** The paper's three cases, one after another. */
 function casesJob(ac, args, progress) {
-  if (typeof ac.paperCases !== "function") throw Object.assign(new Error("this build has no paper cases"), { name: "Unsupported" });
   const ids = args.ids || ["one-g", "negative-g", "positive-g"];
   const out = [];
   ids.forEach((id, k) => {

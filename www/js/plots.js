@@ -102,7 +102,7 @@ export class PlotView {
   }
 }
 
-export function svgToPng(svg, width, height) {
+function svgToPng(svg, width, height) {
   return new Promise((resolve, reject) => {
     const url = URL.createObjectURL(new Blob([svg], { type: "image/svg+xml" }));
     const img = new Image();

@@ -5,7 +5,7 @@ import init, * as jc from "../pkg/jumpcalc.js";
 export { init, jc };
 
 /** The wasm bytes inlined by the offline build, or the module's URL. */
-export function wasmSource() {
+function wasmSource() {
   const inline = document.getElementById("jumpcalc-wasm");
   if (inline) {
     const bin = atob(inline.textContent.replace(/\s+/g, ""));

@@ -5,35 +5,20 @@
 //! A second benchmark adds the PSS verification. Run `cargo bench --bench sim`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use jumpcalc::model::{Controls, Gravity, ModelOptions};
-use jumpcalc::pss::PssOptions;
 use jumpcalc::sim::verify::{verify, VerifyOptions};
-use jumpcalc::sim::{simulate, Initial, Scenario, Schedule, SimOptions, Theta0};
+use jumpcalc::sim::{simulate, Theta0};
 use std::hint::black_box;
 
+#[path = "common/workloads.rs"]
+mod workloads;
+
 fn benches(c: &mut Criterion) {
-    let ac = jumpcalc::parse_aircraft(jumpcalc::presets::preset("paper-fighter").expect("preset"))
-        .expect("preset parses");
-    let po = PssOptions {
-        alpha_range_deg: ac.alpha_range_deg,
-        ..Default::default()
-    };
-    let mo = ModelOptions {
-        gravity: Gravity::Varying,
-        ..ac.defaults
-    };
-    let sc = Scenario {
-        base: Controls::from_deg(4.0, 0.0, 0.0),
-        schedule: Schedule::parse("0:da=18;5:da=24").expect("schedule"),
-        initial: Initial::Trim(Theta0::Level),
-    };
-    let so = SimOptions {
-        t_end: 30.0,
-        ..Default::default()
-    };
+    let s = workloads::Setup::new();
+    let (ac, po) = (&s.ac, &s.po);
+    let (mo, sc, so) = workloads::w4_inputs(&s);
     c.bench_function(
         "W4 simulate Fig. 7 schedule 30 s (de=+4, 0:da=18;5:da=24, varying g)",
-        |b| b.iter(|| simulate(&ac, &mo, black_box(&sc), &po, &so).expect("run")),
+        |b| b.iter(|| simulate(ac, &mo, black_box(&sc), po, &so).expect("run")),
     );
     c.bench_function("W4 part: the trim alone (PSS search at da = 0)", |b| {
         b.iter(|| {
@@ -41,7 +26,7 @@ fn benches(c: &mut Criterion) {
                 &ac.model,
                 &mo,
                 black_box(4.0f64.to_radians()),
-                &po,
+                po,
                 Theta0::Level,
             )
             .expect("trim")
@@ -51,8 +36,8 @@ fn benches(c: &mut Criterion) {
         "W4+verify (final PSS set, branch continuation, jump time)",
         |b| {
             b.iter(|| {
-                let r = simulate(&ac, &mo, black_box(&sc), &po, &so).expect("run");
-                verify(&ac, &po, &r, &VerifyOptions::default()).expect("verify")
+                let r = simulate(ac, &mo, black_box(&sc), po, &so).expect("run");
+                verify(ac, po, &r, &VerifyOptions::default()).expect("verify")
             })
         },
     );

@@ -14,6 +14,7 @@
 //! isolated alpha where a common root is also a root of D, which the caller
 //! rejects.
 
+use super::elimination::Pair;
 use super::poly::Poly;
 
 const N: usize = 12;
@@ -303,5 +304,26 @@ mod tests {
         let b = Poly::new(&b_hi);
         let r = deflated_resultant(&a, &b, af, bf);
         assert!(r.abs() > 1e-6, "{r}");
+    }
+}
+
+impl Pair {
+    /// [`norm_factors`] of this pair.
+    pub fn norm_factors(&self) -> (f64, f64) {
+        norm_factors(&self.a, &self.b, self.a0_free, self.b0_free)
+    }
+
+    /// [`deflated_resultant_scaled`] of this pair, with the factors `(ka, kb)`
+    /// of a reference pair (a sweep scales every setting alike).
+    pub fn resultant_scaled(&self, (ka, kb): (f64, f64)) -> f64 {
+        deflated_resultant_scaled(
+            &self.a,
+            &self.b,
+            self.a0_free,
+            self.b0_free,
+            (self.t, self.t_scale),
+            ka,
+            kb,
+        )
     }
 }

@@ -1,9 +1,7 @@
 //! The complete PSS search for one control setting.
 
 use super::elimination::{eliminate, eliminate_pair, Elimination, Pair};
-use super::resultant::{
-    deflated_resultant, deflated_resultant_scaled, deflated_resultant_with_t, norm_factors,
-};
+use super::resultant::{deflated_resultant, deflated_resultant_with_t};
 use super::stability::{classify, eigenvalues_from, StabilityOptions};
 use super::Pss;
 use crate::model::equations::{jacobian_at, pss_residual_at, JacobianKind};
@@ -296,17 +294,8 @@ pub(crate) fn find_all_presampled(
         match &u_ref {
             None => resultant_at(&e),
             Some(ur) => {
-                let er = eliminate_pair(model, mopts, &c, a, s, ur);
-                let (ka, kb) = norm_factors(&er.a, &er.b, er.a0_free, er.b0_free);
-                deflated_resultant_scaled(
-                    &e.a,
-                    &e.b,
-                    e.a0_free,
-                    e.b0_free,
-                    (e.t, e.t_scale),
-                    ka,
-                    kb,
-                )
+                let k = eliminate_pair(model, mopts, &c, a, s, ur).norm_factors();
+                e.resultant_scaled(k)
             }
         }
     };
@@ -499,19 +488,9 @@ pub(crate) fn presample_sweep(
         .collect();
     let n = sc.grid.len();
     let node_values = |c: &Coeffs, a: f64, s: (f64, f64), f: &mut [f64]| {
-        let er = eliminate_pair(model, mopts, c, a, s, &u_ref);
-        let (ka, kb) = norm_factors(&er.a, &er.b, er.a0_free, er.b0_free);
+        let k = eliminate_pair(model, mopts, c, a, s, &u_ref).norm_factors();
         for (fj, uj) in f.iter_mut().zip(&un) {
-            let e = eliminate_pair(model, mopts, c, a, s, uj);
-            *fj = deflated_resultant_scaled(
-                &e.a,
-                &e.b,
-                e.a0_free,
-                e.b0_free,
-                (e.t, e.t_scale),
-                ka,
-                kb,
-            );
+            *fj = eliminate_pair(model, mopts, c, a, s, uj).resultant_scaled(k);
         }
     };
     let interp = |f: &[f64], dst: &mut Vec<Vec<f64>>, i: usize| {
@@ -1202,18 +1181,9 @@ mod tests {
                         for i in (0..sc.grid.len()).step_by(7) {
                             let a = sc.grid[i];
                             let c = src.coeffs(a);
-                            let e = eliminate(m, &mo, &c, a, &u);
-                            let er = eliminate(m, &mo, &c, a, &p.u_ref);
-                            let (ka, kb) = norm_factors(&er.a, &er.b, er.a0_free, er.b0_free);
-                            let want = deflated_resultant_scaled(
-                                &e.a,
-                                &e.b,
-                                e.a0_free,
-                                e.b0_free,
-                                (e.t, e.t_scale),
-                                ka,
-                                kb,
-                            );
+                            let sc_a = a.sin_cos();
+                            let k = eliminate_pair(m, &mo, &c, a, sc_a, &p.u_ref).norm_factors();
+                            let want = eliminate_pair(m, &mo, &c, a, sc_a, &u).resultant_scaled(k);
                             assert!(
                                 (want - p.v[i]).abs() <= 1e-11 * scale,
                                 "qr {qr} case {which} lambda {l} alpha {a}: {want} vs {}",

@@ -156,12 +156,23 @@ pub fn compare(
 ) -> Result<Comparison> {
     let ra = sweep(a, mopts, base, &opts.sweep)?;
     let rb = sweep(b, mopts, base, &opts.sweep)?;
-    let [ja, fa, sa] = items(&ra);
-    let [jb, fb, sb] = items(&rb);
+    Ok(compare_sweeps(&ra, &rb, base, &opts.sweep))
+}
+
+/// Pair the critical inputs of two sweeps made with the same options `so`
+/// at the fixed controls `base` (for a caller that also draws the sweeps).
+pub fn compare_sweeps(
+    ra: &SweepResult,
+    rb: &SweepResult,
+    base: &Controls,
+    so: &SweepOptions,
+) -> Comparison {
+    let [ja, fa, sa] = items(ra);
+    let [jb, fb, sb] = items(rb);
     let mut warnings: Vec<String> = ra.warnings.iter().map(|w| format!("A: {w}")).collect();
     warnings.extend(rb.warnings.iter().map(|w| format!("B: {w}")));
-    Ok(Comparison {
-        swept_control: crate::branch::swept_name(opts.sweep.swept),
+    Comparison {
+        swept_control: crate::branch::swept_name(so.swept),
         fixed_controls: base.into(),
         jumps: pair_up(ja, jb),
         folds: pair_up(fa, fb),
@@ -169,5 +180,5 @@ pub fn compare(
         curves_a: ra.branches.len(),
         curves_b: rb.branches.len(),
         warnings,
-    })
+    }
 }

@@ -21,7 +21,7 @@ mod sensitivity;
 pub mod system;
 mod trace;
 
-pub use compare::{compare, CompareOptions, Comparison, CriticalChange};
+pub use compare::{compare, compare_sweeps, CompareOptions, Comparison, CriticalChange};
 pub use rows::BasicEnd;
 pub use sensitivity::{
     parameter_names, scale_parameter, sensitivity, Sensitivity, SensitivityEntry,

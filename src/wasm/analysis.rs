@@ -4,14 +4,14 @@
 //! Every method takes one options object; absent settings take the aircraft
 //! file's defaults (model options) or the core's documented defaults.
 
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
 
 use super::{check_keys, from_js, js_error, to_js, JsAircraft};
 use crate::branch::{SweepOptions, Swept};
 use crate::envelope::{
-    compare, envelope, envelope_json, sensitivity, CompareOptions, ControlPair, EnvelopeOptions,
-    Range, SensitivityOptions,
+    compare_sweeps, envelope, envelope_json, sensitivity, ControlPair, EnvelopeOptions, Range,
+    SensitivityOptions,
 };
 use crate::model::{Controls, Gravity, ModelOptions};
 use crate::pss::PssOptions;
@@ -255,19 +255,30 @@ impl JsAircraft {
     }
 
     /// This aircraft (A) against `other` (B) with the same `sweep` settings
-    /// (the model options are A's file defaults unless given) -> `{ jumps,
-    /// folds, stability_changes: [{ what, a_deg, b_deg, change_deg }],
-    /// curves_a, curves_b, warnings }`.
+    /// (the model options are A's file defaults unless given) -> `{ comparison:
+    /// { jumps, folds, stability_changes: [{ what, a_deg, b_deg, change_deg }],
+    /// curves_a, curves_b, warnings }, a, b }` with `a` and `b` the two sweeps
+    /// (as `sweep` returns them), so that the page draws what was compared.
     pub fn compare(&self, other: &JsAircraft, args: JsValue) -> Result<JsValue, JsValue> {
         let a = self.args("compare", args, &[SWEEP_KEYS])?;
         let (mo, po, u) = self.options(&a, true)?;
-        let co = CompareOptions {
-            sweep: Self::sweep_options(&a, po),
-        };
-        let c = compare(&self.inner.model, &other.inner.model, &mo, &u, &co)
-            .map_err(|e| js_error(&e))?;
-        to_js(&c)
+        let so = Self::sweep_options(&a, po);
+        let err = |e: Error| js_error(&e);
+        let ra = crate::branch::sweep(&self.inner.model, &mo, &u, &so).map_err(err)?;
+        let rb = crate::branch::sweep(&other.inner.model, &mo, &u, &so).map_err(err)?;
+        to_js(&CompareReport {
+            comparison: compare_sweeps(&ra, &rb, &u, &so),
+            a: SweepReport::new(&u, &ra),
+            b: SweepReport::new(&u, &rb),
+        })
     }
+}
+
+#[derive(Serialize)]
+struct CompareReport {
+    comparison: crate::envelope::Comparison,
+    a: SweepReport,
+    b: SweepReport,
 }
 
 /// Names accepted by `Aircraft.scaled` and reported by `sensitivity`.

@@ -72,9 +72,15 @@ test("compare: a scaled Cn_beta moves the jump, and the change is B - A", () => 
   const b = paper.scaled("yaw.beta", 1.2);
   try {
     assert.match(b.name, /yaw\.beta x 1\.2/);
-    const c = paper.compare(b, { de_deg: 4 });
+    const r = paper.compare(b, { de_deg: 4 });
+    const c = r.comparison;
     const ja = paper.sweep({ de_deg: 4 }).critical.jumps[0].control_deg;
     const jb = b.sweep({ de_deg: 4 }).critical.jumps[0].control_deg;
+    // the two diagrams that were compared come with the comparison
+    assert.equal(r.a.curves.length, c.curves_a);
+    assert.equal(r.b.curves.length, c.curves_b);
+    near(r.a.critical.jumps[0].control_deg, ja, 1e-9, "A's diagram");
+    near(r.b.critical.jumps[0].control_deg, jb, 1e-9, "B's diagram");
     assert.equal(c.jumps.length, 1, JSON.stringify(c.jumps));
     near(c.jumps[0].a_deg, ja, 1e-9, "A's jump");
     near(c.jumps[0].b_deg, jb, 1e-9, "B's jump");

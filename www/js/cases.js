@@ -67,7 +67,7 @@ export class CasesPanel {
   }
 
   scenario(c, s) {
-    this.app.history.applySettings({ de_deg: c.de_deg, schedule: s.schedule, end_s: s.t_end_s, gravity: s.gravity, qr_term: false, verify: true });
+    this.app.history.applySettings({ de_deg: c.de_deg, schedule: s.schedule, t_end_s: s.t_end_s, gravity: s.gravity, qr_term: false, verify: true });
     this.app.history.run();
   }
 

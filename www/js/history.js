@@ -7,9 +7,9 @@ import { PlotView } from "./plots.js";
 import { plotExports, historyCsv, json } from "./exports.js";
 
 const SCENARIOS = {
-  fig7: { de_deg: 4, schedule: "0:da=18;5:da=24", end_s: 30, gravity: "varying" },
-  step: { schedule: "1:da=25", end_s: 20 },
-  ramp: { schedule: "1:da=0..30@30", end_s: 32 },
+  fig7: { de_deg: 4, schedule: "0:da=18;5:da=24", t_end_s: 30, gravity: "varying" },
+  step: { schedule: "1:da=25", t_end_s: 20 },
+  ramp: { schedule: "1:da=0..30@30", t_end_s: 32 },
 };
 
 const MAX_OVERLAY_POINTS = 4000;
@@ -63,7 +63,7 @@ export class HistoryPanel {
     return {
       de_deg: num("sim-de"),
       schedule: $("sim-schedule").value,
-      end_s: num("sim-end"),
+      t_end_s: num("sim-end"),
       gravity: $("sim-gravity").value,
       qr_term: $("sim-qr").checked,
       verify: $("sim-verify").checked,
@@ -73,7 +73,7 @@ export class HistoryPanel {
   applySettings(s) {
     if (s.de_deg !== undefined) $("sim-de").value = String(s.de_deg);
     if (typeof s.schedule === "string") $("sim-schedule").value = s.schedule;
-    if (s.end_s !== undefined) $("sim-end").value = String(s.end_s);
+    if (s.t_end_s !== undefined) $("sim-end").value = String(s.t_end_s);
     if (s.gravity) $("sim-gravity").value = s.gravity;
     if (typeof s.qr_term === "boolean") $("sim-qr").checked = s.qr_term;
     if (typeof s.verify === "boolean") $("sim-verify").checked = s.verify;
@@ -82,7 +82,7 @@ export class HistoryPanel {
   async run() {
     if (!this.app.hasAircraft()) return;
     const s = this.settings();
-    const args = { de_deg: s.de_deg, schedule: s.schedule, t_end_s: s.end_s, qr_term: s.qr_term, verify: s.verify };
+    const args = { de_deg: s.de_deg, schedule: s.schedule, t_end_s: s.t_end_s, qr_term: s.qr_term, verify: s.verify };
     if (s.gravity !== "file") args.gravity = s.gravity;
     setStatus("history-status", "busy", [s.verify ? "Simulating and comparing with the PSS\u2026" : "Simulating\u2026"]);
     $("sim-cancel").disabled = false;
@@ -92,14 +92,8 @@ export class HistoryPanel {
     try {
       // The batch lane: a long run must not hold up the live branch diagram.
       run = await this.app.batch.run("simulate", args);
-      const n = run.samples.t_s.length;
-      const last = (k) => (n ? run.samples[k][n - 1] : 0);
-      finalPss = await this.app.batch.run("findAll", {
-        de_deg: last("de_deg"),
-        da_deg: last("da_deg"),
-        dr_deg: last("dr_deg"),
-        qr_term: s.qr_term,
-      });
+      // The PSS of the final controls: the verification has them already.
+      finalPss = run.verification ? run.verification.final_pss : await this.app.batch.run("findAll", this.finalControls(run, s.qr_term));
     } catch (err) {
       $("sim-cancel").disabled = true;
       if (err.name === "Cancelled") setStatus("history-status", "info", ["Simulation cancelled."]);
@@ -121,6 +115,13 @@ export class HistoryPanel {
     document.body.dataset.sim = run.status;
     this.overlay();
     this.app.changed();
+  }
+
+  /** The controls at the end of a run, as `findAll` arguments. */
+  finalControls(run, qr_term) {
+    const n = run.samples.t_s.length;
+    const last = (k) => (n ? run.samples[k][n - 1] : 0);
+    return { de_deg: last("de_deg"), da_deg: last("da_deg"), dr_deg: last("dr_deg"), qr_term };
   }
 
   draw(run, finalPss, s) {

@@ -77,7 +77,7 @@ export const JOBS = {
   cases: casesJob,
   compare: (ac, args, _p, other) => {
     if (!other) throw Object.assign(new Error("no second aircraft to compare with"), { name: "InvalidOption" });
-    return { comparison: ac.compare(other, args), a: ac.sweep(args), b: other.sweep(args) };
+    return ac.compare(other, args); // { comparison, a, b }: the two diagrams come with it
   },
 };
 

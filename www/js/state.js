@@ -113,7 +113,7 @@ export class Workspace {
     return finite({
       aircraft,
       sweep: b,
-      sim: { de_deg: h.de_deg, schedule: h.schedule, t_end_s: h.end_s, qr_term: h.qr_term, gravity: h.gravity },
+      sim: { de_deg: h.de_deg, schedule: h.schedule, t_end_s: h.t_end_s, qr_term: h.qr_term, gravity: h.gravity },
       envelope: { pair: m.pair, c1: finite(m.c1), c2: finite(m.c2), fixed_deg: m.fixed_deg, grid_counts: m.grid_counts, qr_term: b.qr_term, gravity: b.gravity },
       compare: this.app.compare.settings(),
       view: { panel: this.panel, embed: this.embed },
@@ -239,18 +239,16 @@ export class Workspace {
     const [src, what] = await this.source(w.aircraft);
     const app = this.app;
     if (!(await app.load(src, what, { run: false }))) return false;
-    if (src.preset) $("preset").value = src.preset;
-    else $("preset").value = "";
-    const s = w.sweep;
-    app.branch.applySettings({ ...s, gravity: s.gravity });
-    app.history.applySettings({ de_deg: w.sim.de_deg, schedule: w.sim.schedule, end_s: w.sim.t_end_s, gravity: w.sim.gravity, qr_term: w.sim.qr_term });
+    $("preset").value = src.preset || "";
+    app.branch.applySettings(w.sweep);
+    app.history.applySettings(w.sim); // the same fields (units in their names)
     app.map.applySettings(w.envelope);
     app.compare.applySettings(w.compare);
     this.panel = w.view.panel;
     this.setEmbed(w.view.embed);
     app.branch.run();
     app.history.run();
-    const jobs = { envelope: () => app.map.run(), sensitivity: () => app.sensitivity.run(), compare: () => app.compare.run(), cases: () => app.cases.openMatching(s.de_deg) };
+    const jobs = { envelope: () => app.map.run(), sensitivity: () => app.sensitivity.run(), compare: () => app.compare.run(), cases: () => app.cases.openMatching(w.sweep.de_deg) };
     if (jobs[this.panel]) jobs[this.panel]();
     if (!this.embed && this.panel !== "branch") $(SECTION_OF_PANEL[this.panel]).scrollIntoView();
     document.body.dataset.workspace = label;

@@ -164,7 +164,7 @@ impl<'a> Problem<'a> {
         m.fixed_view_mut::<1, 6>(5, 0).copy_from(&prev.transpose());
         let mut rhs = Vector6::zeros();
         rhs[5] = 1.0;
-        let t = m.lu().solve(&rhs)?;
+        let t = crate::linalg::solve_mat(&m, &rhs)?;
         let n = t.norm();
         if !(n.is_finite() && n > 0.0) {
             return None;
@@ -211,7 +211,7 @@ impl<'a> Problem<'a> {
                 rhs[i] = -f[i];
             }
             rhs[5] = -t.dot(&(z - zp));
-            let dz = m.lu().solve(&rhs)?;
+            let dz = crate::linalg::solve_mat(&m, &rhs)?;
             z += dz;
             if dz.norm() < 1e-11 {
                 let y = unscale(&z);
@@ -249,7 +249,7 @@ impl<'a> Problem<'a> {
                 JacobianKind::Pss,
             );
             let jm = Matrix5::from_fn(|i, k| j[i][k]);
-            let dx = jm.lu().solve(&(-f))?;
+            let dx = crate::linalg::solve_mat(&jm, &(-f))?;
             if dx.iter().any(|v| !v.is_finite()) {
                 return None;
             }

@@ -256,7 +256,7 @@ fn implicit(sys: &Sys, fold: &Solved, name: &str) -> Option<f64> {
                     fl[i]
                 }
             });
-            let d = m.lu().solve(&(-ft))?;
+            let d = crate::linalg::solve_mat(&m, &(-ft))?;
             Some(d[4])
         }
         _ => {

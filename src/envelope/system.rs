@@ -185,7 +185,7 @@ impl<'a> Sys<'a> {
         m.fixed_view_mut::<1, 5>(5, 0).copy_from(&c.transpose());
         let mut rhs = Vector6::zeros();
         rhs[5] = 1.0;
-        let s = m.lu().solve(&rhs)?;
+        let s = crate::linalg::solve_mat(&m, &rhs)?;
         s[5].is_finite().then_some(s[5])
     }
 
@@ -335,7 +335,7 @@ impl<'a> Sys<'a> {
         let cols = [0usize, 1, 3, 4, 5];
         let m = Matrix5::from_fn(|i, c| j[(i, cols[c])]);
         let rhs = Vector5::from_fn(|i, _| -j[(i, 2)]);
-        let t = m.lu().solve(&rhs)?;
+        let t = crate::linalg::solve_mat(&m, &rhs)?;
         let s = t[4];
         s.is_finite().then_some(s.signum())
     }

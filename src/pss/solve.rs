@@ -849,6 +849,10 @@ fn brent_root(
             mflag = false;
         }
         let fs = f(s);
+        // An interpolation step this short means b is already that close to
+        // the root (superlinear convergence); waiting for the bracket itself
+        // to shrink costs several more evaluations when one end stays put.
+        let tiny = !mflag && (s - b).abs() < 1e-13 * (1.0 + b.abs());
         d = c;
         c = b;
         fc = fb;
@@ -862,6 +866,9 @@ fn brent_root(
         if fa.abs() < fb.abs() {
             std::mem::swap(&mut a, &mut b);
             std::mem::swap(&mut fa, &mut fb);
+        }
+        if tiny {
+            break;
         }
     }
     b
@@ -998,6 +1005,13 @@ fn near_fold_direction(
 ) -> Option<[f64; 5]> {
     let j = pss_jacobian(src, mopts, x, u);
     let m = Matrix5::from_fn(|i, k| j[i][k]);
+    // Cheap exact test first: smin >= 1 / |J^-1|_F and smax <= |J|_F, so a
+    // Frobenius condition number below 1e3 proves smin > 1e-3 smax (no SVD).
+    if let Some(inv) = m.try_inverse() {
+        if inv.iter().all(|v| v.is_finite()) && m.norm() * inv.norm() < 1e3 {
+            return None;
+        }
+    }
     let svd = nalgebra::linalg::SVD::try_new(m, false, true, f64::EPSILON, 200)?;
     let sv = &svd.singular_values;
     let (imin, smin) = sv.iter().enumerate().min_by(|a, b| a.1.total_cmp(b.1))?;
@@ -1037,7 +1051,7 @@ fn newton_deflated(
         let j = pss_jacobian(src, mopts, &x, u);
         let jg = Matrix5::from_fn(|i, k| m * j[i][k] + f[i] * gm[k]);
         let rhs = Vector5::from_fn(|i, _| -m * f[i]);
-        let dx = jg.lu().solve(&rhs)?;
+        let dx = crate::linalg::solve_mat(&jg, &rhs)?;
         if dx.iter().any(|v| !v.is_finite()) {
             return None;
         }
@@ -1094,7 +1108,7 @@ pub fn newton_with(
         }
         let j = pss_jacobian(src, mopts, &x, u);
         let jm = Matrix5::from_fn(|i, k| j[i][k]);
-        let dx = jm.lu().solve(&(-f))?;
+        let dx = crate::linalg::solve_mat(&jm, &(-f))?;
         if dx.iter().any(|v| !v.is_finite()) {
             return None;
         }

@@ -18,7 +18,7 @@ pub fn solve<const N: usize>(mut a: [[f64; N]; N], mut b: [f64; N]) -> Option<[f
                 piv = r;
             }
         }
-        if !(best > 0.0) {
+        if best.is_nan() || best == 0.0 {
             return None;
         }
         if piv != col {

@@ -44,7 +44,11 @@ pub fn deflated_resultant_with_t(
             let na = norm_with_free(a, a0_free);
             let nb = norm_with_free(b, b0_free);
             // Res(A, B) = det(Bez(A, B)) for two quartics (checked in the tests)
-            return bezout_det4(a, b, 1.0 / na, 1.0 / nb) / t;
+            return bezout_det::<4>(a, b, 1.0 / na, 1.0 / nb) / t;
+        }
+        let (na, nb) = (norm_with_free(a, a0_free), norm_with_free(b, b0_free));
+        if let Some(r) = bezout_4_6(a, b, (t, t_scale), 1.0 / na, 1.0 / nb) {
+            return r;
         }
     }
     // Fixed sizes for the cases the solver meets (quartic-quartic, quartic-sextic,
@@ -75,7 +79,10 @@ pub fn deflated_resultant_scaled(
     kb: f64,
 ) -> f64 {
     if a.deg() == 4 && b.deg() == 4 && t.abs() > 1e-3 * t_scale {
-        return bezout_det4(a, b, ka, kb) / t;
+        return bezout_det::<4>(a, b, ka, kb) / t;
+    }
+    if let Some(r) = bezout_4_6(a, b, (t, t_scale), ka, kb) {
+        return r;
     }
     match a.deg() + b.deg() {
         8 => deflated_k::<8>(a, b, a0_free, b0_free, ka, kb),
@@ -143,24 +150,43 @@ fn deflated_n<const M: usize>(a: &Poly, b: &Poly, a0_free: f64, b0_free: f64) ->
     det(&mut s, size)
 }
 
-/// det of the Bezout matrix of (ka A, kb B), both of formal degree 4:
+/// det of the Bezout matrix of (ka A, kb B), both taken with formal degree N
+/// (A padded with zero leading coefficients when it is of lower degree):
 /// (A(x)B(y) - A(y)B(x)) / (x - y) = sum c_ij x^i y^j.
-fn bezout_det4(a: &Poly, b: &Poly, ka: f64, kb: f64) -> f64 {
-    let av: [f64; 5] = std::array::from_fn(|k| a.coef(k) * ka);
-    let bv: [f64; 5] = std::array::from_fn(|k| b.coef(k) * kb);
+fn bezout_det<const N: usize>(a: &Poly, b: &Poly, ka: f64, kb: f64) -> f64 {
+    let av: [f64; 8] = std::array::from_fn(|k| if k <= N { a.coef(k) * ka } else { 0.0 });
+    let bv: [f64; 8] = std::array::from_fn(|k| if k <= N { b.coef(k) * kb } else { 0.0 });
     let dd = |p: usize, q: usize| av[p] * bv[q] - av[q] * bv[p];
-    let mut c = [[0.0f64; 4]; 4];
+    let mut c = [[0.0f64; N]; N];
     // c_{i,j} = D_{i+1,j} + c_{i+1,j-1}
-    for i in (0..4).rev() {
-        for j in 0..4 {
+    for i in (0..N).rev() {
+        for j in 0..N {
             let mut v = dd(i + 1, j);
-            if j > 0 && i + 1 < 4 {
+            if j > 0 && i + 1 < N {
                 v += c[i + 1][j - 1];
             }
             c[i][j] = v;
         }
     }
-    det(&mut c, 4)
+    det(&mut c, N)
+}
+
+/// R~ of (ka A, kb B) for the quartic (10) and the sextic (12) by the 6x6
+/// Bezout matrix (A padded to degree 6) instead of the 10x10 Sylvester one:
+/// det(Bez) = -b6^2 Res(A, B) (checked in the tests), so R~ = Res / T =
+/// -det(Bez) / ((kb b6)^2 T). None where T or b6 is small, since the
+/// divisions would then lose digits (the caller uses the Sylvester form).
+fn bezout_4_6(a: &Poly, b: &Poly, (t, t_scale): (f64, f64), ka: f64, kb: f64) -> Option<f64> {
+    if a.deg() != 4 || b.deg() != 6 || !(t.abs() > 1e-3 * t_scale) {
+        return None;
+    }
+    let b6 = b.coef(6);
+    let bn = (0..=6).map(|k| b.coef(k) * b.coef(k)).sum::<f64>().sqrt();
+    if !(b6.abs() > 1e-3 * bn) {
+        return None;
+    }
+    let kb6 = kb * b6;
+    Some(-bezout_det::<6>(a, b, ka, kb) / (kb6 * kb6 * t))
 }
 
 fn norm_with_free(p: &Poly, free: f64) -> f64 {
@@ -274,6 +300,74 @@ mod tests {
         let syl = deflated_resultant(&a, &b, af, bf);
         let bez = deflated_resultant_with_t(&a, &b, af, bf, Some((0.2, 1.0)));
         assert!((syl - bez).abs() < 1e-12 * syl.abs(), "{syl} {bez}");
+    }
+
+    #[test]
+    fn bezout_path_of_the_quartic_and_the_sextic_equals_the_sylvester_determinant() {
+        let (af, bf) = (0.6, -0.35);
+        for (t, b6) in [(1.0, -1.5), (0.3, 0.8), (-2.0, 2.5), (0.05, -0.2)] {
+            let a = Poly::new(&[t * af, 0.7, -1.1, 0.4, 0.9]);
+            let b = Poly::new(&[t * bf, -0.3, 0.8, 0.2, -1.5, 0.6, b6]);
+            let syl = deflated_resultant(&a, &b, af, bf);
+            let bez = deflated_resultant_with_t(&a, &b, af, bf, Some((t, 1.0)));
+            assert!(
+                (syl - bez).abs() < 1e-12 * syl.abs().max(1e-300),
+                "{t}: {syl} {bez}"
+            );
+            // the fixed-factor form a sweep interpolates
+            let (ka, kb) = (0.37, 1.9);
+            let syl_k = deflated_k::<10>(&a, &b, af, bf, ka, kb);
+            let bez_k = deflated_resultant_scaled(&a, &b, af, bf, (t, 1.0), ka, kb);
+            assert!(
+                (syl_k - bez_k).abs() < 1e-12 * syl_k.abs(),
+                "{syl_k} {bez_k}"
+            );
+            assert!(bezout_4_6(&a, &b, (t, 1.0), ka, kb).is_some());
+        }
+        // a small leading sextic coefficient (roll damping near zero) or a small
+        // trim factor: the Sylvester form is used
+        let a = Poly::new(&[0.6, 0.7, -1.1, 0.4, 0.9]);
+        let b = Poly::new(&[-0.35, -0.3, 0.8, 0.2, -1.5, 0.6, 1e-4]);
+        assert!(bezout_4_6(&a, &b, (1.0, 1.0), 1.0, 1.0).is_none());
+        assert!(bezout_4_6(&a, &b, (1e-4, 1.0), 1.0, 1.0).is_none());
+    }
+
+    #[test]
+    fn bezout_and_sylvester_forms_agree_on_the_shipped_aircraft_with_the_qr_term() {
+        use crate::model::{Controls, ModelOptions};
+        let mo = ModelOptions {
+            qr_term: true,
+            ..Default::default()
+        };
+        for name in ["paper-fighter", "f16"] {
+            let ac = crate::parse_aircraft(crate::presets::preset(name).unwrap()).unwrap();
+            for (de, da, dr) in [(4.0, 18.0, 0.0), (-10.8, 5.0, 0.0), (-2.8, 30.0, 3.0)] {
+                let u = Controls::from_deg(de, da, dr);
+                let vals: Vec<(f64, f64)> = (0..=900)
+                    .map(|k| {
+                        let alpha = (-30.0 + 0.1 * k as f64).to_radians();
+                        let c = ac.model.coeffs(alpha);
+                        let e = crate::pss::elimination::eliminate_pair(
+                            &ac.model,
+                            &mo,
+                            &c,
+                            alpha,
+                            alpha.sin_cos(),
+                            &u,
+                        );
+                        let (ka, kb) = e.norm_factors();
+                        let syl = deflated_k::<10>(&e.a, &e.b, e.a0_free, e.b0_free, ka, kb);
+                        (syl, e.resultant_scaled((ka, kb)))
+                    })
+                    .collect();
+                let scale = vals.iter().fold(0.0f64, |m, v| m.max(v.0.abs()));
+                let worst = vals
+                    .iter()
+                    .map(|(s, b)| (s - b).abs() / scale)
+                    .fold(0.0, f64::max);
+                assert!(worst < 1e-10, "{name} {de} {da} {dr}: {worst:e}");
+            }
+        }
     }
 
     #[test]

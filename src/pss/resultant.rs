@@ -176,6 +176,7 @@ fn bezout_det<const N: usize>(a: &Poly, b: &Poly, ka: f64, kb: f64) -> f64 {
 /// det(Bez) = -b6^2 Res(A, B) (checked in the tests), so R~ = Res / T =
 /// -det(Bez) / ((kb b6)^2 T). None where T or b6 is small, since the
 /// divisions would then lose digits (the caller uses the Sylvester form).
+#[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN in T or b6 must mean None
 fn bezout_4_6(a: &Poly, b: &Poly, (t, t_scale): (f64, f64), ka: f64, kb: f64) -> Option<f64> {
     if a.deg() != 4 || b.deg() != 6 || !(t.abs() > 1e-3 * t_scale) {
         return None;

@@ -326,6 +326,9 @@ pub(crate) fn find_all_presampled(
         };
         scan(&mut f, grid, &samples, &g_r, &g_l)
     };
+    // two sign changes closer than rounding (a pair at a spurious zero of D)
+    // give the same guesses twice
+    roots.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * (1.0 + b.abs()));
     let mut cands: Vec<State5> = Vec::new();
     let p_lim = po.p_max_radps * 1.05 + 0.1;
     for &alpha in &roots {
@@ -618,7 +621,16 @@ fn common_root_guesses(e: &Elimination, p_lim: f64) -> Vec<f64> {
         })
         .collect();
     scored.sort_by(|a, b| a.1.total_cmp(&b.1));
-    let mut out: Vec<f64> = scored.iter().filter(|x| x.1 <= 1e-3).map(|x| x.0).collect();
+    // At an accurate root alpha the common root scores at rounding level
+    // (~1e-16); the other roots of (10) then only miss (11)/(12) (scores
+    // 1e-6..1e-3 are typical with the qr term) and Newton from them lands
+    // on PSS found at their own alpha, so they are dropped. Loose guesses are
+    // kept where no root is that clean (tangencies, minima of the scan).
+    let keep = match scored.first() {
+        Some(b) if b.1 <= 1e-9 => 1e-6,
+        _ => 1e-3,
+    };
+    let mut out: Vec<f64> = scored.iter().filter(|x| x.1 <= keep).map(|x| x.0).collect();
     if out.is_empty() {
         if let Some(b) = scored.first() {
             out.push(b.0);

@@ -72,16 +72,25 @@ class App {
       return false; // a newer load won
     }
     this.current = { source, summary: checked.summary, label };
+    // The sweep is posted first: the page draws the aircraft panel while the worker computes.
+    if (opts.run !== false) this.runViews();
     this.aircraft.show(checked.aircraft, checked.summary);
     checked.aircraft.free();
     setStatus("status", "ok", [`Loaded ${this.fullLabel()}.`]);
     document.body.dataset.aircraft = checked.summary.name;
-    if (opts.run !== false) {
-      this.branch.run();
-      this.history.run();
-    }
     this.changed();
     return true;
+  }
+
+  /**
+   * Draw the branch diagram and the time history. Until the first diagram is
+   * on screen the time history waits for it, so that on a machine with few
+   * cores the first diagram does not share them with the simulation.
+   */
+  runViews() {
+    const diagram = this.branch.run();
+    if (this.branch.first) diagram.finally(() => this.history.run());
+    else this.history.run();
   }
 
   /** Something the workspace holds changed: refresh the permalink. */

@@ -30,10 +30,20 @@ export class Lane {
     this.running = new Map(); // key -> promise
     this.worker = null;
     this.inline = null; // main-thread fallback: { a, b } wasm aircraft
+    this.isReady = false; // once true, run() posts synchronously (no await before it)
     this.ready = this.start();
   }
 
   async start() {
+    this.isReady = false;
+    try {
+      await this.startWorker();
+    } finally {
+      this.isReady = true;
+    }
+  }
+
+  async startWorker() {
     try {
       this.worker = createWorker();
       this.worker.onmessage = (e) => this.onMessage(e.data);
@@ -114,7 +124,7 @@ export class Lane {
 
   /** Run a job; opts.onProgress(done, total, label). */
   async run(method, args, opts = {}) {
-    await this.ready;
+    if (!this.isReady) await this.ready;
     if (this.worker) return this.post({ type: "run", method, args }, opts.onProgress);
     const job = JOBS[method];
     if (!this.inline.a) throw Object.assign(new Error("no aircraft loaded"), { name: "InvalidOption" });

@@ -246,8 +246,7 @@ export class Workspace {
     app.compare.applySettings(w.compare);
     this.panel = w.view.panel;
     this.setEmbed(w.view.embed);
-    app.branch.run();
-    app.history.run();
+    app.runViews();
     const jobs = { envelope: () => app.map.run(), sensitivity: () => app.sensitivity.run(), compare: () => app.compare.run(), cases: () => app.cases.openMatching(w.sweep.de_deg) };
     if (jobs[this.panel]) jobs[this.panel]();
     if (!this.embed && this.panel !== "branch") $(SECTION_OF_PANEL[this.panel]).scrollIntoView();

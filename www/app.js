@@ -85,12 +85,19 @@ class App {
   /**
    * Draw the branch diagram and the time history. Until the first diagram is
    * on screen the time history waits for it, so that on a machine with few
-   * cores the first diagram does not share them with the simulation.
+   * cores the first diagram does not share them with the simulation, nor
+   * with the batch worker's start.
    */
   runViews() {
-    const diagram = this.branch.run();
-    if (this.branch.first) diagram.finally(() => this.history.run());
-    else this.history.run();
+    if (!this.branch.first) {
+      this.branch.run();
+      this.history.run();
+      return;
+    }
+    this.branch.run().finally(() => {
+      this.batch.begin();
+      this.history.run();
+    }); // run() reports its own errors
   }
 
   /** Something the workspace holds changed: refresh the permalink. */
@@ -124,10 +131,12 @@ function wireDrop(app) {
 
 async function main() {
   let module;
-  // The workers start now: their scripts load while the wasm compiles.
+  // The live worker starts now: its scripts load while the wasm compiles. The
+  // batch worker waits for the first diagram (App.runViews), so that on a
+  // machine with few cores its start does not delay that diagram.
   const compiled = compileWasm();
   compiled.catch(() => {}); // reported below
-  const lanes = { live: new Lane("live", compiled), batch: new Lane("batch", compiled) };
+  const lanes = { live: new Lane("live", compiled), batch: new Lane("batch", compiled, { deferred: true }) };
   try {
     module = await compiled;
     performance.mark("jumpcalc:compiled");
@@ -156,6 +165,7 @@ async function main() {
     workers: () => app.live.usesWorker && app.batch.usesWorker,
   });
   await app.workspace.start(); // the URL's state, or the default aircraft
+  if (!app.hasAircraft()) lanes.batch.begin(); // no first diagram to wait for
   document.body.dataset.ready = "1";
 }
 

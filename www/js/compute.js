@@ -19,8 +19,10 @@ function createWorker() {
 
 export class Lane {
   /** `module`: a compiled WebAssembly.Module, or a promise of one (the worker's
-   * scripts then load while the wasm still compiles). */
-  constructor(name, module) {
+   * scripts then load while the wasm still compiles). With `deferred` the
+   * worker starts only at begin(); until then setAircraft() only records the
+   * (page-validated) aircraft and jobs wait. */
+  constructor(name, module, { deferred = false } = {}) {
     this.name = name;
     this.module = module;
     this.sources = { a: null, b: null };
@@ -31,7 +33,15 @@ export class Lane {
     this.worker = null;
     this.inline = null; // main-thread fallback: { a, b } wasm aircraft
     this.isReady = false; // once true, run() posts synchronously (no await before it)
-    this.ready = this.start();
+    this.begun = !deferred;
+    this.ready = deferred ? new Promise((resolve) => (this.startDeferred = resolve)).then(() => this.start()) : this.start();
+  }
+
+  /** Start a deferred lane (later calls do nothing). */
+  begin() {
+    if (this.begun) return;
+    this.begun = true;
+    this.startDeferred();
   }
 
   async start() {
@@ -113,6 +123,10 @@ export class Lane {
 
   /** Set (or clear, with null) the aircraft of a slot: "a" active, "b" comparison. */
   async setAircraft(slot, source) {
+    if (!this.begun) {
+      this.sources[slot] = source; // posted when the lane starts
+      return null;
+    }
     await this.ready;
     this.sources[slot] = source;
     if (this.worker) return this.post({ type: "aircraft", slot, source });

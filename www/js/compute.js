@@ -20,8 +20,9 @@ function createWorker() {
 export class Lane {
   /** `module`: a compiled WebAssembly.Module, or a promise of one (the worker's
    * scripts then load while the wasm still compiles). With `deferred` the
-   * worker starts only at begin(); until then setAircraft() only records the
-   * (page-validated) aircraft and jobs wait. */
+   * worker starts at begin(), or at the first job or comparison aircraft it
+   * is given; until then setAircraft("a", ...) only records the (page-
+   * validated) active aircraft and resolves to null. */
   constructor(name, module, { deferred = false } = {}) {
     this.name = name;
     this.module = module;
@@ -124,8 +125,11 @@ export class Lane {
   /** Set (or clear, with null) the aircraft of a slot: "a" active, "b" comparison. */
   async setAircraft(slot, source) {
     if (!this.begun) {
-      this.sources[slot] = source; // posted when the lane starts
-      return null;
+      if (slot === "a") {
+        this.sources.a = source; // posted when the lane starts
+        return null;
+      }
+      this.begin();
     }
     await this.ready;
     this.sources[slot] = source;
@@ -138,6 +142,7 @@ export class Lane {
 
   /** Run a job; opts.onProgress(done, total, label). */
   async run(method, args, opts = {}) {
+    if (!this.begun) this.begin();
     if (!this.isReady) await this.ready;
     if (this.worker) return this.post({ type: "run", method, args }, opts.onProgress);
     const job = JOBS[method];

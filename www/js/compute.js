@@ -19,8 +19,11 @@ function createWorker() {
 
 export class Lane {
   /** `module`: a compiled WebAssembly.Module, or a promise of one (the worker's
-   * scripts then load while the wasm still compiles). */
-  constructor(name, module) {
+   * scripts then load while the wasm still compiles). With `deferred` the
+   * worker starts at begin(), or at the first job or comparison aircraft it
+   * is given; until then setAircraft("a", ...) only records the (page-
+   * validated) active aircraft and resolves to null. */
+  constructor(name, module, { deferred = false } = {}) {
     this.name = name;
     this.module = module;
     this.sources = { a: null, b: null };
@@ -30,10 +33,28 @@ export class Lane {
     this.running = new Map(); // key -> promise
     this.worker = null;
     this.inline = null; // main-thread fallback: { a, b } wasm aircraft
-    this.ready = this.start();
+    this.isReady = false; // once true, run() posts synchronously (no await before it)
+    this.begun = !deferred;
+    this.ready = deferred ? new Promise((resolve) => (this.startDeferred = resolve)).then(() => this.start()) : this.start();
+  }
+
+  /** Start a deferred lane (later calls do nothing). */
+  begin() {
+    if (this.begun) return;
+    this.begun = true;
+    this.startDeferred();
   }
 
   async start() {
+    this.isReady = false;
+    try {
+      await this.startWorker();
+    } finally {
+      this.isReady = true;
+    }
+  }
+
+  async startWorker() {
     try {
       this.worker = createWorker();
       this.worker.onmessage = (e) => this.onMessage(e.data);
@@ -103,6 +124,13 @@ export class Lane {
 
   /** Set (or clear, with null) the aircraft of a slot: "a" active, "b" comparison. */
   async setAircraft(slot, source) {
+    if (!this.begun) {
+      if (slot === "a") {
+        this.sources.a = source; // posted when the lane starts
+        return null;
+      }
+      this.begin();
+    }
     await this.ready;
     this.sources[slot] = source;
     if (this.worker) return this.post({ type: "aircraft", slot, source });
@@ -114,7 +142,8 @@ export class Lane {
 
   /** Run a job; opts.onProgress(done, total, label). */
   async run(method, args, opts = {}) {
-    await this.ready;
+    if (!this.begun) this.begin();
+    if (!this.isReady) await this.ready;
     if (this.worker) return this.post({ type: "run", method, args }, opts.onProgress);
     const job = JOBS[method];
     if (!this.inline.a) throw Object.assign(new Error("no aircraft loaded"), { name: "InvalidOption" });

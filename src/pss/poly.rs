@@ -169,12 +169,14 @@ impl Poly {
     /// Newton-bisection. Recursion on P' gives its roots the same way, so no
     /// root is missed however close two roots are (down to rounding).
     pub fn real_roots_in(&self, lo: f64, hi: f64) -> Vec<f64> {
-        let mut out = Vec::new();
+        let mut out = RootBuf::default();
         self.roots_rec(lo, hi, &mut out);
-        out
+        out.as_slice().to_vec()
     }
 
-    fn roots_rec(&self, lo: f64, hi: f64, out: &mut Vec<f64>) {
+    // On the stack (no allocation per level: this runs once per root alpha of
+    // every PSS search).
+    fn roots_rec(&self, lo: f64, hi: f64, out: &mut RootBuf) {
         let d = self.effective_degree();
         if d == 0 {
             return;
@@ -188,19 +190,27 @@ impl Poly {
             }
             return;
         }
-        let mut crit = Vec::with_capacity(d);
+        let mut crit = RootBuf::default();
         p.derivative().roots_rec(lo, hi, &mut crit);
-        let mut pts = Vec::with_capacity(crit.len() + 2);
-        pts.push(lo);
-        pts.extend(crit.iter().copied().filter(|x| *x > lo && *x < hi));
-        pts.push(hi);
+        let mut pts = [0.0f64; MAX_DEG + 2];
+        let mut np = 0;
+        pts[np] = lo;
+        np += 1;
+        for &x in crit.as_slice() {
+            if x > lo && x < hi {
+                pts[np] = x;
+                np += 1;
+            }
+        }
+        pts[np] = hi;
+        np += 1;
         let eps = 8.0 * f64::EPSILON;
-        for w in pts.windows(2) {
+        for w in pts[..np].windows(2) {
             let (a, b) = (w[0], w[1]);
             let (fa, sa) = p.eval_with_scale(a);
             let (fb, _) = p.eval_with_scale(b);
             if fa == 0.0 || fa.abs() <= eps * sa {
-                push_unique(out, a, &p);
+                out.push_unique(a);
                 continue;
             }
             if fa.signum() != fb.signum() && fb != 0.0 {
@@ -210,9 +220,9 @@ impl Poly {
         // the right end itself
         let (fh, sh) = p.eval_with_scale(hi);
         if fh == 0.0 || fh.abs() <= eps * sh {
-            push_unique(out, hi, &p);
+            out.push_unique(hi);
         }
-        out.sort_by(f64::total_cmp);
+        out.sort();
     }
 
     /// The single root of a monotone P on [a, b] with a sign change (f(a) = fa).
@@ -221,8 +231,16 @@ impl Poly {
         let sa = fa.signum();
         let mut x = 0.5 * (a + b);
         for _ in 0..200 {
-            let fx = self.eval(x);
+            let (fx, sx) = self.eval_with_scale(x);
             if fx == 0.0 {
+                return x;
+            }
+            let d = dp.eval(x);
+            // P at rounding level and a Newton correction below 1e-12: x is as
+            // good as the arithmetic allows (waiting for the bracket or the last
+            // ulp costs ~8 more steps). Not for clustered roots, where P' is
+            // small and the correction stays large.
+            if fx.abs() <= 4.0 * f64::EPSILON * sx && (fx / d).abs() <= 1e-12 * (1.0 + x.abs()) {
                 return x;
             }
             if fx.signum() == sa {
@@ -230,7 +248,6 @@ impl Poly {
             } else {
                 b = x;
             }
-            let d = dp.eval(x);
             let newton = x - fx / d;
             let prev = x;
             x = if d != 0.0 && newton > a && newton < b {
@@ -250,9 +267,39 @@ impl Poly {
     }
 }
 
-fn push_unique(out: &mut Vec<f64>, x: f64, _p: &Poly) {
-    if !out.iter().any(|y| (y - x).abs() <= 1e-12 * (1.0 + x.abs())) {
-        out.push(x);
+/// At most MAX_DEG roots, on the stack.
+#[derive(Default)]
+struct RootBuf {
+    v: [f64; MAX_DEG],
+    n: usize,
+}
+
+impl RootBuf {
+    fn as_slice(&self) -> &[f64] {
+        &self.v[..self.n]
+    }
+
+    /// Keeps the first MAX_DEG (a polynomial of degree <= MAX_DEG has no more).
+    fn push(&mut self, x: f64) {
+        if self.n < MAX_DEG {
+            self.v[self.n] = x;
+            self.n += 1;
+        }
+    }
+
+    fn push_unique(&mut self, x: f64) {
+        if !self
+            .as_slice()
+            .iter()
+            .any(|y| (y - x).abs() <= 1e-12 * (1.0 + x.abs()))
+        {
+            self.push(x);
+        }
+    }
+
+    fn sort(&mut self) {
+        let n = self.n;
+        self.v[..n].sort_unstable_by(f64::total_cmp);
     }
 }
 

@@ -168,7 +168,23 @@ fn bezout_det<const N: usize>(a: &Poly, b: &Poly, ka: f64, kb: f64) -> f64 {
             c[i][j] = v;
         }
     }
+    if N == 4 {
+        return det4(std::array::from_fn(|i| std::array::from_fn(|j| c[i][j])));
+    }
     det(&mut c, N)
+}
+
+/// 4x4 determinant by Laplace expansion in the 2x2 minors of the top and
+/// bottom row pairs: 40 flops and no branches, against ~400 instructions for
+/// pivoted elimination. Every term is a product of four entries, so the
+/// rounding error stays a few ulps of sum |terms|, the same scale as the
+/// pivoted form's.
+fn det4(m: [[f64; 4]; 4]) -> f64 {
+    let s = |i: usize, j: usize| m[0][i] * m[1][j] - m[0][j] * m[1][i];
+    let c = |i: usize, j: usize| m[2][i] * m[3][j] - m[2][j] * m[3][i];
+    s(0, 1) * c(2, 3) - s(0, 2) * c(1, 3) + s(0, 3) * c(1, 2) + s(1, 2) * c(0, 3)
+        - s(1, 3) * c(0, 2)
+        + s(2, 3) * c(0, 1)
 }
 
 /// R~ of (ka A, kb B) for the quartic (10) and the sextic (12) by the 6x6
@@ -283,6 +299,33 @@ mod tests {
     }
 
     #[test]
+    fn laplace_4x4_determinant_equals_elimination() {
+        let mut seed = 99u64;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((seed >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+        };
+        for _ in 0..200 {
+            let m: [[f64; 4]; 4] = std::array::from_fn(|_| std::array::from_fn(|_| rnd()));
+            let mut e = m;
+            let want = det(&mut e, 4);
+            assert!((det4(m) - want).abs() < 1e-13, "{} {want}", det4(m));
+        }
+        let mut sing = [
+            [1.0, 2.0, 3.0, 4.0],
+            [2.0, 4.0, 6.0, 8.0],
+            [0.0, 1.0, 0.0, 1.0],
+            [5.0, 0.0, 1.0, 2.0],
+        ];
+        assert_eq!(det4(sing), 0.0);
+        sing[1][0] = 3.0;
+        let mut e = sing;
+        assert!((det4(sing) - det(&mut e, 4)).abs() < 1e-12);
+    }
+
+    #[test]
     fn bezout_path_equals_the_deflated_sylvester_determinant() {
         let (af, bf) = (0.6, -0.35);
         for t in [1.0, 0.3, -2.0, 0.05] {
@@ -334,13 +377,18 @@ mod tests {
     }
 
     #[test]
-    fn bezout_and_sylvester_forms_agree_on_the_shipped_aircraft_with_the_qr_term() {
+    fn bezout_and_sylvester_forms_agree_on_the_shipped_aircraft() {
         use crate::model::{Controls, ModelOptions};
-        let mo = ModelOptions {
-            qr_term: true,
-            ..Default::default()
-        };
-        for name in ["paper-fighter", "f16"] {
+        for (name, qr) in [
+            ("paper-fighter", false),
+            ("paper-fighter", true),
+            ("f16", false),
+            ("f16", true),
+        ] {
+            let mo = ModelOptions {
+                qr_term: qr,
+                ..Default::default()
+            };
             let ac = crate::parse_aircraft(crate::presets::preset(name).unwrap()).unwrap();
             for (de, da, dr) in [(4.0, 18.0, 0.0), (-10.8, 5.0, 0.0), (-2.8, 30.0, 3.0)] {
                 let u = Controls::from_deg(de, da, dr);
@@ -357,7 +405,11 @@ mod tests {
                             &u,
                         );
                         let (ka, kb) = e.norm_factors();
-                        let syl = deflated_k::<10>(&e.a, &e.b, e.a0_free, e.b0_free, ka, kb);
+                        let syl = if qr {
+                            deflated_k::<10>(&e.a, &e.b, e.a0_free, e.b0_free, ka, kb)
+                        } else {
+                            deflated_k::<8>(&e.a, &e.b, e.a0_free, e.b0_free, ka, kb)
+                        };
                         (syl, e.resultant_scaled((ka, kb)))
                     })
                     .collect();
@@ -366,7 +418,7 @@ mod tests {
                     .iter()
                     .map(|(s, b)| (s - b).abs() / scale)
                     .fold(0.0, f64::max);
-                assert!(worst < 1e-10, "{name} {de} {da} {dr}: {worst:e}");
+                assert!(worst < 1e-10, "{name} qr {qr} {de} {da} {dr}: {worst:e}");
             }
         }
     }

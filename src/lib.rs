@@ -17,6 +17,7 @@ pub mod presets;
 pub mod pss;
 pub mod report;
 pub mod sim;
+mod sort;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 pub mod workspace;

@@ -223,7 +223,7 @@ pub(super) fn analyse(
     });
     // numbering: basic first, then by start control value and p
     let mut order: Vec<usize> = (0..segs.len()).filter(|i| Some(*i) != basic_idx).collect();
-    order.sort_by(|&a, &b| {
+    crate::sort::sort_by(&mut order, |&a, &b| {
         let ka = segs[a]
             .pts
             .iter()
@@ -326,8 +326,9 @@ pub(super) fn analyse(
             state: rep,
         });
     }
-    crit.folds
-        .sort_by(|a, b| a.control_deg.total_cmp(&b.control_deg));
+    crate::sort::sort_by(&mut crit.folds, |a, b| {
+        a.control_deg.total_cmp(&b.control_deg)
+    });
     // A real eigenvalue passes through zero at every fold: that is reported as the
     // fold. Changes of the unstable count that leave the class unchanged (a second
     // divergent mode) are not stability changes either.
@@ -339,7 +340,7 @@ pub(super) fn analyse(
         });
         !(c.kind == StabilityChangeKind::RealEigenvalue && (at_fold || c.from == c.to))
     });
-    crit.stability_changes.sort_by(|a, b| {
+    crate::sort::sort_by(&mut crit.stability_changes, |a, b| {
         a.curve
             .cmp(&b.curve)
             .then(a.control_deg.total_cmp(&b.control_deg))

@@ -88,7 +88,7 @@ fn pair_up(a: Vec<(String, f64)>, b: Vec<(String, f64)>) -> Vec<CriticalChange> 
             });
         }
     }
-    out.sort_by(|x, y| {
+    crate::sort::sort_by(&mut out, |x, y| {
         x.what.cmp(&y.what).then(
             x.a_deg
                 .or(x.b_deg)

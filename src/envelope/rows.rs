@@ -213,6 +213,6 @@ pub fn basic_row(
             row.lower = Some(end);
         }
     }
-    row.hopf.sort_by(|a, b| a.y[5].total_cmp(&b.y[5]));
+    crate::sort::sort_by(&mut row.hopf, |a, b| a.y[5].total_cmp(&b.y[5]));
     Ok(row)
 }

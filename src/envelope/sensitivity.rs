@@ -339,7 +339,7 @@ pub fn sensitivity(
             fd_dcrit_deg_per_unit: fd,
         });
     }
-    entries.sort_by(|a, b| {
+    crate::sort::sort_by(&mut entries, |a, b| {
         b.dcrit_deg_per_unit
             .abs()
             .total_cmp(&a.dcrit_deg_per_unit.abs())

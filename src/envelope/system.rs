@@ -413,7 +413,7 @@ impl<'a> Sys<'a> {
             .copied()
             .filter(|b| (b - a0).abs() <= corner_window)
             .collect();
-        bps.sort_by(|a, b| (a - a0).abs().total_cmp(&(b - a0).abs()));
+        crate::sort::sort_by(&mut bps, |a, b| (a - a0).abs().total_cmp(&(b - a0).abs()));
         for ab in bps.into_iter().take(3) {
             let mut g = *guess;
             g[2] = ab;

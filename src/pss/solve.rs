@@ -409,7 +409,7 @@ pub(crate) fn find_all_presampled(
     if mirror {
         symmetrise(&mut found);
     }
-    found.sort_by(|a, b| {
+    crate::sort::sort_by(&mut found, |a, b| {
         a.0.p
             .total_cmp(&b.0.p)
             .then(a.0.alpha.total_cmp(&b.0.alpha))
@@ -617,7 +617,7 @@ fn common_root_guesses(e: &Elimination, p_lim: f64) -> Vec<f64> {
             (p, if s > 0.0 { v.abs() / s } else { 0.0 })
         })
         .collect();
-    scored.sort_by(|a, b| a.1.total_cmp(&b.1));
+    crate::sort::sort_by(&mut scored, |a, b| a.1.total_cmp(&b.1));
     let mut out: Vec<f64> = scored.iter().filter(|x| x.1 <= 1e-3).map(|x| x.0).collect();
     if out.is_empty() {
         if let Some(b) = scored.first() {

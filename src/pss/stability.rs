@@ -80,7 +80,7 @@ pub fn eig5(a: &[[f64; 5]; 5]) -> Option<Vec<(f64, f64)>> {
     }
     if let Some(ev) = hqr5(a) {
         let mut v = ev.to_vec();
-        v.sort_by(|x, y| y.0.total_cmp(&x.0).then(y.1.total_cmp(&x.1)));
+        crate::sort::sort_by(&mut v, |x, y| y.0.total_cmp(&x.0).then(y.1.total_cmp(&x.1)));
         return Some(v);
     }
     eig5_schur(a)
@@ -95,7 +95,7 @@ pub fn eig5_schur(a: &[[f64; 5]; 5]) -> Option<Vec<(f64, f64)>> {
     let schur = nalgebra::linalg::Schur::try_new(m, f64::EPSILON, 10_000)?;
     let ev = schur.complex_eigenvalues();
     let mut v: Vec<(f64, f64)> = ev.iter().map(|z| (z.re, z.im)).collect();
-    v.sort_by(|x, y| y.0.total_cmp(&x.0).then(y.1.total_cmp(&x.1)));
+    crate::sort::sort_by(&mut v, |x, y| y.0.total_cmp(&x.0).then(y.1.total_cmp(&x.1)));
     Some(v)
 }
 

@@ -34,6 +34,7 @@ mod tests {
     use super::sort_by;
 
     #[test]
+    #[allow(clippy::unnecessary_sort_by)] // sort_by on purpose: the reference
     fn same_order_as_std_stable_sort() {
         // keys with many ties, tagged by their original position
         let mut seed = 12345u64;

@@ -30,11 +30,14 @@ if ! grep -q '^export function version' www/pkg/jumpcalc.js; then
   exit 1
 fi
 
-# Optional: wasm-opt from npm's binaryen only (Debian's binaryen breaks the module).
+# wasm-opt from npm's binaryen (package.json devDependency; Debian's binaryen breaks the
+# module). -O3, not -Oz: on the opt-level-3 module -O3 gave both the smaller gzip and
+# 4-10% faster workloads in Node (one machine's A/B runs, see README "Benchmarks").
+# Skipped when node_modules is missing (run `npm ci`).
 npm_wasm_opt=node_modules/.bin/wasm-opt
 if [[ -x "$npm_wasm_opt" ]]; then
   # The features Rust's wasm32-unknown-unknown target enables by default.
-  "$npm_wasm_opt" -Oz --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
+  "$npm_wasm_opt" -O3 --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
     --enable-mutable-globals --enable-reference-types --enable-multivalue \
     www/pkg/jumpcalc_bg.wasm -o www/pkg/jumpcalc_bg.opt.wasm
   mv www/pkg/jumpcalc_bg.opt.wasm www/pkg/jumpcalc_bg.wasm

@@ -412,7 +412,7 @@ pub(crate) fn find_all_presampled(
     if mirror {
         symmetrise(&mut found);
     }
-    found.sort_by(|a, b| {
+    crate::sort::sort_by(&mut found, |a, b| {
         a.0.p
             .total_cmp(&b.0.p)
             .then(a.0.alpha.total_cmp(&b.0.alpha))
@@ -620,7 +620,7 @@ fn common_root_guesses(e: &Elimination, p_lim: f64) -> Vec<f64> {
             (p, if s > 0.0 { v.abs() / s } else { 0.0 })
         })
         .collect();
-    scored.sort_by(|a, b| a.1.total_cmp(&b.1));
+    crate::sort::sort_by(&mut scored, |a, b| a.1.total_cmp(&b.1));
     // At an accurate root alpha the common root scores at rounding level
     // (~1e-16); the other roots of (10) then only miss (11)/(12) (scores
     // 1e-6..1e-3 are typical with the qr term) and Newton from them lands

@@ -299,7 +299,7 @@ impl RootBuf {
 
     fn sort(&mut self) {
         let n = self.n;
-        self.v[..n].sort_unstable_by(f64::total_cmp);
+        self.v[..n].sort_by(f64::total_cmp);
     }
 }
 

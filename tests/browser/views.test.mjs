@@ -6,7 +6,8 @@ import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { readFile, mkdir, writeFile } from "node:fs/promises";
 import path from "node:path";
-import { ROOT, serve, launch, openReady, screenshot, plotSvgText, sameOrigin, assertClean } from "./harness.mjs";
+import { pathToFileURL } from "node:url";
+import { ROOT, WWW, serve, launch, openReady, screenshot, plotSvgText, sameOrigin, assertClean } from "./harness.mjs";
 
 let server;
 let browser;
@@ -59,6 +60,27 @@ test("computation runs in workers; the first diagram's time after load is record
   await writeFile(path.join(ROOT, "target", "bench", "page-load.json"), JSON.stringify({ first_diagram_ms: t.first, marks: t.marks }) + "\n");
   assertClean(problems);
   await page.close();
+});
+
+test("the offline single file's first diagram time in a fresh browser is recorded", async () => {
+  // Its own browser: Chromium shares compiled wasm between pages of one
+  // process, so a page opened after others would start warm.
+  const own = await launch();
+  try {
+    const url = pathToFileURL(path.join(WWW, "dist", "jumpcalc.html")).href;
+    const { page, problems } = await openReady(own.context, url, (u) => u === url || u.startsWith("data:") || u.startsWith("blob:"));
+    const t = await page.evaluate(() => ({
+      first: Number(document.body.dataset.firstDiagramMs),
+      marks: performance.getEntriesByType("mark").map((m) => `${m.name.replace("jumpcalc:", "")} ${Math.round(m.startTime)}`),
+    }));
+    assert.ok(t.first > 0);
+    console.log(`offline file: first branch diagram on screen ${t.first} ms after navigation start (${t.marks.join(", ")})`);
+    await mkdir(path.join(ROOT, "target", "bench"), { recursive: true });
+    await writeFile(path.join(ROOT, "target", "bench", "page-load-offline.json"), JSON.stringify({ first_diagram_ms: t.first, marks: t.marks }) + "\n");
+    assertClean(problems);
+  } finally {
+    await own.close();
+  }
 });
 
 test("hover shows a PSS with its eigenvalues; the elevator slider redraws live; exports download", async () => {

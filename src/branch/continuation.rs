@@ -328,10 +328,23 @@ impl<'a> Problem<'a> {
                 break;
             }
             if yn[2] < b.alpha.0 || yn[2] > b.alpha.1 {
+                let ab = if yn[2] < b.alpha.0 {
+                    b.alpha.0
+                } else {
+                    b.alpha.1
+                };
+                if let Some(e) = self.crossing(&y, &yn, &t, 2, ab) {
+                    pts.push(e.0);
+                    tans.push(e.1);
+                }
                 end = PathEnd::AlphaLimit;
                 break;
             }
             if yn[4].abs() > b.p_max {
+                if let Some(e) = self.crossing(&y, &yn, &t, 4, b.p_max.copysign(yn[4])) {
+                    pts.push(e.0);
+                    tans.push(e.1);
+                }
                 end = PathEnd::RollRateLimit;
                 break;
             }
@@ -342,10 +355,15 @@ impl<'a> Problem<'a> {
                 end = PathEnd::Closed;
                 break;
             }
-            h = if it <= 2 {
-                (h * 1.6).min(b.h_max)
-            } else if it >= 5 {
+            // Step control: the corrector converges to 1e-11 in about three
+            // Newton steps from a good predictor, so three or fewer means the
+            // step may grow; and the drawn curve turns by at most ~10 deg per
+            // step (cos 10 deg = 0.985), growing only while it turns by < 4 deg.
+            let turn = tn.dot(&t);
+            h = if it >= 5 || turn < 0.985 {
                 h * 0.6
+            } else if it <= 3 && turn > 0.9976 {
+                (h * 1.6).min(b.h_max)
             } else {
                 h
             };
@@ -355,6 +373,34 @@ impl<'a> Problem<'a> {
             tangents: tans,
             end,
         }
+    }
+
+    /// The point of the curve between the points `y` and `yn` (tangent `t` at
+    /// `y`) where unknown `k` equals `v`, and its tangent: so that a path ending
+    /// at the alpha or roll-rate limit reaches it instead of stopping up to a
+    /// step short. The corrector on the hyperplane y_k = v.
+    fn crossing(
+        &self,
+        y: &Vector6<f64>,
+        yn: &Vector6<f64>,
+        t: &Vector6<f64>,
+        k: usize,
+        v: f64,
+    ) -> Option<(Vector6<f64>, Vector6<f64>)> {
+        let w = (v - y[k]) / (yn[k] - y[k]);
+        if !(w.is_finite() && (0.0..=1.0).contains(&w)) {
+            return None;
+        }
+        let mut zp = scale(&(y + (yn - y) * w));
+        zp[k] = v / SCALE[k];
+        let mut e = Vector6::zeros();
+        e[k] = 1.0;
+        let (ye, _) = self.correct(&zp, &e)?;
+        // it must be this segment's crossing, not another branch's
+        let reach = (scale(yn) - scale(y)).norm();
+        ((scale(&ye) - scale(y)).norm() <= 1.5 * reach + 1e-9)
+            .then(|| self.tangent(&ye, t).map(|te| (ye, te)))
+            .flatten()
     }
 
     /// At a point on a table breakpoint, the unit tangent of the smooth piece on

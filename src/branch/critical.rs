@@ -386,6 +386,7 @@ pub(super) fn analyse(
             });
         }
         crit.closest_approach = closest(
+            pb,
             so,
             &branches,
             number_of[bi],
@@ -417,61 +418,112 @@ fn distance(so: &SweepOptions, a: &State5, b: &State5) -> f64 {
 }
 
 fn closest(
+    pb: &Problem,
     so: &SweepOptions,
     branches: &[Branch],
     basic: usize,
     exclude: &[usize],
 ) -> Option<ClosestApproach> {
     let b = branches.iter().find(|b| b.number == basic)?;
-    let mut best: Option<(f64, f64, State5, State5, usize, &BranchPoint)> = None;
+    let pack = |bp: &BranchPoint| Problem::pack(&bp.state, bp.control_deg * DEG);
+    // The state of curve `o` at control `l` (degrees) by linear interpolation
+    // between its points, on the window nearest to `near` if several cross `l`.
+    let on_curve = |o: &Branch, l: f64, near: Option<&State5>| -> Option<State5> {
+        let mut best: Option<(f64, State5)> = None;
+        for w in o.points.windows(2) {
+            let (p0, p1) = (&w[0], &w[1]);
+            if (p0.control_deg - l) * (p1.control_deg - l) > 0.0 {
+                continue;
+            }
+            let span = p1.control_deg - p0.control_deg;
+            let s = if span.abs() > 0.0 {
+                (l - p0.control_deg) / span
+            } else {
+                0.0
+            };
+            let a0 = p0.state.to_array();
+            let a1 = p1.state.to_array();
+            let x = State5::from_array(std::array::from_fn(|k| a0[k] + s * (a1[k] - a0[k])));
+            let d = near.map(|n| distance(so, n, &x)).unwrap_or(0.0);
+            if best.as_ref().map(|b| d < b.0).unwrap_or(true) {
+                best = Some((d, x));
+            }
+        }
+        best.map(|b| b.1)
+    };
+    // coarse: at the basic curve's points
+    let mut best: Option<(f64, usize, State5, usize)> = None;
     for o in branches
         .iter()
         .filter(|o| o.number != basic && !exclude.contains(&o.number))
     {
-        for bp in &b.points {
-            let l = bp.control_deg;
+        for (i, bp) in b.points.iter().enumerate() {
             for w in o.points.windows(2) {
-                let (p0, p1) = (&w[0], &w[1]);
-                if (p0.control_deg - l) * (p1.control_deg - l) > 0.0 {
+                if (w[0].control_deg - bp.control_deg) * (w[1].control_deg - bp.control_deg) > 0.0 {
                     continue;
                 }
-                let span = p1.control_deg - p0.control_deg;
-                let s = if span.abs() > 0.0 {
-                    (l - p0.control_deg) / span
-                } else {
-                    0.0
+                let Some(xo) = on_curve(o, bp.control_deg, Some(&bp.state)) else {
+                    continue;
                 };
-                let a0 = p0.state.to_array();
-                let a1 = p1.state.to_array();
-                let xo = State5::from_array(std::array::from_fn(|k| a0[k] + s * (a1[k] - a0[k])));
                 let d = distance(so, &bp.state, &xo);
                 if best.as_ref().map(|x| d < x.0).unwrap_or(true) {
-                    best = Some((d, l, bp.state, xo, o.number, bp));
+                    best = Some((d, i, xo, o.number));
                 }
             }
         }
     }
-    let (d, l, xb, xo, num, bp) = best?;
-    let rep = |x: State5, bp: &BranchPoint| PssReport {
-        p_radps: x.p,
-        q_radps: x.q,
-        r_radps: x.r,
-        alpha_deg: x.alpha / DEG,
-        beta_deg: x.beta / DEG,
-        residual: bp.residual,
-        stability: bp.stability,
-        potential_attractor: bp.potential_attractor,
-        max_real_part_per_s: bp.max_real_part,
-        eigenvalues: Vec::new(),
+    let (d0, i, xo0, num) = best?;
+    let other = branches.iter().find(|o| o.number == num)?;
+    // fine: minimise over the controls between the neighbouring basic points,
+    // both states solved exactly at each control (not interpolated)
+    let exact = |l: f64, near_o: &State5| -> Option<(f64, Vector6<f64>, Vector6<f64>)> {
+        let xb = on_curve(b, l, Some(&b.points[i].state))?;
+        let xo = on_curve(other, l, Some(near_o))?;
+        let yb = pb.solve_at_lambda(&Problem::pack(&xb, l * DEG), l * DEG)?;
+        let yo = pb.solve_at_lambda(&Problem::pack(&xo, l * DEG), l * DEG)?;
+        let (sb, _) = Problem::state(&yb);
+        let (sx, _) = Problem::state(&yo);
+        Some((distance(so, &sb, &sx), yb, yo))
+    };
+    let lo = b.points[i.saturating_sub(1)].control_deg;
+    let hi = b.points[(i + 1).min(b.points.len() - 1)].control_deg;
+    let (mut a, mut c) = (lo.min(hi), lo.max(hi));
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    let mut found = exact(b.points[i].control_deg, &xo0);
+    for _ in 0..40 {
+        if c - a < 1e-7 {
+            break;
+        }
+        let (x1, x2) = (c - g * (c - a), a + g * (c - a));
+        let (f1, f2) = (exact(x1, &xo0), exact(x2, &xo0));
+        let v = |f: &Option<(f64, Vector6<f64>, Vector6<f64>)>| {
+            f.as_ref().map(|x| x.0).unwrap_or(f64::INFINITY)
+        };
+        for f in [&f1, &f2] {
+            if v(f) < v(&found) {
+                found = *f;
+            }
+        }
+        if v(&f1) <= v(&f2) {
+            c = x2;
+        } else {
+            a = x1;
+        }
+    }
+    let (d, yb, yo) = match found {
+        Some(f) => f,
+        // the exact solves failed (e.g. at a curve end): the coarse result
+        _ => (
+            d0,
+            pack(&b.points[i]),
+            Problem::pack(&xo0, b.points[i].control_deg * DEG),
+        ),
     };
     Some(ClosestApproach {
-        control_deg: l,
+        control_deg: yb[5] / DEG,
         distance: d,
         other_curve: num,
-        basic: rep(xb, bp),
-        other: PssReport {
-            residual: f64::NAN,
-            ..rep(xo, bp)
-        },
+        basic: report_of(pb, so, &yb).0,
+        other: report_of(pb, so, &yo).0,
     })
 }

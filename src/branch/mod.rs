@@ -313,7 +313,13 @@ pub(crate) fn swept_name(s: Swept) -> &'static str {
     }
 }
 
-/// Mark every seed that lies on `path`.
+/// Mark every seed that lies on `path`. A seed at a control value some
+/// segment of the path crosses, and close to that segment's chord, is on the
+/// path when the continuation corrector from its projection on the chord
+/// (on the hyperplane through the seed normal to the chord) lands on it. The
+/// corrector is well conditioned at folds, where the two PSS of a control
+/// value near the turning point are close together and Newton at fixed
+/// control cannot tell them apart.
 fn mark_covered(
     pb: &Problem,
     path: &Path,
@@ -321,25 +327,33 @@ fn mark_covered(
     sets: &[Vec<pss::Pss>],
     covered: &mut [Vec<bool>],
 ) {
-    for (k, &l) in lam.iter().enumerate() {
-        for w in path.points.windows(2) {
-            let (a, b) = (w[0], w[1]);
+    for w in path.points.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        let (za, zb) = (scale(&a), scale(&b));
+        let c = zb - za;
+        let len = c.norm();
+        if !(len > 0.0) {
+            continue;
+        }
+        let t = c / len;
+        for (k, &l) in lam.iter().enumerate() {
             if !((a[5] - l) * (b[5] - l) <= 0.0) {
                 continue;
             }
-            let s = if (b[5] - a[5]).abs() > 0.0 {
-                (l - a[5]) / (b[5] - a[5])
-            } else {
-                0.0
-            };
-            let guess = a + (b - a) * s;
-            let Some(y) = pb.solve_at_lambda(&guess, l) else {
-                continue;
-            };
             for (j, p) in sets[k].iter().enumerate() {
-                if !covered[k][j] && (scale(&Problem::pack(&p.state, l)) - scale(&y)).norm() < 1e-5
-                {
-                    covered[k][j] = true;
+                if covered[k][j] {
+                    continue;
+                }
+                let zs = scale(&Problem::pack(&p.state, l));
+                let u = (zs - za).dot(&t);
+                let zp = za + t * u;
+                if u < -0.25 * len || u > 1.25 * len || (zs - zp).norm() > 0.5 * len + 1e-9 {
+                    continue;
+                }
+                if let Some((y, _)) = pb.correct(&zp, &t) {
+                    if (scale(&y) - zs).norm() < 1e-5 {
+                        covered[k][j] = true;
+                    }
                 }
             }
         }

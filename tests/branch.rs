@@ -230,3 +230,53 @@ fn every_curve_point_solves_the_pss_equations_and_every_seed_lies_on_a_curve() {
         }
     }
 }
+
+#[test]
+fn no_curve_is_traced_twice() {
+    // With long continuation steps, fixed-control Newton could not tell a
+    // fold's two close PSS apart, a seed on the basic path was not marked
+    // covered and the whole path came out twice (de = -10.8 with qr: 10 curves
+    // instead of 6).
+    let ac = paper();
+    for qr in [false, true] {
+        let mo = ModelOptions {
+            qr_term: qr,
+            ..Default::default()
+        };
+        let so = SweepOptions {
+            pss: PssOptions {
+                alpha_range_deg: ac.alpha_range_deg,
+                ..Default::default()
+            },
+            ..Default::default()
+        };
+        for de in [-2.8, 4.0, -10.8] {
+            let r = sweep(&ac.model, &mo, &Controls::from_deg(de, 0.0, 0.0), &so).unwrap();
+            let ends = |b: &jumpcalc::branch::Branch| {
+                let (f, l) = (&b.points[0], &b.points[b.points.len() - 1]);
+                [
+                    f.control_deg,
+                    f.state.p,
+                    f.state.alpha,
+                    l.control_deg,
+                    l.state.p,
+                    l.state.alpha,
+                ]
+            };
+            for (i, a) in r.branches.iter().enumerate() {
+                for b in &r.branches[i + 1..] {
+                    let (ea, eb) = (ends(a), ends(b));
+                    let same = ea.iter().zip(&eb).all(|(x, y)| (x - y).abs() < 1e-7);
+                    assert!(
+                        !same,
+                        "de {de} qr {qr}: curves {} and {} coincide",
+                        a.number, b.number
+                    );
+                }
+            }
+            if de == -10.8 {
+                assert_eq!(r.branches.len(), 6, "de {de} qr {qr}");
+            }
+        }
+    }
+}

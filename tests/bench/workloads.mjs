@@ -9,13 +9,15 @@ function median(xs) {
   return s[Math.floor(s.length / 2)];
 }
 
-function time(reps, f) {
+// Each sample times `batch` calls: browsers coarsen performance.now() (to
+// 0.1 ms without cross-origin isolation), too coarse for sub-ms workloads.
+function time(reps, f, batch = 1) {
   f(); // warm-up
   const t = [];
   for (let i = 0; i < reps; i++) {
     const t0 = performance.now();
-    f();
-    t.push(performance.now() - t0);
+    for (let k = 0; k < batch; k++) f();
+    t.push((performance.now() - t0) / batch);
   }
   return median(t);
 }
@@ -23,15 +25,15 @@ function time(reps, f) {
 export function runWorkloads(jc, reps = 15) {
   const a = jc.Aircraft.preset(PAPER);
   const out = {};
-  out.W1 = time(reps * 4, () => a.findAll({ de_deg: 4, da_deg: 18 }));
+  out.W1 = time(reps * 2, () => a.findAll({ de_deg: 4, da_deg: 18 }), 20);
   // per the brief: the full aileron diagram for each of the paper's three elevators
   const diagram = (qr) => () => {
     for (const de of [-2.8, 4, -10.8]) {
       a.sweep({ de_deg: de, swept: "aileron", from_deg: 0, to_deg: 30, step_deg: 0.5, qr_term: qr });
     }
   };
-  out.W2 = time(Math.max(3, reps / 3), diagram(false));
-  out.W3 = time(Math.max(3, reps / 3), diagram(true));
+  out.W2 = time(reps, diagram(false));
+  out.W3 = time(reps, diagram(true));
   out.W4 = time(reps, () => a.simulate({ de_deg: 4, schedule: "0:da=18;5:da=24", t_end_s: 30, dt_s: 0.05 }));
   out.W5 = time(3, () => {
     let stable = 0;

@@ -19,6 +19,8 @@ pub mod pss;
 pub mod report;
 pub mod sim;
 mod sort;
+#[cfg(test)]
+mod testutil;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 pub mod workspace;

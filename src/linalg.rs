@@ -65,13 +65,7 @@ mod tests {
 
     #[test]
     fn agrees_with_nalgebra_lu_and_detects_singular_matrices() {
-        let mut seed = 7u64;
-        let mut rnd = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((seed >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-        };
+        let mut rnd = crate::testutil::uniform(7);
         for case in 0..500 {
             let mut m = Matrix6::from_fn(|_, _| rnd());
             if case % 7 == 3 {

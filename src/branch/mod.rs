@@ -332,7 +332,7 @@ fn mark_covered(
         let (za, zb) = (scale(&a), scale(&b));
         let c = zb - za;
         let len = c.norm();
-        if !(len > 0.0) {
+        if len.is_nan() || len == 0.0 {
             continue;
         }
         let t = c / len;

@@ -300,13 +300,7 @@ mod tests {
 
     #[test]
     fn laplace_4x4_determinant_equals_elimination() {
-        let mut seed = 99u64;
-        let mut rnd = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((seed >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-        };
+        let mut rnd = crate::testutil::uniform(99);
         for _ in 0..200 {
             let m: [[f64; 4]; 4] = std::array::from_fn(|_| std::array::from_fn(|_| rnd()));
             let mut e = m;

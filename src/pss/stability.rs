@@ -352,13 +352,7 @@ mod tests {
     #[test]
     fn hqr_eigenvalues_equal_the_schur_decomposition() {
         // deterministic pseudo-random matrices of several kinds
-        let mut seed = 12345u64;
-        let mut rnd = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((seed >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-        };
+        let mut rnd = crate::testutil::uniform(12345);
         for case in 0..3000 {
             let mut a = [[0.0; 5]; 5];
             for row in a.iter_mut() {

@@ -1,0 +1,13 @@
+//! Helpers for the unit tests.
+
+/// Deterministic pseudo-random numbers in [-1, 1) (a 64-bit LCG), so that
+/// randomised unit tests are reproducible.
+pub(crate) fn uniform(seed: u64) -> impl FnMut() -> f64 {
+    let mut s = seed;
+    move || {
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((s >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+    }
+}

@@ -237,8 +237,18 @@ fn no_curve_is_traced_twice() {
     // fold's two close PSS apart, a seed on the basic path was not marked
     // covered and the whole path came out twice (de = -10.8 with qr: 10 curves
     // instead of 6).
-    let ac = paper();
-    for qr in [false, true] {
+    let paper = paper();
+    let f16 = jumpcalc::parse_aircraft(jumpcalc::presets::preset("f16").unwrap()).unwrap();
+    // (aircraft, qr, elevators, rudder); the F-16 has folds on table breakpoints
+    // and close branches (longer steps once jumped between them at de 1, dr 5)
+    let runs: [(&Aircraft, bool, &[f64], f64); 5] = [
+        (&paper, false, &[-2.8, 4.0, -10.8], 0.0),
+        (&paper, true, &[-2.8, 4.0, -10.8], 0.0),
+        (&f16, false, &[-0.565, -2.0], 0.0),
+        (&f16, false, &[1.0], 5.0),
+        (&f16, true, &[1.0], 0.0),
+    ];
+    for (ac, qr, des, dr) in runs {
         let mo = ModelOptions {
             qr_term: qr,
             ..Default::default()
@@ -250,8 +260,8 @@ fn no_curve_is_traced_twice() {
             },
             ..Default::default()
         };
-        for de in [-2.8, 4.0, -10.8] {
-            let r = sweep(&ac.model, &mo, &Controls::from_deg(de, 0.0, 0.0), &so).unwrap();
+        for &de in des {
+            let r = sweep(&ac.model, &mo, &Controls::from_deg(de, 0.0, dr), &so).unwrap();
             let ends = |b: &jumpcalc::branch::Branch| {
                 let (f, l) = (&b.points[0], &b.points[b.points.len() - 1]);
                 [
@@ -269,13 +279,16 @@ fn no_curve_is_traced_twice() {
                     let same = ea.iter().zip(&eb).all(|(x, y)| (x - y).abs() < 1e-7);
                     assert!(
                         !same,
-                        "de {de} qr {qr}: curves {} and {} coincide",
-                        a.number, b.number
+                        "{} de {de} dr {dr} qr {qr}: curves {} and {} coincide",
+                        ac.name, a.number, b.number
                     );
                 }
             }
             if de == -10.8 {
                 assert_eq!(r.branches.len(), 6, "de {de} qr {qr}");
+            }
+            if de == -0.565 {
+                assert_eq!(r.branches.len(), 15, "F-16 de {de}");
             }
         }
     }

@@ -355,15 +355,15 @@ impl<'a> Problem<'a> {
                 end = PathEnd::Closed;
                 break;
             }
-            // Step control: the corrector converges to 1e-11 in about three
-            // Newton steps from a good predictor, so three or fewer means the
-            // step may grow; and the drawn curve turns by at most ~10 deg per
-            // step (cos 10 deg = 0.985), growing only while it turns by < 4 deg.
-            let turn = tn.dot(&t);
-            h = if it >= 5 || turn < 0.985 {
-                h * 0.6
-            } else if it <= 3 && turn > 0.9976 {
+            // Step control by the corrector's iterations. Growing the step after
+            // three (it converges to 1e-11 in about three from a good predictor)
+            // made the W2 sweeps 1.5x cheaper but let the corrector jump between
+            // close branches of the F-16 (a path traced twice, de = 1, dr = 5;
+            // tests/branch.rs), so the step grows only after two.
+            h = if it <= 2 {
                 (h * 1.6).min(b.h_max)
+            } else if it >= 5 {
+                h * 0.6
             } else {
                 h
             };

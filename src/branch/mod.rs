@@ -16,7 +16,7 @@ pub use critical::{
 use crate::model::{Controls, Model, ModelOptions, State5, DEG};
 use crate::pss::{self, PssOptions, Stability};
 use crate::{Error, Result};
-use continuation::{scale, Bounds, Path, Problem};
+use continuation::{scale, Bounds, Path, Problem, SCALE};
 use nalgebra::Vector6;
 use serde::{Deserialize, Serialize};
 
@@ -313,9 +313,8 @@ pub(crate) fn swept_name(s: Swept) -> &'static str {
     }
 }
 
-/// Mark every seed that lies on `path`. A seed at a control value some
-/// segment of the path crosses, and close to that segment's chord, is on the
-/// path when the continuation corrector from its projection on the chord
+/// Mark every seed that lies on `path`. A seed at a control value near some
+/// segment of the path, and close to that segment's chord, is on the path when the continuation corrector from its projection on the chord
 /// (on the hyperplane through the seed normal to the chord) lands on it. The
 /// corrector is well conditioned at folds, where the two PSS of a control
 /// value near the turning point are close together and Newton at fixed
@@ -336,8 +335,12 @@ fn mark_covered(
             continue;
         }
         let t = c / len;
+        // a fold's tip can lie between two points, beyond both ends' control
+        // values: look one chord length (scaled units: ~1 deg) further
+        let pad = len * SCALE[5];
+        let (l0, l1) = (a[5].min(b[5]) - pad, a[5].max(b[5]) + pad);
         for (k, &l) in lam.iter().enumerate() {
-            if !((a[5] - l) * (b[5] - l) <= 0.0) {
+            if l < l0 || l > l1 {
                 continue;
             }
             for (j, p) in sets[k].iter().enumerate() {

@@ -241,9 +241,12 @@ fn no_curve_is_traced_twice() {
     let f16 = jumpcalc::parse_aircraft(jumpcalc::presets::preset("f16").unwrap()).unwrap();
     // (aircraft, qr, elevators, rudder); the F-16 has folds on table breakpoints
     // and close branches (longer steps once jumped between them at de 1, dr 5)
-    let runs: [(&Aircraft, bool, &[f64], f64); 5] = [
+    let runs: [(&Aircraft, bool, &[f64], f64); 6] = [
         (&paper, false, &[-2.8, 4.0, -10.8], 0.0),
         (&paper, true, &[-2.8, 4.0, -10.8], 0.0),
+        // a fold on a table breakpoint (alpha 20 deg at da 17.7): longer steps
+        // made the path turn back on itself there
+        (&paper, false, &[1.0], -4.0),
         (&f16, false, &[-0.565, -2.0], 0.0),
         (&f16, false, &[1.0], 5.0),
         (&f16, true, &[1.0], 0.0),

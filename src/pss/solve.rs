@@ -621,16 +621,7 @@ fn common_root_guesses(e: &Elimination, p_lim: f64) -> Vec<f64> {
         })
         .collect();
     crate::sort::sort_by(&mut scored, |a, b| a.1.total_cmp(&b.1));
-    // At an accurate root alpha the common root scores at rounding level
-    // (~1e-16); the other roots of (10) then only miss (11)/(12) (scores
-    // 1e-6..1e-3 are typical with the qr term) and Newton from them lands
-    // on PSS found at their own alpha, so they are dropped. Loose guesses are
-    // kept where no root is that clean (tangencies, minima of the scan).
-    let keep = match scored.first() {
-        Some(b) if b.1 <= 1e-9 => 1e-6,
-        _ => 1e-3,
-    };
-    let mut out: Vec<f64> = scored.iter().filter(|x| x.1 <= keep).map(|x| x.0).collect();
+    let mut out: Vec<f64> = scored.iter().filter(|x| x.1 <= 1e-3).map(|x| x.0).collect();
     if out.is_empty() {
         if let Some(b) = scored.first() {
             out.push(b.0);

@@ -118,9 +118,9 @@ fn hqr5(a0: &[[f64; 5]; 5]) -> Option<[(f64, f64); 5]> {
         }
     }
     // Householder reduction to upper Hessenberg form
-    for k in 1..=N - 2 {
+    for k in 1..N - 2 + 1 {
         let mut norm2 = 0.0;
-        for i in k + 1..=N {
+        for i in k + 1..N + 1 {
             norm2 += a[i][k] * a[i][k];
         }
         if norm2 == 0.0 {
@@ -129,26 +129,26 @@ fn hqr5(a0: &[[f64; 5]; 5]) -> Option<[(f64, f64); 5]> {
         let x0 = a[k + 1][k];
         let alpha = -norm2.sqrt().copysign(x0);
         let mut v = [0.0f64; N + 1];
-        for i in k + 1..=N {
+        for i in k + 1..N + 1 {
             v[i] = a[i][k];
         }
         v[k + 1] -= alpha;
-        let vv: f64 = (k + 1..=N).map(|i| v[i] * v[i]).sum();
+        let vv: f64 = (k + 1..N + 1).map(|i| v[i] * v[i]).sum();
         if vv == 0.0 {
             continue;
         }
         let beta = 2.0 / vv;
-        for j in 1..=N {
-            let s: f64 = (k + 1..=N).map(|i| v[i] * a[i][j]).sum();
+        for j in 1..N + 1 {
+            let s: f64 = (k + 1..N + 1).map(|i| v[i] * a[i][j]).sum();
             let f = beta * s;
-            for i in k + 1..=N {
+            for i in k + 1..N + 1 {
                 a[i][j] -= f * v[i];
             }
         }
         for row in a.iter_mut().skip(1) {
-            let s: f64 = (k + 1..=N).map(|j| row[j] * v[j]).sum();
+            let s: f64 = (k + 1..N + 1).map(|j| row[j] * v[j]).sum();
             let f = beta * s;
-            for j in k + 1..=N {
+            for j in k + 1..N + 1 {
                 row[j] -= f * v[j];
             }
         }
@@ -158,8 +158,8 @@ fn hqr5(a0: &[[f64; 5]; 5]) -> Option<[(f64, f64); 5]> {
         }
     }
     let mut anorm = 0.0;
-    for i in 1..=N {
-        for j in (i.max(2) - 1)..=N {
+    for i in 1..N + 1 {
+        for j in (i.max(2) - 1)..N + 1 {
             anorm += a[i][j].abs();
         }
     }
@@ -221,7 +221,7 @@ fn hqr5(a0: &[[f64; 5]; 5]) -> Option<[(f64, f64); 5]> {
                     if its % 10 == 0 && its > 0 {
                         // exceptional shift
                         t += x;
-                        for i in 1..=n {
+                        for i in 1..n + 1 {
                             a[i][i] -= x;
                         }
                         let s = a[n][n - 1].abs() + a[n - 1][n - 2].abs();
@@ -253,7 +253,7 @@ fn hqr5(a0: &[[f64; 5]; 5]) -> Option<[(f64, f64); 5]> {
                         }
                         m -= 1;
                     }
-                    for i in m + 2..=n {
+                    for i in m + 2..n + 1 {
                         a[i][i - 2] = 0.0;
                         if i != m + 2 {
                             a[i][i - 3] = 0.0;
@@ -290,7 +290,7 @@ fn hqr5(a0: &[[f64; 5]; 5]) -> Option<[(f64, f64); 5]> {
                             z = r / s;
                             q /= p;
                             r /= p;
-                            for j in k..=n {
+                            for j in k..n + 1 {
                                 p = a[k][j] + q * a[k + 1][j];
                                 if k != n - 1 {
                                     p += r * a[k + 2][j];
@@ -300,7 +300,7 @@ fn hqr5(a0: &[[f64; 5]; 5]) -> Option<[(f64, f64); 5]> {
                                 a[k][j] -= p * x;
                             }
                             let mmin = if n < k + 3 { n } else { k + 3 };
-                            for row in a.iter_mut().take(mmin + 1).skip(l) {
+                            for row in a[l..mmin + 1].iter_mut() {
                                 p = x * row[k] + y * row[k + 1];
                                 if k != n - 1 {
                                     p += z * row[k + 2];

@@ -1,8 +1,9 @@
 //! Small dense solves for the hot loops (Newton correctors, continuation
 //! tangents): Gaussian elimination with partial pivoting on fixed-size
-//! arrays, no allocation. About twice as fast as nalgebra's general LU at
-//! these sizes (callgrind, workload W2), with the same failure rule: None
-//! for an exactly zero pivot or a non-finite solution.
+//! arrays, no allocation. A little cheaper than nalgebra's general LU at
+//! these sizes (callgrind, workload W2: about 24 M -> 21 M instructions for
+//! the same solves), with the same failure rule: None for an exactly zero
+//! pivot or a non-finite solution.
 
 use nalgebra::{SMatrix, SVector};
 

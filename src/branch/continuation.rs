@@ -328,12 +328,8 @@ impl<'a> Problem<'a> {
                 break;
             }
             if yn[2] < b.alpha.0 || yn[2] > b.alpha.1 {
-                let ab = if yn[2] < b.alpha.0 {
-                    b.alpha.0
-                } else {
-                    b.alpha.1
-                };
-                if let Some(e) = self.crossing(&y, &yn, &t, 2, ab) {
+                let bound = yn[2].clamp(b.alpha.0, b.alpha.1);
+                if let Some(e) = self.crossing(&y, &yn, &t, 2, bound) {
                     pts.push(e.0);
                     tans.push(e.1);
                 }
@@ -358,7 +354,8 @@ impl<'a> Problem<'a> {
             // Step control by the corrector's iterations. Growing the step after
             // three (it converges to 1e-11 in about three from a good predictor)
             // made the W2 sweeps 1.5x cheaper but let the corrector jump between
-            // close branches of the F-16 (a path traced twice, de = 1, dr = 5;
+            // close branches of the F-16 (de = 1, dr = 5) and turned paths back
+            // on themselves at folds on table breakpoints (a curve traced twice;
             // tests/branch.rs), so the step grows only after two.
             h = if it <= 2 {
                 (h * 1.6).min(b.h_max)

@@ -487,27 +487,29 @@ fn closest(
     };
     let lo = b.points[i.saturating_sub(1)].control_deg;
     let hi = b.points[(i + 1).min(b.points.len() - 1)].control_deg;
-    let (mut a, mut c) = (lo.min(hi), lo.max(hi));
+    // golden-section search, one new evaluation per step; the best value seen
+    // is kept (the distance need not be unimodal over the bracket)
+    let v =
+        |f: &Option<(f64, Vector6<f64>, Vector6<f64>)>| f.as_ref().map_or(f64::INFINITY, |x| x.0);
     let g = 0.5 * (5f64.sqrt() - 1.0);
+    let (mut a, mut c) = (lo.min(hi), lo.max(hi));
     let mut found = exact(b.points[i].control_deg, &xo0);
-    for _ in 0..40 {
-        if c - a < 1e-7 {
-            break;
-        }
-        let (x1, x2) = (c - g * (c - a), a + g * (c - a));
-        let (f1, f2) = (exact(x1, &xo0), exact(x2, &xo0));
-        let v = |f: &Option<(f64, Vector6<f64>, Vector6<f64>)>| {
-            f.as_ref().map(|x| x.0).unwrap_or(f64::INFINITY)
-        };
+    let (mut x1, mut x2) = (c - g * (c - a), a + g * (c - a));
+    let (mut f1, mut f2) = (exact(x1, &xo0), exact(x2, &xo0));
+    while c - a > 1e-7 {
         for f in [&f1, &f2] {
             if v(f) < v(&found) {
                 found = *f;
             }
         }
         if v(&f1) <= v(&f2) {
-            c = x2;
+            (c, x2, f2) = (x2, x1, f1);
+            x1 = c - g * (c - a);
+            f1 = exact(x1, &xo0);
         } else {
-            a = x1;
+            (a, x1, f1) = (x1, x2, f2);
+            x2 = a + g * (c - a);
+            f2 = exact(x2, &xo0);
         }
     }
     let (d, yb, yo) = match found {

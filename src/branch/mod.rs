@@ -314,8 +314,9 @@ pub(crate) fn swept_name(s: Swept) -> &'static str {
 }
 
 /// Mark every seed that lies on `path`. A seed at a control value near some
-/// segment of the path, and close to that segment's chord, is on the path when the continuation corrector from its projection on the chord
-/// (on the hyperplane through the seed normal to the chord) lands on it. The
+/// segment of the path, and close to that segment's chord, is on the path
+/// when the continuation corrector from its projection on the chord (on the
+/// hyperplane through the seed normal to the chord) lands on it. The
 /// corrector is well conditioned at folds, where the two PSS of a control
 /// value near the turning point are close together and Newton at fixed
 /// control cannot tell them apart.

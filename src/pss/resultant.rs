@@ -28,10 +28,9 @@ pub fn deflated_resultant(a: &Poly, b: &Poly, a0_free: f64, b0_free: f64) -> f64
 }
 
 /// As [`deflated_resultant`]; when the trim factor `t` (with its scale) is
-/// given and not small, the equal-degree case uses the 4x4 Bezout matrix,
-/// Res = det(Bez) up to a fixed sign, divided by T: the same value at a
-/// fraction of the cost. Near T = 0 the division would lose digits, so the
-/// deflated Sylvester determinant is used there.
+/// given, [`deflated_resultant_scaled`] with the polynomials' own norm factors:
+/// the Bezout forms divided by T where T is not small (the same value at a
+/// fraction of the cost), the deflated Sylvester determinant near T = 0.
 pub fn deflated_resultant_with_t(
     a: &Poly,
     b: &Poly,
@@ -39,17 +38,9 @@ pub fn deflated_resultant_with_t(
     b0_free: f64,
     t: Option<(f64, f64)>,
 ) -> f64 {
-    if let Some((t, t_scale)) = t {
-        if a.deg() == 4 && b.deg() == 4 && t.abs() > 1e-3 * t_scale {
-            let na = norm_with_free(a, a0_free);
-            let nb = norm_with_free(b, b0_free);
-            // Res(A, B) = det(Bez(A, B)) for two quartics (checked in the tests)
-            return bezout_det::<4>(a, b, 1.0 / na, 1.0 / nb) / t;
-        }
-        let (na, nb) = (norm_with_free(a, a0_free), norm_with_free(b, b0_free));
-        if let Some(r) = bezout_4_6(a, b, (t, t_scale), 1.0 / na, 1.0 / nb) {
-            return r;
-        }
+    if let Some(t) = t {
+        let (ka, kb) = norm_factors(a, b, a0_free, b0_free);
+        return deflated_resultant_scaled(a, b, a0_free, b0_free, t, ka, kb);
     }
     // Fixed sizes for the cases the solver meets (quartic-quartic, quartic-sextic,
     // and their halves in s = p^2), so the matrix lives on the stack at its size.
@@ -64,8 +55,9 @@ pub fn deflated_resultant_with_t(
 }
 
 /// R~ of (ka A, kb B) with fixed scale factors `ka`, `kb` instead of the
-/// polynomials' own norms, and with the trim factor (t, t_scale): the Bezout
-/// path where T is not small, as in [`deflated_resultant_with_t`]. With the
+/// polynomials' own norms, and with the trim factor (t, t_scale): where T is
+/// not small, the Bezout determinant divided by T (for two quartics Res =
+/// det(Bez); for the quartic and the sextic see [`bezout_4_6`]). With the
 /// factors fixed this is a polynomial in any quantity the coefficients are
 /// polynomial in (the controls: degree 8 for two quartics, 14 for the
 /// quartic and the sextic), which a sweep uses to interpolate it in the control.
@@ -175,8 +167,8 @@ fn bezout_det<const N: usize>(a: &Poly, b: &Poly, ka: f64, kb: f64) -> f64 {
 }
 
 /// 4x4 determinant by Laplace expansion in the 2x2 minors of the top and
-/// bottom row pairs: 40 flops and no branches, against ~400 instructions for
-/// pivoted elimination. Every term is a product of four entries, so the
+/// bottom row pairs: about 50 flops and no branches, against ~400
+/// instructions for pivoted elimination (callgrind). Every term is a product of four entries, so the
 /// rounding error stays a few ulps of sum |terms|, the same scale as the
 /// pivoted form's.
 fn det4(m: [[f64; 4]; 4]) -> f64 {
@@ -198,8 +190,7 @@ fn bezout_4_6(a: &Poly, b: &Poly, (t, t_scale): (f64, f64), ka: f64, kb: f64) ->
         return None;
     }
     let b6 = b.coef(6);
-    let bn = (0..=6).map(|k| b.coef(k) * b.coef(k)).sum::<f64>().sqrt();
-    if !(b6.abs() > 1e-3 * bn) {
+    if !(b6.abs() > 1e-3 * b.norm()) {
         return None;
     }
     let kb6 = kb * b6;

@@ -342,17 +342,9 @@ fn case_data_is_consistent() {
     assert!(cases::by_id("no-such-case").is_err());
 }
 
-fn jumpcalc_cli(args: &[&str]) -> (i32, String, String) {
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_jumpcalc"))
-        .args(args)
-        .output()
-        .expect("run jumpcalc");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+#[path = "support/cli.rs"]
+mod cli_support;
+use cli_support::jumpcalc as jumpcalc_cli;
 
 #[test]
 fn cli_cases_table_json_and_errors() {

@@ -1,18 +1,8 @@
 //! The `jumpcalc` binary: outputs, exit codes, and the malformed corpus.
 
-use std::process::Command;
-
-fn jumpcalc(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_jumpcalc"))
-        .args(args)
-        .output()
-        .expect("run jumpcalc");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+#[path = "support/cli.rs"]
+mod cli_support;
+use cli_support::jumpcalc;
 
 #[test]
 fn pss_json_has_units_in_names_residuals_and_eigenvalues() {

@@ -46,18 +46,23 @@ async function exportOf(page, barId, label) {
   return { name: dl.suggestedFilename(), bytes: await readFile(file) };
 }
 
+/** Log the first diagram's time after navigation with the start-up marks, and write them to target/bench/`file`. */
+async function recordFirstDiagram(page, label, file) {
+  const t = await page.evaluate(() => ({
+    first: Number(document.body.dataset.firstDiagramMs),
+    dcl: Math.round(performance.getEntriesByType("navigation")[0].domContentLoadedEventEnd),
+    marks: performance.getEntriesByType("mark").map((m) => `${m.name.replace("jumpcalc:", "")} ${Math.round(m.startTime)}`),
+  }));
+  assert.ok(t.first > 0, "the first diagram's time is recorded");
+  console.log(`${label}: first branch diagram on screen ${t.first} ms after navigation start (DOMContentLoaded ${t.dcl} ms; ${t.marks.join(", ")})`);
+  await mkdir(path.join(ROOT, "target", "bench"), { recursive: true });
+  await writeFile(path.join(ROOT, "target", "bench", file), JSON.stringify({ first_diagram_ms: t.first, marks: t.marks }) + "\n");
+}
+
 test("computation runs in workers; the first diagram's time after load is recorded", async () => {
   const { page, problems } = await fresh();
   assert.equal(await page.evaluate(() => window.jumpcalc.workers()), true, "both lanes use a Web Worker");
-  const t = await page.evaluate(() => ({
-    first: Number(document.body.dataset.firstDiagramMs),
-    nav: performance.getEntriesByType("navigation")[0].domContentLoadedEventEnd,
-    marks: performance.getEntriesByType("mark").map((m) => `${m.name.replace("jumpcalc:", "")} ${Math.round(m.startTime)}`),
-  }));
-  assert.ok(t.first > 0);
-  console.log(`first branch diagram on screen ${t.first} ms after navigation start (DOMContentLoaded ${Math.round(t.nav)} ms; ${t.marks.join(", ")})`);
-  await mkdir(path.join(ROOT, "target", "bench"), { recursive: true });
-  await writeFile(path.join(ROOT, "target", "bench", "page-load.json"), JSON.stringify({ first_diagram_ms: t.first, marks: t.marks }) + "\n");
+  await recordFirstDiagram(page, "served page", "page-load.json");
   assertClean(problems);
   await page.close();
 });
@@ -69,14 +74,7 @@ test("the offline single file's first diagram time in a fresh browser is recorde
   try {
     const url = pathToFileURL(path.join(WWW, "dist", "jumpcalc.html")).href;
     const { page, problems } = await openReady(own.context, url, (u) => u === url || u.startsWith("data:") || u.startsWith("blob:"));
-    const t = await page.evaluate(() => ({
-      first: Number(document.body.dataset.firstDiagramMs),
-      marks: performance.getEntriesByType("mark").map((m) => `${m.name.replace("jumpcalc:", "")} ${Math.round(m.startTime)}`),
-    }));
-    assert.ok(t.first > 0);
-    console.log(`offline file: first branch diagram on screen ${t.first} ms after navigation start (${t.marks.join(", ")})`);
-    await mkdir(path.join(ROOT, "target", "bench"), { recursive: true });
-    await writeFile(path.join(ROOT, "target", "bench", "page-load-offline.json"), JSON.stringify({ first_diagram_ms: t.first, marks: t.marks }) + "\n");
+    await recordFirstDiagram(page, "offline file", "page-load-offline.json");
     assertClean(problems);
   } finally {
     await own.close();

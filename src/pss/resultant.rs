@@ -61,6 +61,7 @@ pub fn deflated_resultant_with_t(
 /// factors fixed this is a polynomial in any quantity the coefficients are
 /// polynomial in (the controls: degree 8 for two quartics, 14 for the
 /// quartic and the sextic), which a sweep uses to interpolate it in the control.
+#[inline]
 pub fn deflated_resultant_scaled(
     a: &Poly,
     b: &Poly,
@@ -86,6 +87,7 @@ pub fn deflated_resultant_scaled(
 
 /// The scale factors [`deflated_resultant_with_t`] uses: 1 / the coefficient
 /// norms of A and B with their T-free constants.
+#[inline]
 pub fn norm_factors(a: &Poly, b: &Poly, a0_free: f64, b0_free: f64) -> (f64, f64) {
     (
         1.0 / norm_with_free(a, a0_free),
@@ -197,12 +199,9 @@ fn bezout_4_6(a: &Poly, b: &Poly, (t, t_scale): (f64, f64), ka: f64, kb: f64) ->
     Some(-bezout_det::<6>(a, b, ka, kb) / (kb6 * kb6 * t))
 }
 
+#[inline]
 fn norm_with_free(p: &Poly, free: f64) -> f64 {
-    let mut s = free * free;
-    for k in 1..=p.deg() {
-        s += p.coef(k) * p.coef(k);
-    }
-    let s = s.sqrt();
+    let s = (free * free + p.coeffs()[1..].iter().map(|c| c * c).sum::<f64>()).sqrt();
     if s > 0.0 && s.is_finite() {
         s
     } else {

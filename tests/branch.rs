@@ -249,7 +249,7 @@ fn no_curve_is_traced_twice() {
         (&paper, false, &[1.0], -4.0),
         (&f16, false, &[-0.565, -2.0], 0.0),
         (&f16, false, &[1.0], 5.0),
-        (&f16, true, &[1.0], 0.0),
+        (&f16, true, &[1.0, 5.0], 0.0),
     ];
     for (ac, qr, des, dr) in runs {
         let mo = ModelOptions {
@@ -287,6 +287,43 @@ fn no_curve_is_traced_twice() {
                     );
                 }
             }
+            // nor overlaps another along a stretch: curve a's interior points
+            // against curve b interpolated at their control values (curves are
+            // single-valued in the control between folds; base of F-16 de 5 with
+            // qr once had a curve traced twice with different end points)
+            for a in &r.branches {
+                for b in r.branches.iter().filter(|b| b.number != a.number) {
+                    let on_b = a.points[1..a.points.len().saturating_sub(1)]
+                        .iter()
+                        .filter(|pa| {
+                            b.points.windows(2).any(|w| {
+                                let (lo, hi) = (w[0].control_deg, w[1].control_deg);
+                                // (fold partners are close near their common end)
+                                let (b0, b1) = b.control_range_deg();
+                                let near_end =
+                                    (pa.control_deg - b0).abs().min((pa.control_deg - b1).abs())
+                                        < 0.01;
+                                if near_end || !(lo < pa.control_deg && pa.control_deg < hi) {
+                                    return false;
+                                }
+                                let f = (pa.control_deg - lo) / (hi - lo);
+                                let at = |g: fn(&State5) -> f64| {
+                                    g(&w[0].state) + f * (g(&w[1].state) - g(&w[0].state))
+                                };
+                                (at(|x| x.p) - pa.state.p).abs() < 2e-3
+                                    && (at(|x| x.alpha) - pa.state.alpha).abs() < 2e-4
+                            })
+                        })
+                        .count();
+                    assert!(
+                        on_b <= 2,
+                        "{} de {de} dr {dr} qr {qr}: {on_b} points of curve {} lie on curve {}",
+                        ac.name,
+                        a.number,
+                        b.number
+                    );
+                }
+            }
             if de == -10.8 {
                 assert_eq!(r.branches.len(), 6, "de {de} qr {qr}");
             }
@@ -294,5 +331,111 @@ fn no_curve_is_traced_twice() {
                 assert_eq!(r.branches.len(), 15, "F-16 de {de}");
             }
         }
+    }
+}
+
+/// Counts of unstable (real, complex) eigenvalues, as the sweep counts them.
+fn unstable_counts(ev: &[(f64, f64)], tol: f64) -> (usize, usize) {
+    let real = |z: &&(f64, f64)| z.1.abs() <= tol * (1.0 + z.0.abs());
+    let r = ev.iter().filter(|z| real(z) && z.0 >= 0.0).count();
+    let c = ev.iter().filter(|z| !real(z) && z.0 >= 0.0).count();
+    (r, c)
+}
+
+#[test]
+fn every_stability_change_of_a_densely_sampled_curve_is_reported() {
+    // Each curve is resampled at 40 points between consecutive points (the
+    // corrector on hyperplanes across the chord) and every change of the
+    // unstable-eigenvalue counts away from the curve's ends must be within
+    // 0.02 deg of a reported one. Longer continuation steps first merged a
+    // Hopf and a real crossing 0.02 deg apart (paper, de 4) and lost changes
+    // next to F-16 fold tips.
+    use jumpcalc::branch::continuation::{scale, Problem};
+    use jumpcalc::pss::stability::eigenvalues_from;
+    let paper = paper();
+    let f16 = jumpcalc::parse_aircraft(jumpcalc::presets::preset("f16").unwrap()).unwrap();
+    let runs: [(&Aircraft, bool, f64, f64); 4] = [
+        (&paper, false, 4.0, 0.0),
+        (&paper, false, 4.0, 4.0),
+        (&f16, false, -0.565, 0.0),
+        (&f16, true, 1.0, 5.0),
+    ];
+    for (ac, qr, de, dr) in runs {
+        let mo = ModelOptions {
+            qr_term: qr,
+            ..Default::default()
+        };
+        let so = SweepOptions {
+            pss: PssOptions {
+                alpha_range_deg: ac.alpha_range_deg,
+                ..Default::default()
+            },
+            ..Default::default()
+        };
+        let base = Controls::from_deg(de, 0.0, dr);
+        let r = sweep(&ac.model, &mo, &base, &so).unwrap();
+        let pb = Problem {
+            model: &ac.model,
+            opts: &mo,
+            base,
+            swept: so.swept,
+            fast: None,
+        };
+        let tol = so.pss.stability.real_tol_per_s;
+        let counts = |y: &Vector6<f64>| {
+            let (x, l) = Problem::state(y);
+            eigenvalues_from(&pb.src(), &mo, &x, &pb.controls(l), &so.pss.stability)
+                .map(|e| unstable_counts(&e, tol))
+        };
+        let mut checked = 0;
+        for b in &r.branches {
+            let (lo, hi) = b.control_range_deg();
+            let mut prev = None;
+            for w in b.points.windows(2) {
+                let ya = Problem::pack(&w[0].state, w[0].control_deg * DEG);
+                let yb = Problem::pack(&w[1].state, w[1].control_deg * DEG);
+                let chord = scale(&yb) - scale(&ya);
+                let len = chord.norm();
+                if len < 1e-9 {
+                    continue;
+                }
+                let m = 40;
+                for k in 0..=m {
+                    let y = match k {
+                        0 => Some(ya),
+                        k if k == m => Some(yb),
+                        k => pb
+                            .point_at(&ya, &(chord / len), len * k as f64 / m as f64)
+                            .filter(|y| {
+                                let zl = scale(&ya) + chord * (k as f64 / m as f64);
+                                (scale(y) - zl).norm() < 0.5 * len
+                            }),
+                    };
+                    let Some(c) = y.as_ref().and_then(counts) else {
+                        continue;
+                    };
+                    let y = y.unwrap();
+                    let at = y[5] / DEG;
+                    if prev.is_some_and(|p| p != c)
+                        && (at - lo).abs() > 1e-3
+                        && (at - hi).abs() > 1e-3
+                    {
+                        checked += 1;
+                        assert!(
+                            r.critical
+                                .stability_changes
+                                .iter()
+                                .any(|s| s.curve == b.number && (s.control_deg - at).abs() < 0.02),
+                            "{} de {de} dr {dr} qr {qr}: curve {} changes {:?} -> {c:?} at {at:.5} deg, not reported",
+                            ac.name,
+                            b.number,
+                            prev.unwrap()
+                        );
+                    }
+                    prev = Some(c);
+                }
+            }
+        }
+        assert!(checked > 0, "{} de {de}: no change sampled", ac.name);
     }
 }

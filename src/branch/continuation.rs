@@ -264,6 +264,14 @@ impl<'a> Problem<'a> {
     }
 
     /// Follow the curve from `y0` with initial tangent `t0` until a bound is hit.
+    ///
+    /// The curve is smooth between table breakpoints and has a corner on each
+    /// (the coefficients are piecewise linear in alpha), where it may even turn
+    /// back in the control (a fold on the breakpoint). So no step crosses a
+    /// breakpoint: a step that would is cut to land on it (the corrector on the
+    /// hyperplane alpha = breakpoint), and the path leaves it with the tangent
+    /// of the far side's piece; a step from a breakpoint must end on that side.
+    /// The turn and distance checks then only ever see smooth pieces.
     pub fn trace(&self, y0: Vector6<f64>, t0: Vector6<f64>, b: &Bounds) -> Path {
         let mut pts = vec![y0];
         let mut tans = vec![t0];
@@ -273,6 +281,12 @@ impl<'a> Problem<'a> {
         let z0 = scale(&y0);
         let mut travelled = 0.0;
         let mut corner_restarts = 0;
+        let kinks: Vec<f64> = self
+            .model
+            .breakpoints()
+            .into_iter()
+            .filter(|k| *k > b.alpha.0 && *k < b.alpha.1)
+            .collect();
         for _ in 0..b.max_steps {
             let (y, t) = match (pts.last(), tans.last()) {
                 (Some(y), Some(t)) => (*y, *t),
@@ -280,18 +294,36 @@ impl<'a> Problem<'a> {
             };
             let z = scale(&y);
             let zp = z + t * h;
-            let step = self.correct(&zp, &t).and_then(|(yn, it)| {
-                let tn = self.tangent(&yn, &t)?;
+            // the breakpoint y sits on (just landed there), left into side sign(t_alpha)
+            let on = kinks.iter().copied().find(|k| (k - y[2]).abs() < 1e-9);
+            let step = 'step: {
+                let yp = unscale(&zp);
+                if let Some(k) = kink_between(&kinks, y[2], yp[2]) {
+                    break 'step self.land_on_kink(&y, &t, &yp, k);
+                }
+                let Some((yn, it)) = self.correct(&zp, &t) else {
+                    break 'step None;
+                };
+                // from a breakpoint: never back across it (onto the incoming piece)
+                if on.is_some_and(|k| t[2].abs() > 1e-6 && (yn[2] - k) * t[2] < -1e-12) {
+                    break 'step None;
+                }
+                if let Some(k) = kink_between(&kinks, y[2], yn[2]) {
+                    break 'step self.land_on_kink(&y, &t, &yn, k);
+                }
+                let Some(tn) = self.tangent(&yn, &t) else {
+                    break 'step None;
+                };
                 // A sharp turn means the corrector jumped to another branch: refuse.
-                // With small steps a turn is a kink of the interpolant at a table
-                // breakpoint (possibly a turning point there): orient by the secant.
+                // With small steps a turn is a kink of the interpolant (one not at a
+                // listed breakpoint): orient by the secant.
                 let sec = scale(&yn) - z;
                 let small = h < 2e-2;
                 let tn = if small && tn.dot(&sec) < 0.0 { -tn } else { tn };
                 let turn_ok = tn.dot(&t) > 0.94 || (small && tn.dot(&sec) > 0.0);
-                (turn_ok && (scale(&yn) - z).norm() < 2.0 * h + 1e-12).then_some((yn, tn, it))
-            });
-            let Some((yn, tn, it)) = step else {
+                (turn_ok && sec.norm() < 2.0 * h + 1e-12).then_some((yn, tn, it, false))
+            };
+            let Some((yn, tn, it, landed)) = step else {
                 h *= 0.5;
                 if h < h_min {
                     // Stalled on a table breakpoint: the curve has a corner there and
@@ -351,15 +383,20 @@ impl<'a> Problem<'a> {
                 end = PathEnd::Closed;
                 break;
             }
-            // Step control by the corrector's iterations. Growing the step after
-            // three (it converges to 1e-11 in about three from a good predictor)
-            // made the W2 sweeps 1.5x cheaper but let the corrector jump between
-            // close branches of the F-16 (de = 1, dr = 5) and turned paths back
-            // on themselves at folds on table breakpoints (a curve traced twice;
-            // tests/branch.rs), so the step grows only after two.
-            h = if it <= 2 {
+            // Step control by the corrector's iterations, the turn of the tangent
+            // and how far the corrector moved off the predictor: the step grows
+            // only where the curve is nearly straight (under ~6 deg of turn) and
+            // the corrector converged fast (the longest step is then about 1 deg
+            // of alpha or control), and shrinks where the curve bends (over
+            // ~11 deg), so plotted curves stay smooth and close branches of the
+            // F-16 are never bridged.
+            let bend = tn.dot(&t);
+            let off = (scale(&yn) - zp).norm() / h;
+            h = if landed {
+                h
+            } else if it <= 3 && bend > 0.995 && off < 0.05 {
                 (h * 1.6).min(b.h_max)
-            } else if it >= 5 {
+            } else if it >= 5 || bend < 0.98 || off > 0.2 {
                 h * 0.6
             } else {
                 h
@@ -375,7 +412,7 @@ impl<'a> Problem<'a> {
     /// The point of the curve between the points `y` and `yn` (tangent `t` at
     /// `y`) where unknown `k` equals `v`, and its tangent: so that a path ending
     /// at the alpha or roll-rate limit reaches it instead of stopping up to a
-    /// step short. The corrector on the hyperplane y_k = v.
+    /// step short.
     fn crossing(
         &self,
         y: &Vector6<f64>,
@@ -384,6 +421,19 @@ impl<'a> Problem<'a> {
         k: usize,
         v: f64,
     ) -> Option<(Vector6<f64>, Vector6<f64>)> {
+        let (ye, _) = self.crossing_point(y, yn, k, v)?;
+        self.tangent(&ye, t).map(|te| (ye, te))
+    }
+
+    /// The corrector on the hyperplane y_k = v from the chord y-yn's point
+    /// there; it must be this chord's crossing, not another branch's.
+    fn crossing_point(
+        &self,
+        y: &Vector6<f64>,
+        yn: &Vector6<f64>,
+        k: usize,
+        v: f64,
+    ) -> Option<(Vector6<f64>, usize)> {
         let w = (v - y[k]) / (yn[k] - y[k]);
         if !(w.is_finite() && (0.0..=1.0).contains(&w)) {
             return None;
@@ -392,12 +442,51 @@ impl<'a> Problem<'a> {
         zp[k] = v / SCALE[k];
         let mut e = Vector6::zeros();
         e[k] = 1.0;
-        let (ye, _) = self.correct(&zp, &e)?;
-        // it must be this segment's crossing, not another branch's
+        let (ye, it) = self.correct(&zp, &e)?;
         let reach = (scale(yn) - scale(y)).norm();
-        ((scale(&ye) - scale(y)).norm() <= 1.5 * reach + 1e-9)
-            .then(|| self.tangent(&ye, t).map(|te| (ye, te)))
-            .flatten()
+        ((scale(&ye) - scale(y)).norm() <= 1.5 * reach + 1e-9).then_some((ye, it))
+    }
+
+    /// The step from `y` (tangent `t`) towards `target` cut at the breakpoint
+    /// `k` between them: the curve's point on alpha = k, still on y's smooth
+    /// piece (the chord from y turns less than about 37 deg from t), with the
+    /// tangent of the piece beyond the breakpoint.
+    fn land_on_kink(
+        &self,
+        y: &Vector6<f64>,
+        t: &Vector6<f64>,
+        target: &Vector6<f64>,
+        k: f64,
+    ) -> Option<(Vector6<f64>, Vector6<f64>, usize, bool)> {
+        let (ye, it) = self.crossing_point(y, target, 2, k)?;
+        let sec = scale(&ye) - scale(y);
+        if sec.dot(t) <= 0.8 * sec.norm() {
+            return None;
+        }
+        let tk = self
+            .tangent_across_kink(&ye, t)
+            .or_else(|| self.tangent(&ye, t))?;
+        Some((ye, tk, it, true))
+    }
+
+    /// The unit tangent at `y` of the curve's piece towards the point `other`
+    /// (its neighbour on the path), oriented along `travel`, the chord between
+    /// them in the path's order, when y is on a table breakpoint (where the two
+    /// sides' tangents differ); elsewhere `stored`, y's tangent along the path.
+    pub fn side_tangent(
+        &self,
+        kinks: &[f64],
+        y: &Vector6<f64>,
+        other: &Vector6<f64>,
+        travel: &Vector6<f64>,
+        stored: &Vector6<f64>,
+    ) -> Vector6<f64> {
+        if other[2] == y[2] || !kinks.iter().any(|k| (k - y[2]).abs() < 1e-9) {
+            return *stored;
+        }
+        let mut probe = *y;
+        probe[2] += (other[2] - y[2]).signum() * 1e-9;
+        self.tangent(&probe, travel).unwrap_or(*stored)
     }
 
     /// At a point on a table breakpoint, the unit tangent of the smooth piece on
@@ -455,6 +544,16 @@ impl<'a> Problem<'a> {
         let zp = scale(y) + t * sigma;
         self.correct(&zp, t).map(|r| r.0)
     }
+}
+
+/// The breakpoint nearest to `a0` strictly between `a0` and `a1` (one that
+/// `a0` sits on does not count).
+fn kink_between(kinks: &[f64], a0: f64, a1: f64) -> Option<f64> {
+    kinks
+        .iter()
+        .copied()
+        .filter(|k| (k - a0).abs() > 1e-9 && (k - a0) * (a1 - k) > 0.0)
+        .min_by(|x, y| (x - a0).abs().total_cmp(&(y - a0).abs()))
 }
 
 pub fn scale(y: &Vector6<f64>) -> Vector6<f64> {

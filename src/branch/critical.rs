@@ -131,6 +131,30 @@ fn counts_of(ev: &[(f64, f64)], so: &SweepOptions) -> (usize, usize) {
     (real, cplx)
 }
 
+/// Eigenvalue real parts (1/s) within this much per scaled unit of curve
+/// length of zero, or a pair this close to merging or splitting on the real
+/// axis right of -it, make an interval of equal counts worth halving.
+const HIDE_PER_UNIT: f64 = 0.05;
+
+/// Whether two stability changes (there and back) could hide between two
+/// points `len` apart (scaled) with these eigenvalues.
+fn may_hide_change(ea: &[(f64, f64)], eb: &[(f64, f64)], len: f64) -> bool {
+    let tau = HIDE_PER_UNIT * len;
+    [ea, eb].iter().any(|ev| {
+        ev.iter().enumerate().any(|(i, z)| {
+            z.0.abs() < tau
+                || (z.0 > -tau
+                    && if z.1 != 0.0 {
+                        z.1.abs() < tau
+                    } else {
+                        ev.iter()
+                            .enumerate()
+                            .any(|(j, w)| j != i && w.1 == 0.0 && (w.0 - z.0).abs() < 2.0 * tau)
+                    })
+        })
+    })
+}
+
 pub(super) fn analyse(
     pb: &Problem,
     scan: &pss::AlphaScan,
@@ -141,6 +165,7 @@ pub(super) fn analyse(
 ) -> Result<(Vec<Branch>, Critical)> {
     let mut crit = Critical::default();
     let mut fold_pts: Vec<(Vector6<f64>, FoldKind)> = Vec::new();
+    let kinks = pb.model.breakpoints();
     let mut segs: Vec<Seg> = Vec::new();
     for (path, basic) in paths {
         let mut cur = Seg {
@@ -151,20 +176,59 @@ pub(super) fn analyse(
             end_fold: None,
         };
         let n = path.points.len();
+        // the direction of travel on each side of point i (they differ on a
+        // table breakpoint, where a path may turn back: a fold at the point)
+        let chord = |i: usize| scale(&path.points[i + 1]) - scale(&path.points[i]);
+        let before = |i: usize| match i {
+            0 => path.tangents[0],
+            _ => pb.side_tangent(
+                &kinks,
+                &path.points[i],
+                &path.points[i - 1],
+                &chord(i - 1),
+                &path.tangents[i],
+            ),
+        };
+        let after = |i: usize| match i + 1 < n {
+            true => pb.side_tangent(
+                &kinks,
+                &path.points[i],
+                &path.points[i + 1],
+                &chord(i),
+                &path.tangents[i],
+            ),
+            false => path.tangents[i],
+        };
         for i in 0..n {
             cur.pts.push(path.points[i]);
             cur.tans.push(path.tangents[i]);
-            if i + 1 < n && path.tangents[i][5] * path.tangents[i + 1][5] < 0.0 {
-                let (y, t) = (path.points[i], path.tangents[i]);
-                let len = (scale(&path.points[i + 1]) - scale(&y)).norm();
-                let s0 = t[5].signum();
+            let (tb, ta) = (before(i), after(i));
+            // a fold at point i itself (a turn on a breakpoint), then one inside
+            // the interval (i, i + 1): (point, tangent before, tangent after, sign
+            // of the control's direction before)
+            let mut folds: [Option<(Vector6<f64>, Vector6<f64>, Vector6<f64>, f64)>; 2] =
+                [None, None];
+            if i > 0 && i + 1 < n && tb[5] * ta[5] < 0.0 {
+                cur.pts.pop();
+                cur.tans.pop();
+                folds[0] = Some((path.points[i], tb, ta, tb[5].signum()));
+            }
+            if i + 1 < n && ta[5] * before(i + 1)[5] < 0.0 {
+                let (y, yb) = (path.points[i], path.points[i + 1]);
+                let len = chord(i).norm();
+                let u = chord(i) / len;
+                let s0 = ta[5].signum();
+                // trial points on hyperplanes across the chord (one crossing each)
                 let yf = pb
-                    .bisect_along(&y, &t, len, &mut |ym| {
-                        let tm = pb.tangent(ym, &t)?;
+                    .bisect_along(&y, &u, len, &mut |ym| {
+                        let tm = pb.tangent(ym, &u)?;
                         Some(tm[5].signum() != s0)
                     })
-                    .unwrap_or(path.points[i + 1]);
-                let tf = pb.tangent(&yf, &t).unwrap_or(t);
+                    .unwrap_or(yb);
+                let tf = pb.tangent(&yf, &u).unwrap_or(u);
+                folds[1] = Some((yf, tf, tf, s0));
+            }
+            for (yf, t_end, t_start, s0) in folds.into_iter().flatten() {
                 let kind = if s0 > 0.0 {
                     FoldKind::DisappearAbove
                 } else {
@@ -173,11 +237,11 @@ pub(super) fn analyse(
                 let fi = fold_pts.len();
                 fold_pts.push((yf, kind));
                 cur.pts.push(yf);
-                cur.tans.push(tf);
+                cur.tans.push(t_end);
                 cur.end_fold = Some(fi);
                 let next = Seg {
                     pts: vec![yf],
-                    tans: vec![tf],
+                    tans: vec![t_start],
                     basic_path: basic,
                     start_fold: Some(fi),
                     end_fold: None,
@@ -251,53 +315,105 @@ pub(super) fn analyse(
         let s = &segs[i];
         let num = number_of[i];
         let mut pts: Vec<BranchPoint> = Vec::new();
-        let mut prev: Option<(Vector6<f64>, Vector6<f64>, (usize, usize), BranchPoint)> = None;
-        for (y, t) in s.pts.iter().zip(&s.tans) {
+        let mut prev: Option<(Vector6<f64>, Vector6<f64>, (usize, usize), BranchPoint, u8)> = None;
+        // the segment's points, with midpoints added where a pair of stability
+        // changes could hide between two points of equal counts (depth <= 3)
+        let mut todo: Vec<(Vector6<f64>, Vector6<f64>, u8)> = s
+            .pts
+            .iter()
+            .zip(&s.tans)
+            .rev()
+            .map(|(y, t)| (*y, *t, 0))
+            .collect();
+        while let Some((y, t, depth)) = todo.pop() {
+            let (y, t) = (&y, &t);
             let (_, bp) = report_of(pb, so, y);
             let c = if bp.eigenvalues.is_empty() {
                 (5, 0)
             } else {
                 counts_of(&bp.eigenvalues, so)
             };
-            if let Some((yp, tp, cp, bpp)) = &prev {
-                if *cp != c {
-                    let len = (scale(y) - scale(yp)).norm();
-                    let c0 = *cp;
-                    if let Some(ym) = pb
-                        .bisect_along(yp, tp, len, &mut |ym| counts(pb, so, ym).map(|cm| cm != c0))
-                    {
-                        let (rep, mut bpm) = report_of(pb, so, &ym);
-                        let kind = if counts(pb, so, &ym)
-                            .map(|cm| cm.0 != c0.0)
-                            .unwrap_or(c.0 != c0.0)
-                        {
-                            StabilityChangeKind::RealEigenvalue
-                        } else {
-                            StabilityChangeKind::Hopf
-                        };
-                        let freq = (kind == StabilityChangeKind::Hopf).then(|| {
-                            bpm.eigenvalues
-                                .iter()
-                                .filter(|z| z.1.abs() > 1e-9)
-                                .min_by(|a, b| a.0.abs().total_cmp(&b.0.abs()))
-                                .map(|z| z.1.abs())
-                                .unwrap_or(f64::NAN)
-                        });
+            if let Some((yp, tp, cp, bpp, dp)) = &prev {
+                // trial points on hyperplanes across the chord: each meets this
+                // piece of curve once, even where it bends (next to a fold tip)
+                let chord = scale(y) - scale(yp);
+                let len = chord.norm();
+                let u = chord / len;
+                let d = depth.max(*dp);
+                if *cp == c
+                    && d < 3
+                    && len > 0.1
+                    && may_hide_change(&bpp.eigenvalues, &bp.eigenvalues, len)
+                {
+                    let mid = pb
+                        .point_at(yp, &u, 0.5 * len)
+                        .and_then(|ym| pb.tangent(&ym, tp).map(|tm| (ym, tm)));
+                    if let Some((ym, tm)) = mid {
+                        todo.push((*y, *t, depth));
+                        todo.push((ym, tm, d + 1));
+                        continue;
+                    }
+                }
+                // Every change between the two points, in order: with long steps two
+                // can fall between points (a Hopf and a real crossing 0.02 deg apart).
+                let (mut ya, mut ca, mut from) = (*yp, *cp, bpp.stability);
+                for _ in 0..6 {
+                    if ca == c {
+                        break;
+                    }
+                    let chord = scale(y) - scale(&ya);
+                    let len = chord.norm();
+                    let c0 = ca;
+                    let Some(ym) = pb.bisect_along(&ya, &(chord / len), len, &mut |ym| {
+                        counts(pb, so, ym).map(|cm| cm != c0)
+                    }) else {
+                        break;
+                    };
+                    let cm = counts(pb, so, &ym);
+                    if cm == Some(c0) {
+                        break; // the bisection found no change (its fallback point)
+                    }
+                    let (rep, mut bpm) = report_of(pb, so, &ym);
+                    let kind = if cm.map(|cm| cm.0 != c0.0).unwrap_or(c.0 != c0.0) {
+                        StabilityChangeKind::RealEigenvalue
+                    } else {
+                        StabilityChangeKind::Hopf
+                    };
+                    let freq = (kind == StabilityChangeKind::Hopf).then(|| {
+                        bpm.eigenvalues
+                            .iter()
+                            .filter(|z| z.1.abs() > 1e-9)
+                            .min_by(|a, b| a.0.abs().total_cmp(&b.0.abs()))
+                            .map(|z| z.1.abs())
+                            .unwrap_or(f64::NAN)
+                    });
+                    // the last change ends in the end point's class (the point just
+                    // past a crossing has an eigenvalue at zero, to rounding)
+                    let last = cm.is_none_or(|cm| cm == c);
+                    if last {
                         bpm.stability = bp.stability;
-                        crit.stability_changes.push(StabilityChange {
-                            curve: num,
-                            control_deg: ym[5] / DEG,
-                            kind,
-                            from: bpp.stability,
-                            to: bp.stability,
-                            frequency_radps: freq,
-                            state: rep,
-                        });
-                        pts.push(bpm);
+                    }
+                    crit.stability_changes.push(StabilityChange {
+                        curve: num,
+                        control_deg: ym[5] / DEG,
+                        kind,
+                        from,
+                        to: bpm.stability,
+                        frequency_radps: freq,
+                        state: rep,
+                    });
+                    from = bpm.stability;
+                    pts.push(bpm);
+                    let rest = (scale(y) - scale(&ym)).norm();
+                    match (last, cm) {
+                        (false, Some(cm)) if rest > 1e-9 => {
+                            (ya, ca) = (ym, cm);
+                        }
+                        _ => break,
                     }
                 }
             }
-            prev = Some((*y, *t, c, bp.clone()));
+            prev = Some((*y, *t, c, bp.clone(), depth));
             pts.push(bp);
         }
         branches.push(Branch {

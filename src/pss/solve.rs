@@ -1102,11 +1102,20 @@ pub fn newton_with(
         (Vector5::from_column_slice(&f), r)
     };
     let (mut f, mut r) = res(&x);
-    for _ in 0..60 {
+    // residuals of the last ten iterations (a ring)
+    let mut hist = [f64::INFINITY; 10];
+    for it in 0..60 {
         if !r.is_finite() {
             return None;
         }
         if r < tol * 1e-4 {
+            break;
+        }
+        // Stalled: less than halved in ten iterations, far from converged
+        // (damped steps creeping along a valley of |F|). Starts that end so
+        // were a third of a search's Newton work and found nothing.
+        let ten_ago = std::mem::replace(&mut hist[it % 10], r);
+        if r > 0.5 * ten_ago && r > 1e3 * tol {
             break;
         }
         let j = pss_jacobian(src, mopts, &x, u);

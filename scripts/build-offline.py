@@ -131,6 +131,8 @@ def main():
     wrapped = "\n".join(b64[i : i + 100] for i in range(0, len(b64), 100))
 
     subs = [
+        # the served page's early start (js/boot.js): everything is inline here
+        (r'<script type="module" async src="js/boot.js"></script>\n', ""),
         (r'<meta http-equiv="Content-Security-Policy"[^>]*>', f'<meta http-equiv="Content-Security-Policy" content="{csp}">'),
         (r'<link rel="stylesheet" href="style.css">', f"<style>{style}</style>"),
         (

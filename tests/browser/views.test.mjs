@@ -62,6 +62,12 @@ async function recordFirstDiagram(page, label, file) {
 test("computation runs in workers; the first diagram's time after load is recorded", async () => {
   const { page, problems } = await fresh();
   assert.equal(await page.evaluate(() => window.jumpcalc.workers()), true, "both lanes use a Web Worker");
+  // js/boot.js started the compile and the live worker before app.js had loaded
+  assert.equal(
+    await page.evaluate(() => window.jumpcalcBoot.module instanceof Promise && window.jumpcalcBoot.worker === null),
+    true,
+    "the page took over boot.js's compile and worker",
+  );
   await recordFirstDiagram(page, "served page", "page-load.json");
   assertClean(problems);
   await page.close();

@@ -8,6 +8,14 @@ import { jc } from "./wasm.js";
 import { JOBS, makeAircraft, cancelled } from "./jobs.js";
 
 function createWorker() {
+  // the worker js/boot.js started early (once, for the first lane: the live one)
+  const boot = window.jumpcalcBoot;
+  if (boot && boot.worker) {
+    const w = boot.worker;
+    boot.worker = null;
+    if (!boot.workerFailed) return w;
+    w.terminate();
+  }
   const inline = document.getElementById("jumpcalc-worker-src");
   if (inline) {
     const url = URL.createObjectURL(new Blob([inline.textContent], { type: "text/javascript" }));

@@ -16,8 +16,12 @@ function wasmSource() {
   return new URL("../pkg/jumpcalc_bg.wasm", import.meta.url);
 }
 
-/** Compile the module once; the page and its workers instantiate it. */
+/** Compile the module once; the page and its workers instantiate it. The
+ * served page's js/boot.js has usually started the compile already. */
 export async function compileWasm() {
+  const boot = window.jumpcalcBoot;
+  if (boot && boot.module) return boot.module;
+  window.jumpcalcBoot = { module: null, worker: null }; // too late: boot.js stands down
   const src = wasmSource();
   if (src instanceof Uint8Array) return WebAssembly.compile(src);
   const resp = await fetch(src);

@@ -17,7 +17,10 @@ function reply(msg) {
 async function handle(m) {
   switch (m.type) {
     case "init":
-      await init({ module_or_path: m.module });
+      // A compiled Module instantiates synchronously in about a millisecond;
+      // the async path took 40-70 ms more in Node (V8).
+      if (m.module instanceof WebAssembly.Module) jc.initSync({ module: m.module });
+      else await init({ module_or_path: m.module });
       return jc.version();
     case "aircraft": {
       const next = m.source ? makeAircraft(jc, m.source) : null;

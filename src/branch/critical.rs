@@ -155,6 +155,7 @@ fn may_hide_change(ea: &[(f64, f64)], eb: &[(f64, f64)], len: f64) -> bool {
     })
 }
 
+#[inline(never)]
 pub(super) fn analyse(
     pb: &Problem,
     scan: &pss::AlphaScan,

@@ -320,6 +320,7 @@ pub(crate) fn swept_name(s: Swept) -> &'static str {
 /// corrector is well conditioned at folds, where the two PSS of a control
 /// value near the turning point are close together and Newton at fixed
 /// control cannot tell them apart.
+#[inline(never)]
 fn mark_covered(
     pb: &Problem,
     path: &Path,

@@ -95,6 +95,7 @@ pub fn norm_factors(a: &Poly, b: &Poly, a0_free: f64, b0_free: f64) -> (f64, f64
     )
 }
 
+#[inline(never)]
 fn deflated_k<const M: usize>(
     a: &Poly,
     b: &Poly,
@@ -121,6 +122,7 @@ fn deflated_k<const M: usize>(
     det(&mut s, size)
 }
 
+#[inline(never)]
 fn deflated_n<const M: usize>(a: &Poly, b: &Poly, a0_free: f64, b0_free: f64) -> f64 {
     let (m, n) = (a.deg(), b.deg());
     let size = m + n;

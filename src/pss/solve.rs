@@ -244,6 +244,7 @@ pub(crate) struct Presampled {
 
 /// [`find_all_in`], with the scan function's samples given (they are used
 /// unless the controls are mirror symmetric).
+#[inline(never)]
 pub(crate) fn find_all_presampled(
     sc: &AlphaScan,
     model: &Model,
@@ -437,6 +438,7 @@ pub(crate) fn find_all_presampled(
 /// range give it exactly (barycentric formula, up to rounding) at every
 /// setting: 9 (15) evaluations per alpha sample instead of one per setting.
 /// None for a setting (or all) where that would not pay.
+#[inline(never)]
 pub(crate) fn presample_sweep(
     sc: &AlphaScan,
     model: &Model,
@@ -552,6 +554,7 @@ pub fn make_pss(
 }
 
 /// [`make_pss`] with the coefficients from `src`.
+#[inline(never)]
 pub fn make_pss_with(
     src: &CoeffSource,
     mopts: &ModelOptions,

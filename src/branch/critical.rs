@@ -131,6 +131,121 @@ fn counts_of(ev: &[(f64, f64)], so: &SweepOptions) -> (usize, usize) {
     (real, cplx)
 }
 
+/// The points of one curve with their stability, the stability changes
+/// between them (into `changes`) located exactly.
+#[inline(never)]
+fn curve_points(
+    pb: &Problem,
+    so: &SweepOptions,
+    s: &Seg,
+    num: usize,
+    changes: &mut Vec<StabilityChange>,
+) -> Vec<BranchPoint> {
+    let mut pts: Vec<BranchPoint> = Vec::new();
+    let mut prev: Option<(Vector6<f64>, Vector6<f64>, (usize, usize), BranchPoint, u8)> = None;
+    // the segment's points, with midpoints added where a pair of stability
+    // changes could hide between two points of equal counts (depth <= 3)
+    let mut todo: Vec<(Vector6<f64>, Vector6<f64>, u8)> = s
+        .pts
+        .iter()
+        .zip(&s.tans)
+        .rev()
+        .map(|(y, t)| (*y, *t, 0))
+        .collect();
+    while let Some((y, t, depth)) = todo.pop() {
+        let (y, t) = (&y, &t);
+        let (_, bp) = report_of(pb, so, y);
+        let c = if bp.eigenvalues.is_empty() {
+            (5, 0)
+        } else {
+            counts_of(&bp.eigenvalues, so)
+        };
+        if let Some((yp, tp, cp, bpp, dp)) = &prev {
+            // trial points on hyperplanes across the chord: each meets this
+            // piece of curve once, even where it bends (next to a fold tip)
+            let chord = scale(y) - scale(yp);
+            let len = chord.norm();
+            let u = chord / len;
+            let d = depth.max(*dp);
+            if *cp == c
+                && d < 3
+                && len > 0.1
+                && may_hide_change(&bpp.eigenvalues, &bp.eigenvalues, len)
+            {
+                let mid = pb
+                    .point_at(yp, &u, 0.5 * len)
+                    .and_then(|ym| pb.tangent(&ym, tp).map(|tm| (ym, tm)));
+                if let Some((ym, tm)) = mid {
+                    todo.push((*y, *t, depth));
+                    todo.push((ym, tm, d + 1));
+                    continue;
+                }
+            }
+            // Every change between the two points, in order: with long steps two
+            // can fall between points (a Hopf and a real crossing 0.02 deg apart).
+            let (mut ya, mut ca, mut from) = (*yp, *cp, bpp.stability);
+            for _ in 0..6 {
+                if ca == c {
+                    break;
+                }
+                let chord = scale(y) - scale(&ya);
+                let len = chord.norm();
+                let c0 = ca;
+                let Some(ym) = pb.bisect_along(&ya, &(chord / len), len, &mut |ym| {
+                    counts(pb, so, ym).map(|cm| cm != c0)
+                }) else {
+                    break;
+                };
+                let cm = counts(pb, so, &ym);
+                if cm == Some(c0) {
+                    break; // the bisection found no change (its fallback point)
+                }
+                let (rep, mut bpm) = report_of(pb, so, &ym);
+                let kind = if cm.map(|cm| cm.0 != c0.0).unwrap_or(c.0 != c0.0) {
+                    StabilityChangeKind::RealEigenvalue
+                } else {
+                    StabilityChangeKind::Hopf
+                };
+                let freq = (kind == StabilityChangeKind::Hopf).then(|| {
+                    bpm.eigenvalues
+                        .iter()
+                        .filter(|z| z.1.abs() > 1e-9)
+                        .min_by(|a, b| a.0.abs().total_cmp(&b.0.abs()))
+                        .map(|z| z.1.abs())
+                        .unwrap_or(f64::NAN)
+                });
+                // the last change ends in the end point's class (the point just
+                // past a crossing has an eigenvalue at zero, to rounding)
+                let last = cm.is_none_or(|cm| cm == c);
+                if last {
+                    bpm.stability = bp.stability;
+                }
+                changes.push(StabilityChange {
+                    curve: num,
+                    control_deg: ym[5] / DEG,
+                    kind,
+                    from,
+                    to: bpm.stability,
+                    frequency_radps: freq,
+                    state: rep,
+                });
+                from = bpm.stability;
+                pts.push(bpm);
+                let rest = (scale(y) - scale(&ym)).norm();
+                match (last, cm) {
+                    (false, Some(cm)) if rest > 1e-9 => {
+                        (ya, ca) = (ym, cm);
+                    }
+                    _ => break,
+                }
+            }
+        }
+        prev = Some((*y, *t, c, bp.clone(), depth));
+        pts.push(bp);
+    }
+    pts
+}
+
 /// Eigenvalue real parts (1/s) within this much per scaled unit of curve
 /// length of zero, or a pair this close to merging or splitting on the real
 /// axis right of -it, make an interval of equal counts worth halving.
@@ -313,114 +428,12 @@ pub(super) fn analyse(
     // points with stability, transitions refined
     let mut branches = Vec::new();
     for &i in &order {
-        let s = &segs[i];
         let num = number_of[i];
-        let mut pts: Vec<BranchPoint> = Vec::new();
-        let mut prev: Option<(Vector6<f64>, Vector6<f64>, (usize, usize), BranchPoint, u8)> = None;
-        // the segment's points, with midpoints added where a pair of stability
-        // changes could hide between two points of equal counts (depth <= 3)
-        let mut todo: Vec<(Vector6<f64>, Vector6<f64>, u8)> = s
-            .pts
-            .iter()
-            .zip(&s.tans)
-            .rev()
-            .map(|(y, t)| (*y, *t, 0))
-            .collect();
-        while let Some((y, t, depth)) = todo.pop() {
-            let (y, t) = (&y, &t);
-            let (_, bp) = report_of(pb, so, y);
-            let c = if bp.eigenvalues.is_empty() {
-                (5, 0)
-            } else {
-                counts_of(&bp.eigenvalues, so)
-            };
-            if let Some((yp, tp, cp, bpp, dp)) = &prev {
-                // trial points on hyperplanes across the chord: each meets this
-                // piece of curve once, even where it bends (next to a fold tip)
-                let chord = scale(y) - scale(yp);
-                let len = chord.norm();
-                let u = chord / len;
-                let d = depth.max(*dp);
-                if *cp == c
-                    && d < 3
-                    && len > 0.1
-                    && may_hide_change(&bpp.eigenvalues, &bp.eigenvalues, len)
-                {
-                    let mid = pb
-                        .point_at(yp, &u, 0.5 * len)
-                        .and_then(|ym| pb.tangent(&ym, tp).map(|tm| (ym, tm)));
-                    if let Some((ym, tm)) = mid {
-                        todo.push((*y, *t, depth));
-                        todo.push((ym, tm, d + 1));
-                        continue;
-                    }
-                }
-                // Every change between the two points, in order: with long steps two
-                // can fall between points (a Hopf and a real crossing 0.02 deg apart).
-                let (mut ya, mut ca, mut from) = (*yp, *cp, bpp.stability);
-                for _ in 0..6 {
-                    if ca == c {
-                        break;
-                    }
-                    let chord = scale(y) - scale(&ya);
-                    let len = chord.norm();
-                    let c0 = ca;
-                    let Some(ym) = pb.bisect_along(&ya, &(chord / len), len, &mut |ym| {
-                        counts(pb, so, ym).map(|cm| cm != c0)
-                    }) else {
-                        break;
-                    };
-                    let cm = counts(pb, so, &ym);
-                    if cm == Some(c0) {
-                        break; // the bisection found no change (its fallback point)
-                    }
-                    let (rep, mut bpm) = report_of(pb, so, &ym);
-                    let kind = if cm.map(|cm| cm.0 != c0.0).unwrap_or(c.0 != c0.0) {
-                        StabilityChangeKind::RealEigenvalue
-                    } else {
-                        StabilityChangeKind::Hopf
-                    };
-                    let freq = (kind == StabilityChangeKind::Hopf).then(|| {
-                        bpm.eigenvalues
-                            .iter()
-                            .filter(|z| z.1.abs() > 1e-9)
-                            .min_by(|a, b| a.0.abs().total_cmp(&b.0.abs()))
-                            .map(|z| z.1.abs())
-                            .unwrap_or(f64::NAN)
-                    });
-                    // the last change ends in the end point's class (the point just
-                    // past a crossing has an eigenvalue at zero, to rounding)
-                    let last = cm.is_none_or(|cm| cm == c);
-                    if last {
-                        bpm.stability = bp.stability;
-                    }
-                    crit.stability_changes.push(StabilityChange {
-                        curve: num,
-                        control_deg: ym[5] / DEG,
-                        kind,
-                        from,
-                        to: bpm.stability,
-                        frequency_radps: freq,
-                        state: rep,
-                    });
-                    from = bpm.stability;
-                    pts.push(bpm);
-                    let rest = (scale(y) - scale(&ym)).norm();
-                    match (last, cm) {
-                        (false, Some(cm)) if rest > 1e-9 => {
-                            (ya, ca) = (ym, cm);
-                        }
-                        _ => break,
-                    }
-                }
-            }
-            prev = Some((*y, *t, c, bp.clone(), depth));
-            pts.push(bp);
-        }
+        let points = curve_points(pb, so, &segs[i], num, &mut crit.stability_changes);
         branches.push(Branch {
             number: num,
             basic: Some(i) == basic_idx,
-            points: pts,
+            points,
         });
     }
 

@@ -76,6 +76,26 @@ pub fn eigenvalues_from(
 /// A 5x5 matrix, rows first.
 type Mat5 = [[f64; 5]; 5];
 
+/// [`eigenvalues_from`] for a state close to one whose eigenvalues `near` are
+/// known (the previous point of a continuation path): [`eig5_near`].
+pub fn eigenvalues_from_near(
+    src: &CoeffSource,
+    opts: &ModelOptions,
+    x: &State5,
+    u: &Controls,
+    so: &StabilityOptions,
+    near: &[(f64, f64)],
+) -> Option<Vec<(f64, f64)>> {
+    let kind = if so.paper_matrix {
+        JacobianKind::Paper
+    } else {
+        JacobianKind::Exact
+    };
+    let (c, d) = src.coeffs_with_slopes(x.alpha);
+    let a = jacobian_at(src.model, opts, &c, &d, x, u, kind);
+    eig5_near(&a, near)
+}
+
 /// Eigenvalues of a 5x5 matrix, sorted by real part descending (conjugate
 /// pairs: positive imaginary part first). None when an entry is not finite.
 pub fn eig5(a: &Mat5) -> Option<Vec<(f64, f64)>> {
@@ -84,14 +104,40 @@ pub fn eig5(a: &Mat5) -> Option<Vec<(f64, f64)>> {
 
 /// [`eig5`] without allocating: the five eigenvalues in the same order.
 pub fn eig5_array(a: &Mat5) -> Option<[(f64, f64); 5]> {
-    eig5_guided(a, &[])
+    let amax = checked_amax(a)?;
+    let mut ev = qr_or_schur(a, amax, &[])?;
+    sort_desc(&mut ev);
+    Some(ev)
 }
 
-/// [`eig5`] and [`eig5_near`]: QR iteration (shifted first by the guesses, if
-/// any), nalgebra's Schur decomposition where it does not converge.
-fn eig5_guided(a: &Mat5, near: &[(f64, f64)]) -> Option<[(f64, f64); 5]> {
-    // the largest magnitude, and a sum that is not finite when an entry is not
-    // (or when it overflows)
+/// [`eig5_near`] without allocating.
+pub fn eig5_near_array(a: &Mat5, near: &[(f64, f64)]) -> Option<[(f64, f64); 5]> {
+    let amax = checked_amax(a)?;
+    let mut ev = match newton5(a, amax, near) {
+        Some(ev) => ev,
+        None => qr_or_schur(a, amax, near)?,
+    };
+    sort_desc(&mut ev);
+    Some(ev)
+}
+
+/// [`eig5`] for a matrix close to one whose eigenvalues `near` are known, as
+/// [`eig5`] returned them (e.g. the previous point of a continuation path): each
+/// eigenvalue is found by Newton's method on det(A - z I) (Hyman's method on the
+/// Hessenberg form, deflated by the ones already found) from its neighbour in
+/// `near`, about 3 evaluations each instead of about 10 QR sweeps in all. Where
+/// that is not clearly right (no convergence, two eigenvalues within 1e-6 |A| of
+/// each other, a nearly real complex pair, the trace not matched, a tiny
+/// subdiagonal), or `near` does not hold 5 eigenvalues, it is [`eig5`] (with
+/// `near` as first shifts). Same results to rounding; None when an entry of `a`
+/// is not finite.
+pub fn eig5_near(a: &Mat5, near: &[(f64, f64)]) -> Option<Vec<(f64, f64)>> {
+    eig5_near_array(a, near).map(|ev| ev.to_vec())
+}
+
+/// The largest entry magnitude of `a`; None when an entry is not finite.
+fn checked_amax(a: &Mat5) -> Option<f64> {
+    // a sum that is not finite when an entry is not (or when it overflows)
     let (mut amax, mut sum) = (0.0f64, 0.0f64);
     for v in a.iter().flatten() {
         amax = amax.max(v.abs());
@@ -100,12 +146,17 @@ fn eig5_guided(a: &Mat5, near: &[(f64, f64)]) -> Option<[(f64, f64); 5]> {
     if !sum.is_finite() && a.iter().flatten().any(|v| !v.is_finite()) {
         return None;
     }
-    let mut ev = match hqr5(a, amax, near) {
-        Some((ev, _)) => ev,
-        None => schur5(a)?,
-    };
-    sort_desc(&mut ev);
-    Some(ev)
+    Some(amax)
+}
+
+/// Unsorted eigenvalues of a finite matrix: QR iteration (the first sweep of each
+/// block shifted by the guesses `near`, if any), nalgebra's Schur decomposition
+/// where it does not converge.
+fn qr_or_schur(a: &Mat5, amax: f64, near: &[(f64, f64)]) -> Option<[(f64, f64); 5]> {
+    match hqr5(a, amax, near) {
+        Some((ev, _)) => Some(ev),
+        None => schur5(a),
+    }
 }
 
 /// Sort eigenvalues by real part descending, then imaginary part descending.
@@ -250,6 +301,191 @@ fn hqr5(a0: &Mat5, amax: f64, near: &[(f64, f64)]) -> Option<([(f64, f64); 5], u
         *o = (r * inv, im * inv);
     }
     Some((out, sweeps))
+}
+
+/// Newton iterations allowed per eigenvalue in [`newton5`].
+const MAX_NEWTON: usize = 12;
+
+/// The eigenvalues of [`eig5_near`] by Newton's method from `near`; None where
+/// [`eig5_near`] falls back to the QR iteration.
+fn newton5(a0: &Mat5, amax: f64, near: &[(f64, f64)]) -> Option<[(f64, f64); 5]> {
+    if amax == 0.0 || near.len() != 5 {
+        return None;
+    }
+    let (s, inv) = pow2_scale(amax);
+    let mut h = [[0.0f64; 5]; 5];
+    for (hr, ar) in h.iter_mut().zip(a0) {
+        for (x, y) in hr.iter_mut().zip(ar) {
+            *x = y * s;
+        }
+    }
+    hessenberg(&mut h);
+    // Hyman's method divides by the subdiagonal (the largest entry is in [1, 2))
+    let mut isub = [0.0f64; 4];
+    for (k, d) in isub.iter_mut().enumerate() {
+        let x = h[k + 1][k];
+        if x.abs() <= 1e-8 {
+            return None;
+        }
+        *d = 1.0 / x;
+    }
+    let mut found = [(0.0f64, 0.0f64); 5];
+    let mut nf = 0;
+    for &(re, im) in near {
+        if !(re.is_finite() && im.is_finite()) {
+            return None;
+        }
+        if im < 0.0 {
+            continue;
+        }
+        if im == 0.0 {
+            if nf >= 5 {
+                return None;
+            }
+            found[nf] = (newton_real(&h, &isub, re * s, &found[..nf])?, 0.0);
+            nf += 1;
+        } else {
+            if nf >= 4 {
+                return None;
+            }
+            let z = newton_complex(&h, &isub, (re * s, im * s), &found[..nf])?;
+            // a nearly real pair: leave it to the QR iteration
+            if z.1.abs() <= 1e-6 {
+                return None;
+            }
+            found[nf] = (z.0, z.1.abs());
+            found[nf + 1] = (z.0, -z.1.abs());
+            nf += 2;
+        }
+    }
+    if nf != 5 {
+        return None;
+    }
+    // all five, apart, and their sum the trace
+    let mut tr = 0.0;
+    let mut sum = 0.0;
+    for (k, z) in found.iter().enumerate() {
+        tr += h[k][k];
+        sum += z.0;
+        for w in &found[k + 1..] {
+            if (z.0 - w.0).abs() + (z.1 - w.1).abs() < 1e-6 {
+                return None;
+            }
+        }
+    }
+    // (false for a NaN)
+    let trace_matched = (sum - tr).abs() <= 1e-11;
+    if !trace_matched {
+        return None;
+    }
+    for z in found.iter_mut() {
+        *z = (z.0 * inv, z.1 * inv);
+    }
+    Some(found)
+}
+
+/// A real zero of det(H - z I) other than the `found` ones, by Newton's method
+/// from `z`; None when it does not converge.
+fn newton_real(h: &Mat5, isub: &[f64; 4], mut z: f64, found: &[(f64, f64)]) -> Option<f64> {
+    for _ in 0..MAX_NEWTON {
+        // Hyman: x with (H - z I) x = r e1, x4 = 1, and its z-derivative dx
+        let mut x = [0.0f64; 5];
+        let mut dx = [0.0f64; 5];
+        x[4] = 1.0;
+        for k in (0..4).rev() {
+            let row = &h[k + 1];
+            let (mut sx, mut sd) = (
+                (row[k + 1] - z) * x[k + 1],
+                (row[k + 1] - z) * dx[k + 1] - x[k + 1],
+            );
+            for j in k + 2..5 {
+                sx += row[j] * x[j];
+                sd += row[j] * dx[j];
+            }
+            x[k] = -sx * isub[k];
+            dx[k] = -sd * isub[k];
+        }
+        let (mut r, mut dr) = ((h[0][0] - z) * x[0], (h[0][0] - z) * dx[0] - x[0]);
+        for j in 1..5 {
+            r += h[0][j] * x[j];
+            dr += h[0][j] * dx[j];
+        }
+        // d/dz log of det / prod (z - found)
+        let mut g = dr / r;
+        for w in found {
+            let (pr, pi) = (z - w.0, -w.1);
+            g -= pr / (pr * pr + pi * pi);
+        }
+        let step = 1.0 / g;
+        if !step.is_finite() {
+            return None;
+        }
+        z -= step;
+        if step.abs() <= 1e-10 {
+            return Some(z);
+        }
+    }
+    None
+}
+
+/// A complex zero of det(H - z I) other than the `found` ones, by Newton's method
+/// from `z`; None when it does not converge.
+fn newton_complex(
+    h: &Mat5,
+    isub: &[f64; 4],
+    z: (f64, f64),
+    found: &[(f64, f64)],
+) -> Option<(f64, f64)> {
+    let mul = |a: (f64, f64), b: (f64, f64)| (a.0 * b.0 - a.1 * b.1, a.0 * b.1 + a.1 * b.0);
+    let (mut zr, mut zi) = z;
+    for _ in 0..MAX_NEWTON {
+        let mut x = [(0.0f64, 0.0f64); 5];
+        let mut dx = [(0.0f64, 0.0f64); 5];
+        x[4] = (1.0, 0.0);
+        for k in (0..4).rev() {
+            let row = &h[k + 1];
+            let d = (row[k + 1] - zr, -zi);
+            let mut sx = mul(d, x[k + 1]);
+            let t = mul(d, dx[k + 1]);
+            let mut sd = (t.0 - x[k + 1].0, t.1 - x[k + 1].1);
+            for j in k + 2..5 {
+                sx = (sx.0 + row[j] * x[j].0, sx.1 + row[j] * x[j].1);
+                sd = (sd.0 + row[j] * dx[j].0, sd.1 + row[j] * dx[j].1);
+            }
+            x[k] = (-sx.0 * isub[k], -sx.1 * isub[k]);
+            dx[k] = (-sd.0 * isub[k], -sd.1 * isub[k]);
+        }
+        let d = (h[0][0] - zr, -zi);
+        let mut r = mul(d, x[0]);
+        let t = mul(d, dx[0]);
+        let mut dr = (t.0 - x[0].0, t.1 - x[0].1);
+        for j in 1..5 {
+            r = (r.0 + h[0][j] * x[j].0, r.1 + h[0][j] * x[j].1);
+            dr = (dr.0 + h[0][j] * dx[j].0, dr.1 + h[0][j] * dx[j].1);
+        }
+        // g = dr / r - sum 1 / (z - w), over the found ones and their conjugates
+        let rr = r.0 * r.0 + r.1 * r.1;
+        let mut g = (
+            (dr.0 * r.0 + dr.1 * r.1) / rr,
+            (dr.1 * r.0 - dr.0 * r.1) / rr,
+        );
+        for w in found {
+            let (pr, pi) = (zr - w.0, zi - w.1);
+            let q = pr * pr + pi * pi;
+            g = (g.0 - pr / q, g.1 + pi / q);
+        }
+        let gg = g.0 * g.0 + g.1 * g.1;
+        let step = (g.0 / gg, -g.1 / gg);
+        if !(step.0.is_finite() && step.1.is_finite()) {
+            return None;
+        }
+        zr -= step.0;
+        zi -= step.1;
+        if step.0.abs() + step.1.abs() <= 1e-10 {
+            return Some((zr, zi));
+        }
+    }
+    None
 }
 
 /// Householder reduction of `h` to upper Hessenberg form (a similarity).
@@ -949,7 +1185,7 @@ mod tests {
     }
 
     /// Backward error of an eigenvalue: the smallest singular value of A - z I over |A|_F.
-    fn backward_error(a: &Mat5, z: (f64, f64)) -> f64 {
+    pub(crate) fn backward_error(a: &Mat5, z: (f64, f64)) -> f64 {
         use nalgebra::Complex;
         let m = nalgebra::Matrix5::from_fn(|i, j| {
             Complex::new(
@@ -1378,5 +1614,159 @@ mod tests {
             ev[1..].iter().all(|z| z.0.abs() < 1e-300 && z.1 == 0.0),
             "{ev:?}"
         );
+    }
+
+    /// The stability matrices along the branches of the W2/W3-like sweeps of both
+    /// presets, each with the eigenvalues of the previous point of its branch.
+    fn path_matrices() -> Vec<(Mat5, Vec<(f64, f64)>)> {
+        let mut out = Vec::new();
+        for name in ["paper-fighter", "f16"] {
+            let ac = crate::parse_aircraft(crate::presets::preset(name).unwrap()).unwrap();
+            let po = crate::pss::PssOptions {
+                alpha_range_deg: ac.alpha_range_deg,
+                ..Default::default()
+            };
+            let so = crate::branch::SweepOptions {
+                pss: po,
+                ..Default::default()
+            };
+            for qr in [false, true] {
+                let mo = ModelOptions {
+                    qr_term: qr,
+                    ..Default::default()
+                };
+                for de in [-2.8, 4.0, -10.8] {
+                    let u0 = Controls::from_deg(de, 0.0, 0.0);
+                    let r = crate::branch::sweep(&ac.model, &mo, &u0, &so).unwrap();
+                    for b in &r.branches {
+                        for w in b.points.windows(2) {
+                            let u = Controls::from_deg(de, w[1].control_deg, 0.0);
+                            let a = crate::model::equations::jacobian(
+                                &ac.model,
+                                &mo,
+                                &w[1].state,
+                                &u,
+                                JacobianKind::Exact,
+                            );
+                            out.push((a, w[0].eigenvalues.clone()));
+                        }
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn eig5_near_agrees_with_eig5_along_sweep_paths() {
+        let so = StabilityOptions::default();
+        let (mut n, mut by_newton) = (0, 0);
+        let mut worst: f64 = 0.0;
+        for (k, (a, near)) in path_matrices().iter().enumerate() {
+            let ev = eig5_near(a, near).unwrap();
+            let reference = eig5_array(a).unwrap();
+            let what = format!("path matrix {k}");
+            worst = worst.max(compare(a, &ev, &reference, 1e-10, &what));
+            compare(a, &ev, &eig5_schur(a).unwrap(), 1e-10, &what);
+            assert_eq!(classify(&ev, &so), classify(&reference, &so), "{what}");
+            for z in &ev {
+                assert!(backward_error(a, *z) <= 1e-13, "{what}: {ev:?}");
+            }
+            if newton5(a, amax_of(a), near).is_some() {
+                by_newton += 1;
+            }
+            n += 1;
+        }
+        println!("{n} path matrices, {by_newton} by Newton, worst simple eigenvalue {worst:e} |A|");
+        assert!(
+            n > 10000 && by_newton as f64 > 0.98 * n as f64,
+            "{n} {by_newton}"
+        );
+        assert!(worst <= 1e-12);
+    }
+
+    #[test]
+    fn eig5_near_with_poor_or_bad_guesses_is_eig5() {
+        let mut rnd = crate::testutil::uniform(99);
+        let mut st = Stats::default();
+        let mut by_newton = 0;
+        let mut n = 0;
+        let mut run = |a: &Mat5, near: &[(f64, f64)], st: &mut Stats, what: &str| {
+            let ev = eig5_near(a, near).unwrap();
+            let reference = check(a, st, what);
+            compare(a, &ev, &reference, 1e-10, what);
+            for w in ev.windows(2) {
+                assert!(w[0].0 >= w[1].0, "{what}: not sorted: {ev:?}");
+            }
+            for z in &ev {
+                assert!(
+                    z.1 == 0.0 || ev.iter().any(|w| w.0 == z.0 && w.1 == -z.1),
+                    "{what}: {ev:?}"
+                );
+                if fro(a) > 0.0 {
+                    assert!(backward_error(a, *z) <= 1e-13, "{what}: {ev:?}");
+                }
+            }
+            n += 1;
+            if newton5(a, amax_of(a), near).is_some() {
+                by_newton += 1;
+            }
+        };
+        for case in 0..400 {
+            let a = random_matrix(&mut rnd, if case % 2 == 0 { 1.0 } else { 30.0 });
+            // guesses: the eigenvalues of a perturbed matrix
+            for eps in [1e-8, 1e-4, 1e-2, 0.3, 3.0] {
+                let mut b = a;
+                for v in b.iter_mut().flatten() {
+                    *v += eps * rnd();
+                }
+                let near = eig5(&b).unwrap();
+                run(&a, &near, &mut st, &format!("case {case} eps {eps}"));
+            }
+            // bad guesses
+            let ev = eig5(&a).unwrap();
+            let bad: [&[(f64, f64)]; 7] = [
+                &[],
+                &ev[..3],
+                &[ev.as_slice(), ev.as_slice()].concat(),
+                &[(0.0, 0.0); 5],
+                &[(f64::NAN, 0.0); 5],
+                &[
+                    (1e300, 1e300),
+                    (1e300, -1e300),
+                    (-1e300, 0.0),
+                    (0.0, 1e-300),
+                    (0.0, -1e-300),
+                ],
+                &[ev[0], ev[0], ev[0], ev[0], ev[0]],
+            ];
+            for (k, near) in bad.iter().enumerate() {
+                run(&a, near, &mut st, &format!("case {case} bad guess {k}"));
+            }
+        }
+        // hard matrices with their exact eigenvalues as guesses
+        let mut t = [[0.0; 5]; 5];
+        for i in 0..5 {
+            t[i][i] = [1.0, 1.0, 1.0 + 1e-9, -2.0, 0.0][i];
+        }
+        t[0][1] = 1.0;
+        for rep in 0..50 {
+            let a = rotated(&mut rnd, &t);
+            let near = [(1.0, 0.0), (1.0, 0.0), (1.0, 0.0), (0.0, 0.0), (-2.0, 0.0)];
+            run(&a, &near, &mut st, &format!("defective {rep}"));
+            let mut z = [[0.0; 5]; 5];
+            z[rep % 5] = random_matrix(&mut rnd, 1.0)[0];
+            run(&z, &near, &mut st, &format!("zero rows {rep}"));
+        }
+        let a = [[0.0; 5]; 5];
+        assert_eq!(
+            eig5_near(&a, &[(1.0, 0.0); 5]).unwrap(),
+            vec![(0.0, 0.0); 5]
+        );
+        let mut a = random_matrix(&mut rnd, 1.0);
+        a[1][2] = f64::NAN;
+        assert!(eig5_near(&a, &[(1.0, 0.0); 5]).is_none());
+        println!("{n} matrices, {by_newton} by Newton: {st:?}");
+        assert!(by_newton > n / 3, "{n} {by_newton}");
     }
 }

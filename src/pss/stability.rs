@@ -160,8 +160,20 @@ fn qr_or_schur(a: &Mat5, amax: f64, near: &[(f64, f64)]) -> Option<[(f64, f64); 
 }
 
 /// Sort eigenvalues by real part descending, then imaginary part descending.
+/// (A stable insertion sort: the order `sort_by` gives, without its general driver.)
 fn sort_desc(v: &mut [(f64, f64)]) {
-    crate::sort::sort_by(v, |x, y| y.0.total_cmp(&x.0).then(y.1.total_cmp(&x.1)));
+    let before = |x: &(f64, f64), y: &(f64, f64)| {
+        y.0.total_cmp(&x.0).then(y.1.total_cmp(&x.1)) == std::cmp::Ordering::Less
+    };
+    for i in 1..v.len() {
+        let x = v[i];
+        let mut j = i;
+        while j > 0 && before(&x, &v[j - 1]) {
+            v[j] = v[j - 1];
+            j -= 1;
+        }
+        v[j] = x;
+    }
 }
 
 /// [`eig5`] by nalgebra's Schur decomposition (also computes the Schur vectors).
@@ -224,6 +236,7 @@ fn hqr5(a0: &Mat5, amax: f64, near: &[(f64, f64)]) -> Option<([(f64, f64); 5], u
     hessenberg(&mut h);
     // guesses, scaled, with "already found" flags
     let mut guess = [(0.0f64, 0.0f64, true); 5];
+    let guided = !near.is_empty();
     // (a conjugate pair is one guess, by its member with im > 0)
     for (g, z) in guess.iter_mut().zip(near.iter().filter(|z| z.1 >= 0.0)) {
         if z.0.is_finite() && z.1.is_finite() {
@@ -261,7 +274,7 @@ fn hqr5(a0: &Mat5, amax: f64, near: &[(f64, f64)]) -> Option<([(f64, f64); 5], u
             }
             its += 1;
             sweeps += 1;
-            let shifts = if its <= GUESS_SWEEPS {
+            let shifts = if guided && its <= GUESS_SWEEPS {
                 guess_shifts(&guess)
             } else {
                 None
@@ -275,7 +288,9 @@ fn hqr5(a0: &Mat5, amax: f64, near: &[(f64, f64)]) -> Option<([(f64, f64); 5], u
         if l == i {
             wr[i] = h[i][i];
             wi[i] = 0.0;
-            mark_found(&mut guess, wr[i], 0.0);
+            if guided {
+                mark_found(&mut guess, wr[i], 0.0);
+            }
         } else {
             let (a, b, c, d) = (h[i - 1][i - 1], h[i - 1][i], h[i][i - 1], h[i][i]);
             let (r1, i1, r2, i2) = lanv2(a, b, c, d);
@@ -283,9 +298,11 @@ fn hqr5(a0: &Mat5, amax: f64, near: &[(f64, f64)]) -> Option<([(f64, f64); 5], u
             wi[i - 1] = i1;
             wr[i] = r2;
             wi[i] = i2;
-            mark_found(&mut guess, r1, i1);
-            if i2 == 0.0 {
-                mark_found(&mut guess, r2, 0.0);
+            if guided {
+                mark_found(&mut guess, r1, i1);
+                if i2 == 0.0 {
+                    mark_found(&mut guess, r2, 0.0);
+                }
             }
         }
         if l == 0 {

@@ -105,8 +105,31 @@ pub fn eig5(a: &Mat5) -> Option<Vec<(f64, f64)>> {
 /// [`eig5`] without allocating: the five eigenvalues in the same order.
 pub fn eig5_array(a: &Mat5) -> Option<[(f64, f64); 5]> {
     let amax = checked_amax(a)?;
-    let mut ev = qr_or_schur(a, amax, &[])?;
+    let mut ev = match rough_then_newton(a, amax) {
+        Some(ev) => ev,
+        None => qr_or_schur(a, amax, &[])?,
+    };
     sort_desc(&mut ev);
+    Some(ev)
+}
+
+/// Relative size of the subdiagonal entries the first, rough QR iteration of
+/// [`eig5`] drops.
+const LOOSE: f64 = 5e-2;
+
+/// Unsorted eigenvalues of a finite matrix by a rough QR iteration (deflating at
+/// [`LOOSE`]) polished by Newton's method ([`newton_hess`]); None where the
+/// Newton step does not accept them.
+fn rough_then_newton(a: &Mat5, amax: f64) -> Option<[(f64, f64); 5]> {
+    if amax == 0.0 {
+        return Some([(0.0, 0.0); 5]);
+    }
+    let (h, _, inv) = scaled_hessenberg(a, amax);
+    let (rough, _) = qr_hess(h, &[], 1.0, LOOSE)?;
+    let mut ev = newton_hess(&h, &rough, 1.0)?;
+    for z in ev.iter_mut() {
+        *z = (z.0 * inv, z.1 * inv);
+    }
     Some(ev)
 }
 
@@ -226,6 +249,17 @@ fn hqr5(a0: &Mat5, amax: f64, near: &[(f64, f64)]) -> Option<([(f64, f64); 5], u
     if amax == 0.0 {
         return Some(([(0.0, 0.0); 5], 0));
     }
+    let (h, s, inv) = scaled_hessenberg(a0, amax);
+    let (mut ev, sweeps) = qr_hess(h, near, s, 0.0)?;
+    for z in ev.iter_mut() {
+        *z = (z.0 * inv, z.1 * inv);
+    }
+    Some((ev, sweeps))
+}
+
+/// The Hessenberg form of `a0` scaled by a power of two `s` (largest entry of `a0`,
+/// `amax` > 0, to [1, 2)), `s`, and `1 / s`.
+fn scaled_hessenberg(a0: &Mat5, amax: f64) -> (Mat5, f64, f64) {
     let (s, inv) = pow2_scale(amax);
     let mut h = [[0.0f64; 5]; 5];
     for (hr, ar) in h.iter_mut().zip(a0) {
@@ -234,6 +268,20 @@ fn hqr5(a0: &Mat5, amax: f64, near: &[(f64, f64)]) -> Option<([(f64, f64); 5], u
         }
     }
     hessenberg(&mut h);
+    (h, s, inv)
+}
+
+/// The QR iteration of [`hqr5`] on the Hessenberg matrix `h`: its eigenvalues
+/// and the number of sweeps; `near` scaled by `s` gives the first shifts. With
+/// `loose` > 0 a subdiagonal entry is also dropped when it is below `loose`
+/// times its diagonal neighbours: eigenvalues to about that relative accuracy, as
+/// starting points for Newton's method.
+fn qr_hess(
+    mut h: Mat5,
+    near: &[(f64, f64)],
+    s: f64,
+    loose: f64,
+) -> Option<([(f64, f64); 5], usize)> {
     // guesses, scaled, with "already found" flags
     let mut guess = [(0.0f64, 0.0f64, true); 5];
     let guided = !near.is_empty();
@@ -258,6 +306,11 @@ fn hqr5(a0: &Mat5, amax: f64, near: &[(f64, f64)]) -> Option<([(f64, f64); 5], u
             let mut k = i;
             while k > l {
                 if subdiag_negligible(&h, k, ulp, smlnum) {
+                    break;
+                }
+                if loose > 0.0
+                    && h[k][k - 1].abs() <= loose * (h[k - 1][k - 1].abs() + h[k][k].abs())
+                {
                     break;
                 }
                 k -= 1;
@@ -315,7 +368,7 @@ fn hqr5(a0: &Mat5, amax: f64, near: &[(f64, f64)]) -> Option<([(f64, f64); 5], u
         if !(r.is_finite() && im.is_finite()) {
             return None;
         }
-        *o = (r * inv, im * inv);
+        *o = (*r, *im);
     }
     Some((out, sweeps))
 }
@@ -329,14 +382,20 @@ fn newton5(a0: &Mat5, amax: f64, near: &[(f64, f64)]) -> Option<[(f64, f64); 5]>
     if amax == 0.0 || near.len() != 5 {
         return None;
     }
-    let (s, inv) = pow2_scale(amax);
-    let mut h = [[0.0f64; 5]; 5];
-    for (hr, ar) in h.iter_mut().zip(a0) {
-        for (x, y) in hr.iter_mut().zip(ar) {
-            *x = y * s;
-        }
+    let (h, s, inv) = scaled_hessenberg(a0, amax);
+    let mut ev = newton_hess(&h, near, s)?;
+    for z in ev.iter_mut() {
+        *z = (z.0 * inv, z.1 * inv);
     }
-    hessenberg(&mut h);
+    Some(ev)
+}
+
+/// [`newton5`] on the Hessenberg matrix `h` (scaled by `s`), from `near` scaled by
+/// `s`: the eigenvalues of `h`.
+fn newton_hess(h: &Mat5, near: &[(f64, f64)], s: f64) -> Option<[(f64, f64); 5]> {
+    if near.len() != 5 {
+        return None;
+    }
     // Hyman's method divides by the subdiagonal (the largest entry is in [1, 2))
     let mut isub = [0.0f64; 4];
     for (k, d) in isub.iter_mut().enumerate() {
@@ -359,13 +418,13 @@ fn newton5(a0: &Mat5, amax: f64, near: &[(f64, f64)]) -> Option<[(f64, f64); 5]>
             if nf >= 5 {
                 return None;
             }
-            found[nf] = (newton_real(&h, &isub, re * s, &found[..nf])?, 0.0);
+            found[nf] = (newton_real(h, &isub, re * s, &found[..nf])?, 0.0);
             nf += 1;
         } else {
             if nf >= 4 {
                 return None;
             }
-            let z = newton_complex(&h, &isub, (re * s, im * s), &found[..nf])?;
+            let z = newton_complex(h, &isub, (re * s, im * s), &found[..nf])?;
             // a nearly real pair: leave it to the QR iteration
             if z.1.abs() <= 1e-6 {
                 return None;
@@ -394,9 +453,6 @@ fn newton5(a0: &Mat5, amax: f64, near: &[(f64, f64)]) -> Option<[(f64, f64); 5]>
     let trace_matched = (sum - tr).abs() <= 1e-11;
     if !trace_matched {
         return None;
-    }
-    for z in found.iter_mut() {
-        *z = (z.0 * inv, z.1 * inv);
     }
     Some(found)
 }
@@ -1426,7 +1482,14 @@ mod tests {
                 assert_eq!((x.0 * f, x.1 * f), *y, "case {case}, scale 2^{k}");
             }
         }
-        println!("random: {st:?}");
+        let by_newton = (0..3000)
+            .filter(|_| {
+                let a = random_matrix(&mut rnd, 1.0);
+                rough_then_newton(&a, amax_of(&a)).is_some()
+            })
+            .count();
+        println!("random: {st:?}, {by_newton} of 3000 more by Newton");
+        assert!(by_newton > 2000, "{by_newton}");
         assert!(st.vs_old <= 1e-12 && st.vs_schur <= 1e-12, "{st:?}");
     }
 
@@ -1552,6 +1615,16 @@ mod tests {
             }
         }
         println!("hard: {st:?}");
+        // the exact-eigenvalue cases above are the QR iteration's: check that it
+        // also takes those the rough pass would hand to Newton
+        let mut rnd = crate::testutil::uniform(78);
+        for rep in 0..200 {
+            let a = rotated(&mut rnd, &diag([1.0, -1.0, 0.5, 2.0 + rep as f64, -3.0]));
+            let (ev, _) = hqr5(&a, amax_of(&a), &[]).unwrap();
+            let mut ev = ev;
+            sort_desc(&mut ev);
+            compare(&a, &eig5_array(&a).unwrap(), &ev, 1e-13, "rotated diagonal");
+        }
     }
 
     /// The stability matrices of every PSS found at a few controls of both preset aircraft.
@@ -1596,8 +1669,12 @@ mod tests {
     fn eig5_agrees_with_the_eispack_port_and_schur_on_pss_stability_matrices() {
         let so = StabilityOptions::default();
         let mut st = Stats::default();
+        let mut by_newton = 0;
         for (k, a) in pss_matrices().iter().enumerate() {
             let ev = check(a, &mut st, &format!("PSS matrix {k}"));
+            if rough_then_newton(a, amax_of(a)).is_some() {
+                by_newton += 1;
+            }
             let mut old = hqr5_eispack(a).unwrap();
             sort_desc(&mut old);
             assert_eq!(classify(&ev, &so), classify(&old, &so), "PSS matrix {k}");
@@ -1607,8 +1684,11 @@ mod tests {
                 "PSS matrix {k}"
             );
         }
-        println!("PSS: {st:?}");
-        assert!(st.n > 1000, "{st:?}");
+        println!("PSS: {st:?}, {by_newton} by Newton");
+        assert!(
+            st.n > 1000 && by_newton as f64 > 0.95 * st.n as f64,
+            "{st:?} {by_newton}"
+        );
     }
 
     #[test]

@@ -8,7 +8,7 @@
 use super::continuation::{scale, Path, Problem};
 use super::{swept_name, Branch, BranchPoint, SweepOptions};
 use crate::model::{State5, DEG};
-use crate::pss::stability::eigenvalues_from;
+use crate::pss::stability::eigenvalues_from_near;
 use crate::pss::{self, Stability};
 use crate::report::PssReport;
 use crate::Result;
@@ -95,10 +95,25 @@ struct Seg {
     end_fold: Option<usize>,
 }
 
-fn report_of(pb: &Problem, so: &SweepOptions, y: &Vector6<f64>) -> (PssReport, BranchPoint) {
+/// The PSS at y with its stability; `near`: the eigenvalues of a close point
+/// of the same curve (empty: none), from which they converge in a few steps.
+fn report_of(
+    pb: &Problem,
+    so: &SweepOptions,
+    y: &Vector6<f64>,
+    near: &[(f64, f64)],
+) -> (PssReport, BranchPoint) {
     let (x, l) = Problem::state(y);
     let u = pb.controls(l);
-    let p = pss::solve::make_pss_with(&pb.src(), pb.opts, &u, x, pb.residual(y), &so.pss.stability);
+    let p = pss::solve::make_pss_near(
+        &pb.src(),
+        pb.opts,
+        &u,
+        x,
+        pb.residual(y),
+        &so.pss.stability,
+        near,
+    );
     let bp = BranchPoint {
         control_deg: l / DEG,
         state: x,
@@ -112,9 +127,15 @@ fn report_of(pb: &Problem, so: &SweepOptions, y: &Vector6<f64>) -> (PssReport, B
 }
 
 /// (unstable real count, unstable complex count) at y.
-fn counts(pb: &Problem, so: &SweepOptions, y: &Vector6<f64>) -> Option<(usize, usize)> {
+fn counts(
+    pb: &Problem,
+    so: &SweepOptions,
+    y: &Vector6<f64>,
+    near: &[(f64, f64)],
+) -> Option<(usize, usize)> {
     let (x, l) = Problem::state(y);
-    let ev = eigenvalues_from(&pb.src(), pb.opts, &x, &pb.controls(l), &so.pss.stability)?;
+    let (u, st) = (pb.controls(l), &so.pss.stability);
+    let ev = eigenvalues_from_near(&pb.src(), pb.opts, &x, &u, st, near)?;
     Some(counts_of(&ev, so))
 }
 
@@ -154,7 +175,8 @@ fn curve_points(
         .collect();
     while let Some((y, t, depth)) = todo.pop() {
         let (y, t) = (&y, &t);
-        let (_, bp) = report_of(pb, so, y);
+        let near = prev.as_ref().map_or(&[][..], |p| &p.3.eigenvalues[..]);
+        let (_, bp) = report_of(pb, so, y, near);
         let c = if bp.eigenvalues.is_empty() {
             (5, 0)
         } else {
@@ -191,16 +213,17 @@ fn curve_points(
                 let chord = scale(y) - scale(&ya);
                 let len = chord.norm();
                 let c0 = ca;
+                let near = &bpp.eigenvalues[..];
                 let Some(ym) = pb.bisect_along(&ya, &(chord / len), len, &mut |ym| {
-                    counts(pb, so, ym).map(|cm| cm != c0)
+                    counts(pb, so, ym, near).map(|cm| cm != c0)
                 }) else {
                     break;
                 };
-                let cm = counts(pb, so, &ym);
+                let cm = counts(pb, so, &ym, near);
                 if cm == Some(c0) {
                     break; // the bisection found no change (its fallback point)
                 }
-                let (rep, mut bpm) = report_of(pb, so, &ym);
+                let (rep, mut bpm) = report_of(pb, so, &ym, near);
                 let kind = if cm.map(|cm| cm.0 != c0.0).unwrap_or(c.0 != c0.0) {
                     StabilityChangeKind::RealEigenvalue
                 } else {
@@ -445,7 +468,7 @@ pub(super) fn analyse(
         if a.is_none() && b.is_none() {
             continue; // outside the swept range
         }
-        let (rep, _) = report_of(pb, so, yf);
+        let (rep, _) = report_of(pb, so, yf, &[]);
         crit.folds.push(FoldPoint {
             control_deg: yf[5] / DEG,
             kind: *kind,
@@ -507,7 +530,7 @@ pub(super) fn analyse(
                     (curve, p.into())
                 })
                 .collect();
-            let (rep, _) = report_of(pb, so, &yf);
+            let (rep, _) = report_of(pb, so, &yf, &[]);
             crit.jumps.push(Jump {
                 control_deg: yf[5] / DEG,
                 basic_at_fold: rep,
@@ -655,7 +678,7 @@ fn closest(
         control_deg: yb[5] / DEG,
         distance: d,
         other_curve: num,
-        basic: report_of(pb, so, &yb).0,
-        other: report_of(pb, so, &yo).0,
+        basic: report_of(pb, so, &yb, &[]).0,
+        other: report_of(pb, so, &yo, &[]).0,
     })
 }

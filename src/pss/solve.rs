@@ -2,7 +2,7 @@
 
 use super::elimination::{eliminate, eliminate_pair, Elimination, Pair};
 use super::resultant::{deflated_resultant, deflated_resultant_with_t};
-use super::stability::{classify, eigenvalues_from, StabilityOptions};
+use super::stability::{classify, eigenvalues_from, eigenvalues_from_near, StabilityOptions};
 use super::Pss;
 use crate::model::equations::{jacobian_at, pss_residual_at, JacobianKind};
 use crate::model::{
@@ -563,7 +563,26 @@ pub fn make_pss_with(
     residual: f64,
     so: &StabilityOptions,
 ) -> Pss {
-    let ev = eigenvalues_from(src, mopts, &x, u, so).unwrap_or_default();
+    make_pss_near(src, mopts, u, x, residual, so, &[])
+}
+
+/// [`make_pss_with`] for a state near one whose eigenvalues `near` are known
+/// (the previous point of a curve; empty: none): [`eigenvalues_from_near`].
+pub fn make_pss_near(
+    src: &CoeffSource,
+    mopts: &ModelOptions,
+    u: &Controls,
+    x: State5,
+    residual: f64,
+    so: &StabilityOptions,
+    near: &[(f64, f64)],
+) -> Pss {
+    let ev = if near.is_empty() {
+        eigenvalues_from(src, mopts, &x, u, so)
+    } else {
+        eigenvalues_from_near(src, mopts, &x, u, so, near)
+    }
+    .unwrap_or_default();
     let (stability, potential_attractor) = if ev.is_empty() {
         (super::Stability::Divergent, false)
     } else {

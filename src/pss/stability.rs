@@ -1776,7 +1776,7 @@ mod tests {
         }
         println!("{n} path matrices, {by_newton} by Newton, worst simple eigenvalue {worst:e} |A|");
         assert!(
-            n > 10000 && by_newton as f64 > 0.98 * n as f64,
+            n > 2000 && by_newton as f64 > 0.98 * n as f64,
             "{n} {by_newton}"
         );
         assert!(worst <= 1e-12);

@@ -192,7 +192,9 @@ pub fn sweep(
     let pre = pss::solve::presample_sweep(&scan, model, mopts, &lam, &|l| pb.controls(l));
     for (&l, pre) in lam.iter().zip(pre) {
         let u = pb.controls(l);
-        sets.push(pss::solve::find_all_presampled(&scan, model, mopts, &u, &so.pss, pre)?.states);
+        let prev: &[pss::Pss] = sets.last().map_or(&[], |s: &Vec<pss::Pss>| s.as_slice());
+        let set = pss::solve::find_all_presampled(&scan, model, mopts, &u, &so.pss, pre, prev)?;
+        sets.push(set.states);
     }
     let seeds: Vec<SeedSet> = lam
         .iter()

@@ -227,7 +227,7 @@ pub fn find_all_in(
     u: &Controls,
     po: &PssOptions,
 ) -> Result<PssSet> {
-    find_all_presampled(sc, model, mopts, u, po, None)
+    find_all_presampled(sc, model, mopts, u, po, None, &[])
 }
 
 /// Samples of the scan function at one control setting, computed by the
@@ -242,8 +242,27 @@ pub(crate) struct Presampled {
     u_ref: Controls,
 }
 
+/// The PSS of `set` closest to `x` (rates in 0.1 rad/s, angles in degrees),
+/// if within one such unit: its eigenvalues start those of `x`.
+fn nearest<'a>(set: &'a [Pss], x: &State5) -> Option<&'a Pss> {
+    let d = |y: &State5| {
+        let (a, b) = (x.to_array(), y.to_array());
+        let w = [10.0, 10.0, 1.0 / DEG, 1.0 / DEG, 10.0];
+        (0..5)
+            .map(|k| ((a[k] - b[k]) * w[k]).abs())
+            .fold(0.0, f64::max)
+    };
+    set.iter()
+        .map(|p| (d(&p.state), p))
+        .filter(|(dist, _)| *dist < 1.0)
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+        .map(|(_, p)| p)
+}
+
 /// [`find_all_in`], with the scan function's samples given (they are used
-/// unless the controls are mirror symmetric).
+/// unless the controls are mirror symmetric), and the PSS of a neighbouring
+/// setting (a sweep's previous one; may be empty) whose eigenvalues start
+/// those of the PSS close to them.
 #[inline(never)]
 pub(crate) fn find_all_presampled(
     sc: &AlphaScan,
@@ -252,6 +271,7 @@ pub(crate) fn find_all_presampled(
     u: &Controls,
     po: &PssOptions,
     pre: Option<Presampled>,
+    neighbours: &[Pss],
 ) -> Result<PssSet> {
     po.validate()?;
     if !sc.matches(po) {
@@ -420,7 +440,10 @@ pub(crate) fn find_all_presampled(
     });
     let states = found
         .into_iter()
-        .map(|(x, residual)| make_pss_with(&src, mopts, u, x, residual, &po.stability))
+        .map(|(x, residual)| {
+            let near = nearest(neighbours, &x).map_or(&[][..], |n| &n.eigenvalues[..]);
+            make_pss_near(&src, mopts, u, x, residual, &po.stability, near)
+        })
         .collect();
     Ok(PssSet {
         states,
@@ -1239,7 +1262,7 @@ mod tests {
                             );
                         }
                     }
-                    let got = find_all_presampled(&sc, m, &mo, &u, &po, p).unwrap();
+                    let got = find_all_presampled(&sc, m, &mo, &u, &po, p, &[]).unwrap();
                     assert_eq!(
                         got.states.len(),
                         direct.states.len(),

@@ -159,10 +159,31 @@ impl FastCoeffs {
         Model::assemble(&v, &d, alpha)
     }
 
-    /// Values only.
+    /// Values only: the values of [`FastCoeffs::coeffs_with_slopes`] without
+    /// computing the slopes (the scan's refinement needs no more).
     #[inline]
     pub fn coeffs(&self, alpha: f64) -> Coeffs {
-        self.coeffs_with_slopes(alpha).0
+        let r = self.knots.partition_point(|k| *k < alpha);
+        if !alpha.is_finite() || self.knots.get(r) == Some(&alpha) {
+            return self.model.coeffs(alpha);
+        }
+        let row = &self.pieces[r];
+        let mut v = [0.0; NSLOTS];
+        for k in 0..NSLOTS {
+            let p = row[k];
+            v[k] = if p.s == 0.0 {
+                p.y0
+            } else {
+                p.y0 + p.s * (alpha - p.x0)
+            };
+        }
+        if !self.curve_slots.is_empty() {
+            let curves = self.model.slot_curves();
+            for &k in &self.curve_slots {
+                v[k] = curves[k].eval(alpha).0;
+            }
+        }
+        Model::assemble_values(&v, alpha)
     }
 }
 
@@ -196,7 +217,10 @@ impl<'a> CoeffSource<'a> {
 
     #[inline]
     pub fn coeffs(&self, alpha: f64) -> Coeffs {
-        self.coeffs_with_slopes(alpha).0
+        match self.fast {
+            Some(f) => f.coeffs(alpha),
+            None => self.model.coeffs(alpha),
+        }
     }
 }
 
@@ -226,6 +250,8 @@ mod tests {
                 continue; // the model's own evaluation (NaN compares unequal)
             }
             assert!(same(&v0, &v1) && same(&d0, &d1), "alpha {a}: {v0:?} {v1:?}");
+            // the values-only path gives the same values
+            assert!(same(&f.coeffs(a), &v1), "alpha {a}: values only");
         }
     }
 

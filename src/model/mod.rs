@@ -157,7 +157,27 @@ impl Model {
     /// Coefficients from the values `v` and slopes `d` of the slot curves.
     #[inline]
     pub(crate) fn assemble(v: &[f64; NSLOTS], d: &[f64; NSLOTS], alpha: f64) -> (Coeffs, Coeffs) {
-        let mk = |x: &[f64; NSLOTS]| Coeffs {
+        let mut cd = Self::from_slots(d);
+        let (dc, k, dk) = (d[21], v[22], d[22]);
+        cd.m0 = dc + k + dk * alpha;
+        let (dc, k, dk) = (d[23], v[24], d[24]);
+        cd.z0 = dc + k + dk * alpha;
+        (Self::assemble_values(v, alpha), cd)
+    }
+
+    /// The values half of [`Model::assemble`].
+    #[inline]
+    pub(crate) fn assemble_values(v: &[f64; NSLOTS], alpha: f64) -> Coeffs {
+        let mut cv = Self::from_slots(v);
+        // Totals with an explicit alpha-proportional part: f = c(a) + k(a) a.
+        cv.m0 = v[21] + v[22] * alpha;
+        cv.z0 = v[23] + v[24] * alpha;
+        cv
+    }
+
+    #[inline]
+    fn from_slots(x: &[f64; NSLOTS]) -> Coeffs {
+        Coeffs {
             l_b: x[0],
             l_p: x[1],
             l_q: x[2],
@@ -181,17 +201,7 @@ impl Model {
             y_r: x[18],
             y_da: x[19],
             y_dr: x[20],
-        };
-        let mut cv = mk(v);
-        let mut cd = mk(d);
-        // Totals with an explicit alpha-proportional part: f = c(a) + k(a) a.
-        let (c, dc, k, dk) = (v[21], d[21], v[22], d[22]);
-        cv.m0 = c + k * alpha;
-        cd.m0 = dc + k + dk * alpha;
-        let (c, dc, k, dk) = (v[23], d[23], v[24], d[24]);
-        cv.z0 = c + k * alpha;
-        cd.z0 = dc + k + dk * alpha;
-        (cv, cd)
+        }
     }
 
     /// Values and alpha-slopes of every derivative at `alpha` (radians).

@@ -1,5 +1,14 @@
 //! Stability of a PSS: eigenvalues of the linearised first five
 //! time-history equations (paper, Eq. 13) and the paper's classification.
+//!
+//! Eigenvalues of the 5x5 matrices ([`eig5`]): Householder reduction to Hessenberg
+//! form (scaled by a power of two), a rough Francis QR iteration without Schur
+//! vectors for starting points, each eigenvalue polished by Newton's method on
+//! det(H - z I) (Hyman's method, deflated by the ones already found) and the set
+//! accepted only when the five are apart and sum to the trace; otherwise the full
+//! QR iteration (LAPACK `dlahqr`), and nalgebra's Schur decomposition where that
+//! does not converge. [`eig5_near`] starts Newton from known eigenvalues of a
+//! nearby matrix instead (the previous point of a branch) and skips the QR pass.
 
 use crate::model::equations::{jacobian_at, JacobianKind};
 use crate::model::{CoeffSource, Controls, Model, ModelOptions, State5};
@@ -104,10 +113,33 @@ pub fn eig5(a: &Mat5) -> Option<Vec<(f64, f64)>> {
 
 /// [`eig5`] without allocating: the five eigenvalues in the same order.
 pub fn eig5_array(a: &Mat5) -> Option<[(f64, f64); 5]> {
+    eig5_with(a, None)
+}
+
+/// [`eig5_array`] (`near` None) and [`eig5_near_array`]. The Hessenberg form,
+/// scaled by a power of two; starting points for Newton's method: `near`, or the
+/// eigenvalues of a rough QR iteration (deflating at [`LOOSE`]); Newton's method
+/// ([`newton_hess`]); where it does not accept them, the QR iteration (first
+/// shifted by `near`); where that does not converge, nalgebra's Schur decomposition.
+fn eig5_with(a: &Mat5, near: Option<&[(f64, f64)]>) -> Option<[(f64, f64); 5]> {
     let amax = checked_amax(a)?;
-    let mut ev = match rough_then_newton(a, amax) {
-        Some(ev) => ev,
-        None => qr_or_schur(a, amax, &[])?,
+    let mut ev = if amax == 0.0 {
+        [(0.0, 0.0); 5]
+    } else {
+        let (h, s, inv) = scaled_hessenberg(a, amax);
+        let newton = match near {
+            Some(g) => newton_hess(&h, g, s),
+            None => qr_hess(h, &[], 1.0, LOOSE).and_then(|(r, _)| newton_hess(&h, &r, 1.0)),
+        };
+        match newton.or_else(|| qr_hess(h, near.unwrap_or(&[]), s, 0.0).map(|(e, _)| e)) {
+            Some(mut e) => {
+                for z in e.iter_mut() {
+                    *z = (z.0 * inv, z.1 * inv);
+                }
+                e
+            }
+            None => schur5(a)?,
+        }
     };
     sort_desc(&mut ev);
     Some(ev)
@@ -117,31 +149,9 @@ pub fn eig5_array(a: &Mat5) -> Option<[(f64, f64); 5]> {
 /// [`eig5`] drops.
 const LOOSE: f64 = 5e-2;
 
-/// Unsorted eigenvalues of a finite matrix by a rough QR iteration (deflating at
-/// [`LOOSE`]) polished by Newton's method ([`newton_hess`]); None where the
-/// Newton step does not accept them.
-fn rough_then_newton(a: &Mat5, amax: f64) -> Option<[(f64, f64); 5]> {
-    if amax == 0.0 {
-        return Some([(0.0, 0.0); 5]);
-    }
-    let (h, _, inv) = scaled_hessenberg(a, amax);
-    let (rough, _) = qr_hess(h, &[], 1.0, LOOSE)?;
-    let mut ev = newton_hess(&h, &rough, 1.0)?;
-    for z in ev.iter_mut() {
-        *z = (z.0 * inv, z.1 * inv);
-    }
-    Some(ev)
-}
-
 /// [`eig5_near`] without allocating.
 pub fn eig5_near_array(a: &Mat5, near: &[(f64, f64)]) -> Option<[(f64, f64); 5]> {
-    let amax = checked_amax(a)?;
-    let mut ev = match newton5(a, amax, near) {
-        Some(ev) => ev,
-        None => qr_or_schur(a, amax, near)?,
-    };
-    sort_desc(&mut ev);
-    Some(ev)
+    eig5_with(a, Some(near))
 }
 
 /// [`eig5`] for a matrix close to one whose eigenvalues `near` are known, as
@@ -170,16 +180,6 @@ fn checked_amax(a: &Mat5) -> Option<f64> {
         return None;
     }
     Some(amax)
-}
-
-/// Unsorted eigenvalues of a finite matrix: QR iteration (the first sweep of each
-/// block shifted by the guesses `near`, if any), nalgebra's Schur decomposition
-/// where it does not converge.
-fn qr_or_schur(a: &Mat5, amax: f64, near: &[(f64, f64)]) -> Option<[(f64, f64); 5]> {
-    match hqr5(a, amax, near) {
-        Some((ev, _)) => Some(ev),
-        None => schur5(a),
-    }
 }
 
 /// Sort eigenvalues by real part descending, then imaginary part descending.
@@ -237,26 +237,6 @@ const GUESS_SWEEPS: usize = 1;
 /// Sweeps allowed per deflated block before giving up (LAPACK `dlahqr`: 30 * max(10, n)).
 const MAX_SWEEPS: usize = 300;
 
-/// Eigenvalues only (no Schur vectors) of a finite 5x5 matrix whose largest entry
-/// magnitude is `amax`, unsorted, and the number of double-shift sweeps: exact scaling by a power of two, Householder
-/// reduction to Hessenberg form, and the Francis double-shift QR iteration as in
-/// LAPACK `dlahqr` (Ahues-Kressner deflation test, a double real shift equal to the
-/// trailing 2x2 eigenvalue closer to the corner, `dlanv2` for the 2x2 blocks).
-/// `near`: approximate eigenvalues (of a nearby matrix); the first sweep of each
-/// block is shifted by the ones not yet found. None when it does not converge or
-/// the result is not finite (the caller then uses the Schur decomposition).
-fn hqr5(a0: &Mat5, amax: f64, near: &[(f64, f64)]) -> Option<([(f64, f64); 5], usize)> {
-    if amax == 0.0 {
-        return Some(([(0.0, 0.0); 5], 0));
-    }
-    let (h, s, inv) = scaled_hessenberg(a0, amax);
-    let (mut ev, sweeps) = qr_hess(h, near, s, 0.0)?;
-    for z in ev.iter_mut() {
-        *z = (z.0 * inv, z.1 * inv);
-    }
-    Some((ev, sweeps))
-}
-
 /// The Hessenberg form of `a0` scaled by a power of two `s` (largest entry of `a0`,
 /// `amax` > 0, to [1, 2)), `s`, and `1 / s`.
 fn scaled_hessenberg(a0: &Mat5, amax: f64) -> (Mat5, f64, f64) {
@@ -271,8 +251,14 @@ fn scaled_hessenberg(a0: &Mat5, amax: f64) -> (Mat5, f64, f64) {
     (h, s, inv)
 }
 
-/// The QR iteration of [`hqr5`] on the Hessenberg matrix `h`: its eigenvalues
-/// and the number of sweeps; `near` scaled by `s` gives the first shifts. With
+/// Eigenvalues only (no Schur vectors) of the finite Hessenberg matrix `h`,
+/// unsorted, and the number of double-shift sweeps: the Francis double-shift QR
+/// iteration as in LAPACK `dlahqr` (Ahues-Kressner deflation test, a double real
+/// shift equal to the trailing 2x2 eigenvalue closer to the corner, `dlanv2` for
+/// the 2x2 blocks, but each sweep from the top of its block). `near` (guesses of
+/// the eigenvalues, scaled by `s`): the first sweep of each block is shifted by the
+/// ones not yet found. None when it does not converge or the result is not finite.
+/// With
 /// `loose` > 0 a subdiagonal entry is also dropped when it is below `loose`
 /// times its diagonal neighbours: eigenvalues to about that relative accuracy, as
 /// starting points for Newton's method.
@@ -373,25 +359,12 @@ fn qr_hess(
     Some((out, sweeps))
 }
 
-/// Newton iterations allowed per eigenvalue in [`newton5`].
+/// Newton iterations allowed per eigenvalue in [`newton_hess`].
 const MAX_NEWTON: usize = 12;
 
-/// The eigenvalues of [`eig5_near`] by Newton's method from `near`; None where
-/// [`eig5_near`] falls back to the QR iteration.
-fn newton5(a0: &Mat5, amax: f64, near: &[(f64, f64)]) -> Option<[(f64, f64); 5]> {
-    if amax == 0.0 || near.len() != 5 {
-        return None;
-    }
-    let (h, s, inv) = scaled_hessenberg(a0, amax);
-    let mut ev = newton_hess(&h, near, s)?;
-    for z in ev.iter_mut() {
-        *z = (z.0 * inv, z.1 * inv);
-    }
-    Some(ev)
-}
-
-/// [`newton5`] on the Hessenberg matrix `h` (scaled by `s`), from `near` scaled by
-/// `s`: the eigenvalues of `h`.
+/// The eigenvalues of the Hessenberg matrix `h` (of a matrix scaled by `s`) by
+/// Newton's method from `near` scaled by `s` (see [`eig5_near`]); None where it
+/// is not clearly right.
 fn newton_hess(h: &Mat5, near: &[(f64, f64)], s: f64) -> Option<[(f64, f64); 5]> {
     if near.len() != 5 {
         return None;
@@ -887,6 +860,36 @@ pub fn classify(ev: &[(f64, f64)], so: &StabilityOptions) -> (Stability, bool) {
 #[allow(clippy::needless_range_loop)] // matrix index loops
 mod tests {
     use super::*;
+
+    /// [`eig5`]'s QR iteration alone (no Newton polish), unsorted, and its sweeps.
+    pub(crate) fn hqr5(
+        a0: &Mat5,
+        amax: f64,
+        near: &[(f64, f64)],
+    ) -> Option<([(f64, f64); 5], usize)> {
+        if amax == 0.0 {
+            return Some(([(0.0, 0.0); 5], 0));
+        }
+        let (h, s, inv) = scaled_hessenberg(a0, amax);
+        let (mut ev, sweeps) = qr_hess(h, near, s, 0.0)?;
+        for z in ev.iter_mut() {
+            *z = (z.0 * inv, z.1 * inv);
+        }
+        Some((ev, sweeps))
+    }
+
+    /// Newton's method of [`eig5_near`] from `near` alone (None: it falls back).
+    pub(crate) fn newton5(a0: &Mat5, amax: f64, near: &[(f64, f64)]) -> Option<[(f64, f64); 5]> {
+        let (h, s, _) = scaled_hessenberg(a0, amax);
+        newton_hess(&h, near, s)
+    }
+
+    /// Whether [`eig5`] takes the Newton route (rough QR, then Newton) for `a`.
+    pub(crate) fn rough_then_newton(a: &Mat5, amax: f64) -> Option<[(f64, f64); 5]> {
+        let (h, _, _) = scaled_hessenberg(a, amax);
+        let (rough, _) = qr_hess(h, &[], 1.0, LOOSE)?;
+        newton_hess(&h, &rough, 1.0)
+    }
 
     pub(crate) fn amax_of(a: &Mat5) -> f64 {
         a.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()))

@@ -117,21 +117,24 @@ pub fn eig5_array(a: &Mat5) -> Option<[(f64, f64); 5]> {
 }
 
 /// [`eig5_array`] (`near` None) and [`eig5_near_array`]. The Hessenberg form,
-/// scaled by a power of two; starting points for Newton's method: `near`, or the
-/// eigenvalues of a rough QR iteration (deflating at [`LOOSE`]); Newton's method
-/// ([`newton_hess`]); where it does not accept them, the QR iteration (first
-/// shifted by `near`); where that does not converge, nalgebra's Schur decomposition.
+/// scaled by a power of two; Newton's method ([`newton_hess`]) from `near`, or
+/// where that is not accepted (or without `near`) from the eigenvalues of a rough
+/// QR iteration (deflating at [`LOOSE`]); where that is not accepted either, the
+/// QR iteration; where that does not converge, nalgebra's Schur decomposition.
 fn eig5_with(a: &Mat5, near: Option<&[(f64, f64)]>) -> Option<[(f64, f64); 5]> {
     let amax = checked_amax(a)?;
     let mut ev = if amax == 0.0 {
         [(0.0, 0.0); 5]
     } else {
         let (h, s, inv) = scaled_hessenberg(a, amax);
-        let newton = match near {
-            Some(g) => newton_hess(&h, g, s),
-            None => qr_hess(h, &[], 1.0, LOOSE).and_then(|(r, _)| newton_hess(&h, &r, 1.0)),
-        };
-        match newton.or_else(|| qr_hess(h, near.unwrap_or(&[]), s, 0.0).map(|(e, _)| e)) {
+        // Newton from the guesses, else from a rough QR pass, else the full QR
+        let mut newton = near
+            .filter(|g| g.len() == 5)
+            .and_then(|g| newton_hess(&h, g, s));
+        if newton.is_none() {
+            newton = qr_hess(h, LOOSE).and_then(|(r, _)| newton_hess(&h, &r, 1.0));
+        }
+        match newton.or_else(|| qr_hess(h, 0.0).map(|(e, _)| e)) {
             Some(mut e) => {
                 for z in e.iter_mut() {
                     *z = (z.0 * inv, z.1 * inv);
@@ -158,12 +161,11 @@ pub fn eig5_near_array(a: &Mat5, near: &[(f64, f64)]) -> Option<[(f64, f64); 5]>
 /// [`eig5`] returned them (e.g. the previous point of a continuation path): each
 /// eigenvalue is found by Newton's method on det(A - z I) (Hyman's method on the
 /// Hessenberg form, deflated by the ones already found) from its neighbour in
-/// `near`, about 3 evaluations each instead of about 10 QR sweeps in all. Where
+/// `near`, about 3 evaluations each, without [`eig5`]'s rough QR pass. Where
 /// that is not clearly right (no convergence, two eigenvalues within 1e-6 |A| of
 /// each other, a nearly real complex pair, the trace not matched, a tiny
-/// subdiagonal), or `near` does not hold 5 eigenvalues, it is [`eig5`] (with
-/// `near` as first shifts). Same results to rounding; None when an entry of `a`
-/// is not finite.
+/// subdiagonal), or `near` does not hold 5 eigenvalues, it is [`eig5`]. Same
+/// results to rounding; None when an entry of `a` is not finite.
 pub fn eig5_near(a: &Mat5, near: &[(f64, f64)]) -> Option<Vec<(f64, f64)>> {
     eig5_near_array(a, near).map(|ev| ev.to_vec())
 }
@@ -231,9 +233,6 @@ fn pow2_scale(amax: f64) -> (f64, f64) {
     )
 }
 
-/// Sweeps of each block shifted by the guesses of [`eig5_near`].
-const GUESS_SWEEPS: usize = 1;
-
 /// Sweeps allowed per deflated block before giving up (LAPACK `dlahqr`: 30 * max(10, n)).
 const MAX_SWEEPS: usize = 300;
 
@@ -255,28 +254,12 @@ fn scaled_hessenberg(a0: &Mat5, amax: f64) -> (Mat5, f64, f64) {
 /// unsorted, and the number of double-shift sweeps: the Francis double-shift QR
 /// iteration as in LAPACK `dlahqr` (Ahues-Kressner deflation test, a double real
 /// shift equal to the trailing 2x2 eigenvalue closer to the corner, `dlanv2` for
-/// the 2x2 blocks, but each sweep from the top of its block). `near` (guesses of
-/// the eigenvalues, scaled by `s`): the first sweep of each block is shifted by the
-/// ones not yet found. None when it does not converge or the result is not finite.
-/// With
+/// the 2x2 blocks, but each sweep from the top of its block). None when it does
+/// not converge or the result is not finite. With
 /// `loose` > 0 a subdiagonal entry is also dropped when it is below `loose`
 /// times its diagonal neighbours: eigenvalues to about that relative accuracy, as
 /// starting points for Newton's method.
-fn qr_hess(
-    mut h: Mat5,
-    near: &[(f64, f64)],
-    s: f64,
-    loose: f64,
-) -> Option<([(f64, f64); 5], usize)> {
-    // guesses, scaled, with "already found" flags
-    let mut guess = [(0.0f64, 0.0f64, true); 5];
-    let guided = !near.is_empty();
-    // (a conjugate pair is one guess, by its member with im > 0)
-    for (g, z) in guess.iter_mut().zip(near.iter().filter(|z| z.1 >= 0.0)) {
-        if z.0.is_finite() && z.1.is_finite() {
-            *g = (z.0 * s, z.1 * s, false);
-        }
-    }
+fn qr_hess(mut h: Mat5, loose: f64) -> Option<([(f64, f64); 5], usize)> {
     let ulp = f64::EPSILON;
     let smlnum = f64::MIN_POSITIVE * (5.0 / ulp);
     let mut wr = [0.0f64; 5];
@@ -313,23 +296,12 @@ fn qr_hess(
             }
             its += 1;
             sweeps += 1;
-            let shifts = if guided && its <= GUESS_SWEEPS {
-                guess_shifts(&guess)
-            } else {
-                None
-            };
-            let (rt1r, rt1i, rt2r, rt2i) = match shifts {
-                Some(sh) => sh,
-                None => francis_shifts(&h, l, i, its),
-            };
-            qr_sweep(&mut h, l, i, (rt1r, rt1i, rt2r, rt2i));
+            let shifts = francis_shifts(&h, l, i, its);
+            qr_sweep(&mut h, l, i, shifts);
         }
         if l == i {
             wr[i] = h[i][i];
             wi[i] = 0.0;
-            if guided {
-                mark_found(&mut guess, wr[i], 0.0);
-            }
         } else {
             let (a, b, c, d) = (h[i - 1][i - 1], h[i - 1][i], h[i][i - 1], h[i][i]);
             let (r1, i1, r2, i2) = lanv2(a, b, c, d);
@@ -337,12 +309,6 @@ fn qr_hess(
             wi[i - 1] = i1;
             wr[i] = r2;
             wi[i] = i2;
-            if guided {
-                mark_found(&mut guess, r1, i1);
-                if i2 == 0.0 {
-                    mark_found(&mut guess, r2, 0.0);
-                }
-            }
         }
         if l == 0 {
             break;
@@ -643,40 +609,6 @@ fn francis_shifts(h: &Mat5, l: usize, i: usize, its: usize) -> (f64, f64, f64, f
     }
 }
 
-/// A double shift from the guesses not yet found: a complex pair, else the two
-/// largest real ones (or one twice). None when all are found.
-fn guess_shifts(guess: &[(f64, f64, bool); 5]) -> Option<(f64, f64, f64, f64)> {
-    let mut real: Option<f64> = None;
-    for &(re, im, found) in guess {
-        if found {
-            continue;
-        }
-        if im > 0.0 {
-            return Some((re, im, re, -im));
-        }
-        match real {
-            None => real = Some(re),
-            Some(r) => return Some((r, 0.0, re, 0.0)),
-        }
-    }
-    real.map(|r| (r, 0.0, r, 0.0))
-}
-
-/// Mark the guess closest to the found eigenvalue (re, im), im >= 0 (a real
-/// one or a conjugate pair), as found.
-fn mark_found(guess: &mut [(f64, f64, bool); 5], re: f64, im: f64) {
-    let mut best: Option<(usize, f64)> = None;
-    for (k, &(gr, gi, found)) in guess.iter().enumerate() {
-        let d = (gr - re).abs() + (gi - im).abs();
-        if !found && best.map_or(true, |(_, bd)| d < bd) {
-            best = Some((k, d));
-        }
-    }
-    if let Some((k, _)) = best {
-        guess[k].2 = true;
-    }
-}
-
 /// One implicit double-shift QR sweep on rows and columns l..=i of the
 /// Hessenberg matrix `h` (no Schur form outside the block: eigenvalues only).
 /// It starts at row l (`dlahqr` first looks for two consecutive small subdiagonal
@@ -862,16 +794,12 @@ mod tests {
     use super::*;
 
     /// [`eig5`]'s QR iteration alone (no Newton polish), unsorted, and its sweeps.
-    pub(crate) fn hqr5(
-        a0: &Mat5,
-        amax: f64,
-        near: &[(f64, f64)],
-    ) -> Option<([(f64, f64); 5], usize)> {
+    pub(crate) fn hqr5(a0: &Mat5, amax: f64) -> Option<([(f64, f64); 5], usize)> {
         if amax == 0.0 {
             return Some(([(0.0, 0.0); 5], 0));
         }
-        let (h, s, inv) = scaled_hessenberg(a0, amax);
-        let (mut ev, sweeps) = qr_hess(h, near, s, 0.0)?;
+        let (h, _, inv) = scaled_hessenberg(a0, amax);
+        let (mut ev, sweeps) = qr_hess(h, 0.0)?;
         for z in ev.iter_mut() {
             *z = (z.0 * inv, z.1 * inv);
         }
@@ -887,7 +815,7 @@ mod tests {
     /// Whether [`eig5`] takes the Newton route (rough QR, then Newton) for `a`.
     pub(crate) fn rough_then_newton(a: &Mat5, amax: f64) -> Option<[(f64, f64); 5]> {
         let (h, _, _) = scaled_hessenberg(a, amax);
-        let (rough, _) = qr_hess(h, &[], 1.0, LOOSE)?;
+        let (rough, _) = qr_hess(h, LOOSE)?;
         newton_hess(&h, &rough, 1.0)
     }
 
@@ -1147,7 +1075,7 @@ mod tests {
             if case % 5 == 2 {
                 a[4] = [0.0; 5];
             }
-            let h = hqr5(&a, amax_of(&a), &[]).expect("converges").0;
+            let h = hqr5(&a, amax_of(&a)).expect("converges").0;
             let mut h = h.to_vec();
             h.sort_by(|x, y| y.0.total_cmp(&x.0).then(y.1.total_cmp(&x.1)));
             let s = eig5_schur(&a).unwrap();
@@ -1623,7 +1551,7 @@ mod tests {
         let mut rnd = crate::testutil::uniform(78);
         for rep in 0..200 {
             let a = rotated(&mut rnd, &diag([1.0, -1.0, 0.5, 2.0 + rep as f64, -3.0]));
-            let (ev, _) = hqr5(&a, amax_of(&a), &[]).unwrap();
+            let (ev, _) = hqr5(&a, amax_of(&a)).unwrap();
             let mut ev = ev;
             sort_desc(&mut ev);
             compare(&a, &eig5_array(&a).unwrap(), &ev, 1e-13, "rotated diagonal");

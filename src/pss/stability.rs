@@ -1,5 +1,14 @@
 //! Stability of a PSS: eigenvalues of the linearised first five
 //! time-history equations (paper, Eq. 13) and the paper's classification.
+//!
+//! Eigenvalues of the 5x5 matrices ([`eig5`]): Householder reduction to Hessenberg
+//! form (scaled by a power of two), a rough Francis QR iteration without Schur
+//! vectors for starting points, each eigenvalue polished by Newton's method on
+//! det(H - z I) (Hyman's method, deflated by the ones already found) and the set
+//! accepted only when the five are apart and sum to the trace; otherwise the full
+//! QR iteration (LAPACK `dlahqr`), and nalgebra's Schur decomposition where that
+//! does not converge. [`eig5_near`] starts Newton from known eigenvalues of a
+//! nearby matrix instead (the previous point of a branch) and skips the QR pass.
 
 use crate::model::equations::{jacobian_at, JacobianKind};
 use crate::model::{CoeffSource, Controls, Model, ModelOptions, State5};
@@ -104,10 +113,36 @@ pub fn eig5(a: &Mat5) -> Option<Vec<(f64, f64)>> {
 
 /// [`eig5`] without allocating: the five eigenvalues in the same order.
 pub fn eig5_array(a: &Mat5) -> Option<[(f64, f64); 5]> {
+    eig5_with(a, None)
+}
+
+/// [`eig5_array`] (`near` None) and [`eig5_near_array`]. The Hessenberg form,
+/// scaled by a power of two; Newton's method ([`newton_hess`]) from `near`, or
+/// where that is not accepted (or without `near`) from the eigenvalues of a rough
+/// QR iteration (deflating at [`LOOSE`]); where that is not accepted either, the
+/// QR iteration; where that does not converge, nalgebra's Schur decomposition.
+fn eig5_with(a: &Mat5, near: Option<&[(f64, f64)]>) -> Option<[(f64, f64); 5]> {
     let amax = checked_amax(a)?;
-    let mut ev = match rough_then_newton(a, amax) {
-        Some(ev) => ev,
-        None => qr_or_schur(a, amax, &[])?,
+    let mut ev = if amax == 0.0 {
+        [(0.0, 0.0); 5]
+    } else {
+        let (h, s, inv) = scaled_hessenberg(a, amax);
+        // Newton from the guesses, else from a rough QR pass, else the full QR
+        let mut newton = near
+            .filter(|g| g.len() == 5)
+            .and_then(|g| newton_hess(&h, g, s));
+        if newton.is_none() {
+            newton = qr_hess(h, LOOSE).and_then(|(r, _)| newton_hess(&h, &r, 1.0));
+        }
+        match newton.or_else(|| qr_hess(h, 0.0).map(|(e, _)| e)) {
+            Some(mut e) => {
+                for z in e.iter_mut() {
+                    *z = (z.0 * inv, z.1 * inv);
+                }
+                e
+            }
+            None => schur5(a)?,
+        }
     };
     sort_desc(&mut ev);
     Some(ev)
@@ -117,43 +152,20 @@ pub fn eig5_array(a: &Mat5) -> Option<[(f64, f64); 5]> {
 /// [`eig5`] drops.
 const LOOSE: f64 = 5e-2;
 
-/// Unsorted eigenvalues of a finite matrix by a rough QR iteration (deflating at
-/// [`LOOSE`]) polished by Newton's method ([`newton_hess`]); None where the
-/// Newton step does not accept them.
-fn rough_then_newton(a: &Mat5, amax: f64) -> Option<[(f64, f64); 5]> {
-    if amax == 0.0 {
-        return Some([(0.0, 0.0); 5]);
-    }
-    let (h, _, inv) = scaled_hessenberg(a, amax);
-    let (rough, _) = qr_hess(h, &[], 1.0, LOOSE)?;
-    let mut ev = newton_hess(&h, &rough, 1.0)?;
-    for z in ev.iter_mut() {
-        *z = (z.0 * inv, z.1 * inv);
-    }
-    Some(ev)
-}
-
 /// [`eig5_near`] without allocating.
 pub fn eig5_near_array(a: &Mat5, near: &[(f64, f64)]) -> Option<[(f64, f64); 5]> {
-    let amax = checked_amax(a)?;
-    let mut ev = match newton5(a, amax, near) {
-        Some(ev) => ev,
-        None => qr_or_schur(a, amax, near)?,
-    };
-    sort_desc(&mut ev);
-    Some(ev)
+    eig5_with(a, Some(near))
 }
 
 /// [`eig5`] for a matrix close to one whose eigenvalues `near` are known, as
 /// [`eig5`] returned them (e.g. the previous point of a continuation path): each
 /// eigenvalue is found by Newton's method on det(A - z I) (Hyman's method on the
 /// Hessenberg form, deflated by the ones already found) from its neighbour in
-/// `near`, about 3 evaluations each instead of about 10 QR sweeps in all. Where
+/// `near`, about 3 evaluations each, without [`eig5`]'s rough QR pass. Where
 /// that is not clearly right (no convergence, two eigenvalues within 1e-6 |A| of
 /// each other, a nearly real complex pair, the trace not matched, a tiny
-/// subdiagonal), or `near` does not hold 5 eigenvalues, it is [`eig5`] (with
-/// `near` as first shifts). Same results to rounding; None when an entry of `a`
-/// is not finite.
+/// subdiagonal), or `near` does not hold 5 eigenvalues, it is [`eig5`]. Same
+/// results to rounding; None when an entry of `a` is not finite.
 pub fn eig5_near(a: &Mat5, near: &[(f64, f64)]) -> Option<Vec<(f64, f64)>> {
     eig5_near_array(a, near).map(|ev| ev.to_vec())
 }
@@ -170,16 +182,6 @@ fn checked_amax(a: &Mat5) -> Option<f64> {
         return None;
     }
     Some(amax)
-}
-
-/// Unsorted eigenvalues of a finite matrix: QR iteration (the first sweep of each
-/// block shifted by the guesses `near`, if any), nalgebra's Schur decomposition
-/// where it does not converge.
-fn qr_or_schur(a: &Mat5, amax: f64, near: &[(f64, f64)]) -> Option<[(f64, f64); 5]> {
-    match hqr5(a, amax, near) {
-        Some((ev, _)) => Some(ev),
-        None => schur5(a),
-    }
 }
 
 /// Sort eigenvalues by real part descending, then imaginary part descending.
@@ -231,31 +233,8 @@ fn pow2_scale(amax: f64) -> (f64, f64) {
     )
 }
 
-/// Sweeps of each block shifted by the guesses of [`eig5_near`].
-const GUESS_SWEEPS: usize = 1;
-
 /// Sweeps allowed per deflated block before giving up (LAPACK `dlahqr`: 30 * max(10, n)).
 const MAX_SWEEPS: usize = 300;
-
-/// Eigenvalues only (no Schur vectors) of a finite 5x5 matrix whose largest entry
-/// magnitude is `amax`, unsorted, and the number of double-shift sweeps: exact scaling by a power of two, Householder
-/// reduction to Hessenberg form, and the Francis double-shift QR iteration as in
-/// LAPACK `dlahqr` (Ahues-Kressner deflation test, a double real shift equal to the
-/// trailing 2x2 eigenvalue closer to the corner, `dlanv2` for the 2x2 blocks).
-/// `near`: approximate eigenvalues (of a nearby matrix); the first sweep of each
-/// block is shifted by the ones not yet found. None when it does not converge or
-/// the result is not finite (the caller then uses the Schur decomposition).
-fn hqr5(a0: &Mat5, amax: f64, near: &[(f64, f64)]) -> Option<([(f64, f64); 5], usize)> {
-    if amax == 0.0 {
-        return Some(([(0.0, 0.0); 5], 0));
-    }
-    let (h, s, inv) = scaled_hessenberg(a0, amax);
-    let (mut ev, sweeps) = qr_hess(h, near, s, 0.0)?;
-    for z in ev.iter_mut() {
-        *z = (z.0 * inv, z.1 * inv);
-    }
-    Some((ev, sweeps))
-}
 
 /// The Hessenberg form of `a0` scaled by a power of two `s` (largest entry of `a0`,
 /// `amax` > 0, to [1, 2)), `s`, and `1 / s`.
@@ -271,26 +250,16 @@ fn scaled_hessenberg(a0: &Mat5, amax: f64) -> (Mat5, f64, f64) {
     (h, s, inv)
 }
 
-/// The QR iteration of [`hqr5`] on the Hessenberg matrix `h`: its eigenvalues
-/// and the number of sweeps; `near` scaled by `s` gives the first shifts. With
+/// Eigenvalues only (no Schur vectors) of the finite Hessenberg matrix `h`,
+/// unsorted, and the number of double-shift sweeps: the Francis double-shift QR
+/// iteration as in LAPACK `dlahqr` (Ahues-Kressner deflation test, a double real
+/// shift equal to the trailing 2x2 eigenvalue closer to the corner, `dlanv2` for
+/// the 2x2 blocks, but each sweep from the top of its block). None when it does
+/// not converge or the result is not finite. With
 /// `loose` > 0 a subdiagonal entry is also dropped when it is below `loose`
 /// times its diagonal neighbours: eigenvalues to about that relative accuracy, as
 /// starting points for Newton's method.
-fn qr_hess(
-    mut h: Mat5,
-    near: &[(f64, f64)],
-    s: f64,
-    loose: f64,
-) -> Option<([(f64, f64); 5], usize)> {
-    // guesses, scaled, with "already found" flags
-    let mut guess = [(0.0f64, 0.0f64, true); 5];
-    let guided = !near.is_empty();
-    // (a conjugate pair is one guess, by its member with im > 0)
-    for (g, z) in guess.iter_mut().zip(near.iter().filter(|z| z.1 >= 0.0)) {
-        if z.0.is_finite() && z.1.is_finite() {
-            *g = (z.0 * s, z.1 * s, false);
-        }
-    }
+fn qr_hess(mut h: Mat5, loose: f64) -> Option<([(f64, f64); 5], usize)> {
     let ulp = f64::EPSILON;
     let smlnum = f64::MIN_POSITIVE * (5.0 / ulp);
     let mut wr = [0.0f64; 5];
@@ -327,23 +296,12 @@ fn qr_hess(
             }
             its += 1;
             sweeps += 1;
-            let shifts = if guided && its <= GUESS_SWEEPS {
-                guess_shifts(&guess)
-            } else {
-                None
-            };
-            let (rt1r, rt1i, rt2r, rt2i) = match shifts {
-                Some(sh) => sh,
-                None => francis_shifts(&h, l, i, its),
-            };
-            qr_sweep(&mut h, l, i, (rt1r, rt1i, rt2r, rt2i));
+            let shifts = francis_shifts(&h, l, i, its);
+            qr_sweep(&mut h, l, i, shifts);
         }
         if l == i {
             wr[i] = h[i][i];
             wi[i] = 0.0;
-            if guided {
-                mark_found(&mut guess, wr[i], 0.0);
-            }
         } else {
             let (a, b, c, d) = (h[i - 1][i - 1], h[i - 1][i], h[i][i - 1], h[i][i]);
             let (r1, i1, r2, i2) = lanv2(a, b, c, d);
@@ -351,12 +309,6 @@ fn qr_hess(
             wi[i - 1] = i1;
             wr[i] = r2;
             wi[i] = i2;
-            if guided {
-                mark_found(&mut guess, r1, i1);
-                if i2 == 0.0 {
-                    mark_found(&mut guess, r2, 0.0);
-                }
-            }
         }
         if l == 0 {
             break;
@@ -373,25 +325,12 @@ fn qr_hess(
     Some((out, sweeps))
 }
 
-/// Newton iterations allowed per eigenvalue in [`newton5`].
+/// Newton iterations allowed per eigenvalue in [`newton_hess`].
 const MAX_NEWTON: usize = 12;
 
-/// The eigenvalues of [`eig5_near`] by Newton's method from `near`; None where
-/// [`eig5_near`] falls back to the QR iteration.
-fn newton5(a0: &Mat5, amax: f64, near: &[(f64, f64)]) -> Option<[(f64, f64); 5]> {
-    if amax == 0.0 || near.len() != 5 {
-        return None;
-    }
-    let (h, s, inv) = scaled_hessenberg(a0, amax);
-    let mut ev = newton_hess(&h, near, s)?;
-    for z in ev.iter_mut() {
-        *z = (z.0 * inv, z.1 * inv);
-    }
-    Some(ev)
-}
-
-/// [`newton5`] on the Hessenberg matrix `h` (scaled by `s`), from `near` scaled by
-/// `s`: the eigenvalues of `h`.
+/// The eigenvalues of the Hessenberg matrix `h` (of a matrix scaled by `s`) by
+/// Newton's method from `near` scaled by `s` (see [`eig5_near`]); None where it
+/// is not clearly right.
 fn newton_hess(h: &Mat5, near: &[(f64, f64)], s: f64) -> Option<[(f64, f64); 5]> {
     if near.len() != 5 {
         return None;
@@ -670,40 +609,6 @@ fn francis_shifts(h: &Mat5, l: usize, i: usize, its: usize) -> (f64, f64, f64, f
     }
 }
 
-/// A double shift from the guesses not yet found: a complex pair, else the two
-/// largest real ones (or one twice). None when all are found.
-fn guess_shifts(guess: &[(f64, f64, bool); 5]) -> Option<(f64, f64, f64, f64)> {
-    let mut real: Option<f64> = None;
-    for &(re, im, found) in guess {
-        if found {
-            continue;
-        }
-        if im > 0.0 {
-            return Some((re, im, re, -im));
-        }
-        match real {
-            None => real = Some(re),
-            Some(r) => return Some((r, 0.0, re, 0.0)),
-        }
-    }
-    real.map(|r| (r, 0.0, r, 0.0))
-}
-
-/// Mark the guess closest to the found eigenvalue (re, im), im >= 0 (a real
-/// one or a conjugate pair), as found.
-fn mark_found(guess: &mut [(f64, f64, bool); 5], re: f64, im: f64) {
-    let mut best: Option<(usize, f64)> = None;
-    for (k, &(gr, gi, found)) in guess.iter().enumerate() {
-        let d = (gr - re).abs() + (gi - im).abs();
-        if !found && best.map_or(true, |(_, bd)| d < bd) {
-            best = Some((k, d));
-        }
-    }
-    if let Some((k, _)) = best {
-        guess[k].2 = true;
-    }
-}
-
 /// One implicit double-shift QR sweep on rows and columns l..=i of the
 /// Hessenberg matrix `h` (no Schur form outside the block: eigenvalues only).
 /// It starts at row l (`dlahqr` first looks for two consecutive small subdiagonal
@@ -887,6 +792,32 @@ pub fn classify(ev: &[(f64, f64)], so: &StabilityOptions) -> (Stability, bool) {
 #[allow(clippy::needless_range_loop)] // matrix index loops
 mod tests {
     use super::*;
+
+    /// [`eig5`]'s QR iteration alone (no Newton polish), unsorted, and its sweeps.
+    pub(crate) fn hqr5(a0: &Mat5, amax: f64) -> Option<([(f64, f64); 5], usize)> {
+        if amax == 0.0 {
+            return Some(([(0.0, 0.0); 5], 0));
+        }
+        let (h, _, inv) = scaled_hessenberg(a0, amax);
+        let (mut ev, sweeps) = qr_hess(h, 0.0)?;
+        for z in ev.iter_mut() {
+            *z = (z.0 * inv, z.1 * inv);
+        }
+        Some((ev, sweeps))
+    }
+
+    /// Newton's method of [`eig5_near`] from `near` alone (None: it falls back).
+    pub(crate) fn newton5(a0: &Mat5, amax: f64, near: &[(f64, f64)]) -> Option<[(f64, f64); 5]> {
+        let (h, s, _) = scaled_hessenberg(a0, amax);
+        newton_hess(&h, near, s)
+    }
+
+    /// Whether [`eig5`] takes the Newton route (rough QR, then Newton) for `a`.
+    pub(crate) fn rough_then_newton(a: &Mat5, amax: f64) -> Option<[(f64, f64); 5]> {
+        let (h, _, _) = scaled_hessenberg(a, amax);
+        let (rough, _) = qr_hess(h, LOOSE)?;
+        newton_hess(&h, &rough, 1.0)
+    }
 
     pub(crate) fn amax_of(a: &Mat5) -> f64 {
         a.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()))
@@ -1144,7 +1075,7 @@ mod tests {
             if case % 5 == 2 {
                 a[4] = [0.0; 5];
             }
-            let h = hqr5(&a, amax_of(&a), &[]).expect("converges").0;
+            let h = hqr5(&a, amax_of(&a)).expect("converges").0;
             let mut h = h.to_vec();
             h.sort_by(|x, y| y.0.total_cmp(&x.0).then(y.1.total_cmp(&x.1)));
             let s = eig5_schur(&a).unwrap();
@@ -1620,7 +1551,7 @@ mod tests {
         let mut rnd = crate::testutil::uniform(78);
         for rep in 0..200 {
             let a = rotated(&mut rnd, &diag([1.0, -1.0, 0.5, 2.0 + rep as f64, -3.0]));
-            let (ev, _) = hqr5(&a, amax_of(&a), &[]).unwrap();
+            let (ev, _) = hqr5(&a, amax_of(&a)).unwrap();
             let mut ev = ev;
             sort_desc(&mut ev);
             compare(&a, &eig5_array(&a).unwrap(), &ev, 1e-13, "rotated diagonal");

@@ -15,11 +15,12 @@
 
 use std::fmt;
 
-use serde::de::{self, Deserialize, Deserializer, MapAccess, SeqAccess, Visitor};
+use serde::de::{self, Deserializer, MapAccess, SeqAccess, Visitor};
 use serde::ser::{SerializeStruct, Serializer};
 use serde::Serialize;
 use serde_json::{Map, Value};
 
+use crate::aircraft::{from_str_seed, ExactNumbers};
 use crate::branch::{SweepOptions, Swept};
 use crate::envelope::{
     ControlPair, EnvelopeOptions, Range, MAX_GRID_CELLS, MAX_GRID_CELLS_NO_COUNTS, MAX_GRID_LINE,
@@ -740,52 +741,55 @@ impl Serialize for Workspace {
 }
 
 /// A serde_json value that refuses duplicate object keys (`{"de_deg": 4,
-/// "de_deg": 5}` must not silently mean 5).
-struct Strict(Value);
+/// "de_deg": 5}` must not silently mean 5), with every number exactly as
+/// written (see [`ExactNumbers`]).
+#[derive(Clone, Copy)]
+struct Strict<'n, 'a>(&'n ExactNumbers<'a>);
 
-impl<'de> Deserialize<'de> for Strict {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> std::result::Result<Strict, D::Error> {
-        d.deserialize_any(StrictVisitor)
+impl<'de> de::DeserializeSeed<'de> for Strict<'_, '_> {
+    type Value = Value;
+    fn deserialize<D: Deserializer<'de>>(self, d: D) -> std::result::Result<Value, D::Error> {
+        d.deserialize_any(self)
     }
 }
 
-struct StrictVisitor;
-
-impl<'de> Visitor<'de> for StrictVisitor {
-    type Value = Strict;
+impl<'de> Visitor<'de> for Strict<'_, '_> {
+    type Value = Value;
 
     fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
         f.write_str("a JSON value")
     }
-    fn visit_bool<E>(self, v: bool) -> std::result::Result<Strict, E> {
-        Ok(Strict(Value::Bool(v)))
+    fn visit_bool<E>(self, v: bool) -> std::result::Result<Value, E> {
+        Ok(Value::Bool(v))
     }
-    fn visit_i64<E>(self, v: i64) -> std::result::Result<Strict, E> {
-        Ok(Strict(Value::from(v)))
+    fn visit_i64<E>(self, v: i64) -> std::result::Result<Value, E> {
+        self.0.int();
+        Ok(Value::from(v))
     }
-    fn visit_u64<E>(self, v: u64) -> std::result::Result<Strict, E> {
-        Ok(Strict(Value::from(v)))
+    fn visit_u64<E>(self, v: u64) -> std::result::Result<Value, E> {
+        self.0.int();
+        Ok(Value::from(v))
     }
-    fn visit_f64<E>(self, v: f64) -> std::result::Result<Strict, E> {
-        Ok(Strict(Value::from(v)))
+    fn visit_f64<E>(self, v: f64) -> std::result::Result<Value, E> {
+        Ok(Value::from(self.0.float(v)))
     }
-    fn visit_str<E>(self, v: &str) -> std::result::Result<Strict, E> {
-        Ok(Strict(Value::String(v.to_owned())))
+    fn visit_str<E>(self, v: &str) -> std::result::Result<Value, E> {
+        Ok(Value::String(v.to_owned()))
     }
-    fn visit_string<E>(self, v: String) -> std::result::Result<Strict, E> {
-        Ok(Strict(Value::String(v)))
+    fn visit_string<E>(self, v: String) -> std::result::Result<Value, E> {
+        Ok(Value::String(v))
     }
-    fn visit_unit<E>(self) -> std::result::Result<Strict, E> {
-        Ok(Strict(Value::Null))
+    fn visit_unit<E>(self) -> std::result::Result<Value, E> {
+        Ok(Value::Null)
     }
-    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> std::result::Result<Strict, A::Error> {
+    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> std::result::Result<Value, A::Error> {
         let mut v = Vec::new();
-        while let Some(Strict(x)) = seq.next_element::<Strict>()? {
+        while let Some(x) = seq.next_element_seed(self)? {
             v.push(x);
         }
-        Ok(Strict(Value::Array(v)))
+        Ok(Value::Array(v))
     }
-    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> std::result::Result<Strict, A::Error> {
+    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> std::result::Result<Value, A::Error> {
         let mut m = Map::new();
         while let Some(k) = map.next_key::<String>()? {
             if m.contains_key(&k) {
@@ -794,10 +798,10 @@ impl<'de> Visitor<'de> for StrictVisitor {
                     shorten(&k)
                 )));
             }
-            let Strict(x) = map.next_value::<Strict>()?;
+            let x = map.next_value_seed(self)?;
             m.insert(k, x);
         }
-        Ok(Strict(Value::Object(m)))
+        Ok(Value::Object(m))
     }
 }
 
@@ -1168,7 +1172,8 @@ impl Workspace {
                 message: "the workspace file is empty".into(),
             });
         }
-        let Strict(v) = serde_json::from_str::<Strict>(text)
+        let nums = ExactNumbers::new(text);
+        let v = from_str_seed(text, Strict(&nums))
             .map_err(|e| crate::aircraft::json_syntax(text, &e))?;
         from_tree(&v, true)
     }

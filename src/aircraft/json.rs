@@ -7,7 +7,7 @@
 
 use std::fmt;
 
-use serde::de::{self, Deserialize, Deserializer, MapAccess, SeqAccess, Visitor};
+use serde::de::{self, Deserializer, MapAccess, SeqAccess, Visitor};
 
 use crate::{Error, Result};
 
@@ -48,9 +48,92 @@ pub(crate) fn shorten(s: &str) -> String {
     out
 }
 
-struct JsonVisitor;
+/// Exact numbers for serde_json's parser. serde_json without its
+/// `float_roundtrip` feature (which costs ~37 kB of wasm) may round a decimal
+/// with a fraction or an exponent one unit in the last place off; the
+/// visitors here take the number's own text instead and parse it with
+/// `f64::from_str` (correctly rounded). serde_json calls the visitor once per
+/// number, in text order, so the n-th numeric visit is the n-th number token
+/// of the text (for text that parses at all: strings are skipped; outside
+/// them `-` and digits only occur in numbers).
+pub(crate) struct ExactNumbers<'a> {
+    text: &'a str,
+    pos: std::cell::Cell<usize>,
+}
 
-impl<'de> Visitor<'de> for JsonVisitor {
+impl<'a> ExactNumbers<'a> {
+    pub(crate) fn new(text: &'a str) -> Self {
+        ExactNumbers {
+            text,
+            pos: std::cell::Cell::new(0),
+        }
+    }
+
+    /// The next number token of the text (empty at the end).
+    fn next_token(&self) -> &'a str {
+        let b = self.text.as_bytes();
+        let mut i = self.pos.get();
+        while i < b.len() {
+            match b[i] {
+                b'"' => {
+                    i += 1;
+                    while i < b.len() && b[i] != b'"' {
+                        i += if b[i] == b'\\' { 2 } else { 1 };
+                    }
+                    i += 1;
+                }
+                b'-' | b'0'..=b'9' => {
+                    let start = i;
+                    while i < b.len()
+                        && matches!(b[i], b'-' | b'+' | b'.' | b'e' | b'E' | b'0'..=b'9')
+                    {
+                        i += 1;
+                    }
+                    self.pos.set(i);
+                    return self.text.get(start..i).unwrap_or("");
+                }
+                _ => i += 1,
+            }
+        }
+        self.pos.set(i);
+        ""
+    }
+
+    /// An integer visit (serde_json's own value is exact): skip its token.
+    pub(crate) fn int(&self) {
+        self.next_token();
+    }
+
+    /// A float visit: the correctly rounded value of its token (`v` if the
+    /// token cannot be read, which valid JSON does not give).
+    pub(crate) fn float(&self, v: f64) -> f64 {
+        self.next_token().parse().unwrap_or(v)
+    }
+}
+
+/// Parse JSON text with `seed` as serde_json::from_str does (the whole text,
+/// trailing characters are an error).
+pub(crate) fn from_str_seed<'de, S: de::DeserializeSeed<'de>>(
+    text: &'de str,
+    seed: S,
+) -> std::result::Result<S::Value, serde_json::Error> {
+    let mut de = serde_json::Deserializer::from_str(text);
+    let v = seed.deserialize(&mut de)?;
+    de.end()?;
+    Ok(v)
+}
+
+#[derive(Clone, Copy)]
+struct JsonSeed<'n, 'a>(&'n ExactNumbers<'a>);
+
+impl<'de> de::DeserializeSeed<'de> for JsonSeed<'_, '_> {
+    type Value = Json;
+    fn deserialize<D: Deserializer<'de>>(self, d: D) -> std::result::Result<Json, D::Error> {
+        d.deserialize_any(self)
+    }
+}
+
+impl<'de> Visitor<'de> for JsonSeed<'_, '_> {
     type Value = Json;
 
     fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
@@ -60,13 +143,15 @@ impl<'de> Visitor<'de> for JsonVisitor {
         Ok(Json::Bool(v))
     }
     fn visit_i64<E>(self, v: i64) -> std::result::Result<Json, E> {
+        self.0.int();
         Ok(Json::Num(v as f64))
     }
     fn visit_u64<E>(self, v: u64) -> std::result::Result<Json, E> {
+        self.0.int();
         Ok(Json::Num(v as f64))
     }
     fn visit_f64<E>(self, v: f64) -> std::result::Result<Json, E> {
-        Ok(Json::Num(v))
+        Ok(Json::Num(self.0.float(v)))
     }
     fn visit_str<E>(self, v: &str) -> std::result::Result<Json, E> {
         Ok(Json::Str(v.to_owned()))
@@ -82,7 +167,7 @@ impl<'de> Visitor<'de> for JsonVisitor {
     }
     fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> std::result::Result<Json, A::Error> {
         let mut v = Vec::new();
-        while let Some(x) = seq.next_element::<Json>()? {
+        while let Some(x) = seq.next_element_seed(self)? {
             v.push(x);
         }
         Ok(Json::Arr(v))
@@ -96,16 +181,10 @@ impl<'de> Visitor<'de> for JsonVisitor {
                     shorten(&k)
                 )));
             }
-            let x = map.next_value::<Json>()?;
+            let x = map.next_value_seed(self)?;
             v.push((k, x));
         }
         Ok(Json::Obj(v))
-    }
-}
-
-impl<'de> Deserialize<'de> for Json {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> std::result::Result<Json, D::Error> {
-        d.deserialize_any(JsonVisitor)
     }
 }
 
@@ -120,7 +199,8 @@ pub(crate) fn parse(text: &str) -> Result<Json> {
             message: "the file is empty".into(),
         });
     }
-    serde_json::from_str::<Json>(text).map_err(|e| json_syntax(text, &e))
+    let nums = ExactNumbers::new(text);
+    from_str_seed(text, JsonSeed(&nums)).map_err(|e| json_syntax(text, &e))
 }
 
 /// A serde_json error as a `Syntax` error with line, column and a hint for
@@ -359,6 +439,70 @@ mod tests {
                 assert!(line >= 2, "{line}");
             }
             other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn numbers_are_exact_as_written() {
+        // serde_json without `float_roundtrip` misrounds some of these by one
+        // unit in the last place; the tokens are parsed by f64::from_str.
+        let mut x = 0x2545_f491_4f6c_dd1du64;
+        let mut vals = Vec::new();
+        for _ in 0..4000 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            let v = f64::from_bits(x);
+            if v.is_finite() && v.abs() < 1e300 {
+                vals.push(v);
+            }
+        }
+        vals.extend([
+            0.1,
+            0.3,
+            2.2250738585072011e-308,
+            1.7976931348623157e308,
+            5e-324,
+            -0.0,
+        ]);
+        let text = |form: usize| {
+            let items: Vec<String> = vals
+                .iter()
+                .map(|v| match form {
+                    0 => format!("{v:?}"),
+                    1 => format!("{v:e}"),
+                    _ => format!("{v:.17e}"),
+                })
+                .collect();
+            // strings with digits, minus signs and escaped quotes between the numbers
+            format!(
+                "{{\"a\\\"-1\": [{}], \"b-2e5\": [7, -3, 18446744073709551616]}}",
+                items.join(", \"9.5\", ")
+            )
+        };
+        for form in 0..3 {
+            let j = parse(&text(form)).unwrap();
+            let Json::Obj(f) = &j else { panic!() };
+            let Json::Arr(items) = &f[0].1 else { panic!() };
+            let nums: Vec<f64> = items
+                .iter()
+                .filter_map(|x| match x {
+                    Json::Num(n) => Some(*n),
+                    _ => None,
+                })
+                .collect();
+            assert_eq!(nums.len(), vals.len());
+            for (a, b) in nums.iter().zip(&vals) {
+                assert_eq!(a.to_bits(), b.to_bits(), "{b:e} read as {a:e}");
+            }
+            assert_eq!(
+                f[1].1,
+                Json::Arr(vec![
+                    Json::Num(7.0),
+                    Json::Num(-3.0),
+                    Json::Num(18446744073709551616.0)
+                ])
+            );
         }
     }
 

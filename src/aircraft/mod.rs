@@ -17,7 +17,7 @@ mod convert;
 mod csv;
 mod document;
 mod json;
-pub(crate) use json::json_syntax;
+pub(crate) use json::{from_str_seed, json_syntax, ExactNumbers};
 mod principal;
 
 pub use convert::{AngleUnit, ALPHA_RANGE_DEFAULT, COEFFICIENT_NAMES, G_DEFAULT};

@@ -2,7 +2,7 @@
 //! form 1 (nondimensional coefficients, also used by the CSV import) and
 //! form 2 (dimensional derivatives).
 
-use std::collections::BTreeMap;
+use std::borrow::Borrow;
 
 use super::json::{check_number, join};
 use super::principal::{principal_axes, rotate, shift_poly, GridMixer, Lateral};
@@ -39,6 +39,75 @@ const PER_ANGLE: &[&str] = &[
 
 /// Aileron derivatives (negated with `aileron_sign: -1`).
 const AILERON: &[&str] = &["CYda", "Clda", "Cnda"];
+
+/// The coefficients of a file by name: a vector searched linearly (at most 25
+/// entries, looked up by name, never iterated in key order). A `BTreeMap` here
+/// instantiated the B-tree's insert/remove/clone code for each key type, ~10 kB of
+/// the wasm module.
+#[derive(Debug, Clone)]
+pub(crate) struct CoefMap<K>(Vec<(K, Coef)>);
+
+impl<K> Default for CoefMap<K> {
+    fn default() -> Self {
+        CoefMap(Vec::new())
+    }
+}
+
+impl<K: PartialEq> CoefMap<K> {
+    pub(crate) fn new() -> Self {
+        Self::default()
+    }
+
+    fn position<Q: PartialEq + ?Sized>(&self, k: &Q) -> Option<usize>
+    where
+        K: Borrow<Q>,
+    {
+        self.0.iter().position(|(x, _)| x.borrow() == k)
+    }
+
+    /// Insert or replace (the old value is returned, like `BTreeMap::insert`).
+    pub(crate) fn insert(&mut self, k: K, v: Coef) -> Option<Coef> {
+        match self.position(&k) {
+            Some(i) => Some(std::mem::replace(&mut self.0[i].1, v)),
+            None => {
+                self.0.push((k, v));
+                None
+            }
+        }
+    }
+
+    pub(crate) fn get<Q: PartialEq + ?Sized>(&self, k: &Q) -> Option<&Coef>
+    where
+        K: Borrow<Q>,
+    {
+        self.position(k).map(|i| &self.0[i].1)
+    }
+
+    pub(crate) fn get_mut<Q: PartialEq + ?Sized>(&mut self, k: &Q) -> Option<&mut Coef>
+    where
+        K: Borrow<Q>,
+    {
+        self.position(k).map(|i| &mut self.0[i].1)
+    }
+
+    pub(crate) fn contains_key<Q: PartialEq + ?Sized>(&self, k: &Q) -> bool
+    where
+        K: Borrow<Q>,
+    {
+        self.position(k).is_some()
+    }
+
+    pub(crate) fn remove<Q: PartialEq + ?Sized>(&mut self, k: &Q) -> Option<Coef>
+    where
+        K: Borrow<Q>,
+    {
+        self.position(k).map(|i| self.0.remove(i).1)
+    }
+
+    pub(crate) fn values_mut(&mut self) -> impl Iterator<Item = &mut Coef> {
+        self.0.iter_mut().map(|(_, v)| v)
+    }
+}
 
 /// One coefficient or derivative before it becomes a [`Curve`].
 #[derive(Debug, Clone, PartialEq)]
@@ -115,7 +184,7 @@ pub(crate) struct Form1 {
     /// Checked: finite, strictly increasing, at least two rows.
     pub alpha_deg: Option<Vec<f64>>,
     /// Coefficients by name (names from [`COEFFICIENT_NAMES`]); tables have the grid's length.
-    pub coeffs: BTreeMap<&'static str, Coef>,
+    pub coeffs: CoefMap<&'static str>,
 }
 
 /// Form 2 before validation.
@@ -128,7 +197,7 @@ pub(crate) struct Form2 {
     pub g_over_v: f64,
     pub alpha_deg: Option<Vec<f64>>,
     /// (equation, derivative) -> value; e.g. ("roll", "beta").
-    pub derivs: BTreeMap<(&'static str, &'static str), Coef>,
+    pub derivs: CoefMap<(&'static str, &'static str)>,
 }
 
 /// The derivatives of form 2, by equation.
@@ -404,7 +473,7 @@ fn range_and_limits(
     Ok((range, limits))
 }
 
-fn take(map: &mut BTreeMap<&'static str, Coef>, name: &str) -> Coef {
+fn take(map: &mut CoefMap<&'static str>, name: &str) -> Coef {
     map.remove(name).unwrap_or(Coef::Const(0.0))
 }
 

@@ -1,12 +1,10 @@
 //! CSV import of form-1 coefficient tables: a header row `alpha_deg,<names...>`
 //! and one row per alpha, plus a [`CsvMeta`] with everything that is not a table.
 
-use std::collections::BTreeMap;
-
 use serde::{Deserialize, Serialize};
 
 use super::convert::{
-    build_form1, check_alpha_deg, AngleUnit, Coef, Common, Form1, COEFFICIENT_NAMES,
+    build_form1, check_alpha_deg, AngleUnit, Coef, CoefMap, Common, Form1, COEFFICIENT_NAMES,
 };
 use super::document::{check_theta0, read_options};
 use super::json::{self, check_number, number_array, shorten, Obj};
@@ -338,7 +336,7 @@ pub fn parse_coefficient_csv(text: &str, meta: &CsvMeta) -> Result<Aircraft> {
     if meta.name.trim().is_empty() {
         return Err(Error::invalid("name", None, "must not be empty"));
     }
-    let mut coeffs = BTreeMap::new();
+    let mut coeffs = CoefMap::new();
     for (n, v) in names.iter().zip(values) {
         coeffs.insert(*n, Coef::Table(v));
     }

@@ -1,9 +1,7 @@
 //! The `jumpcalc-aircraft/1` JSON document: top level, form 1, form 2.
 
-use std::collections::BTreeMap;
-
 use super::convert::{
-    build_form1, build_form2, check_alpha_deg, AngleUnit, Coef, Common, Form1, Form2,
+    build_form1, build_form2, check_alpha_deg, AngleUnit, Coef, CoefMap, Common, Form1, Form2,
     COEFFICIENT_NAMES, FORM2_DERIVS,
 };
 use super::json::{self, join, number, number_array, Json, Obj};
@@ -285,7 +283,7 @@ fn read_form1(m: &Obj) -> Result<Form1> {
     let grid_field = m.path_of("alpha_deg");
     let coef_path = m.path_of("coefficients");
     let cobj = Obj::new(m.req("coefficients")?, &coef_path, COEFFICIENT_NAMES)?;
-    let mut coeffs = BTreeMap::new();
+    let mut coeffs = CoefMap::new();
     for name in COEFFICIENT_NAMES {
         if let Some(v) = cobj.get(name) {
             let c = read_coef(v, &cobj.path_of(name), alpha.as_deref(), &grid_field)?;
@@ -323,7 +321,7 @@ fn read_form2(m: &Obj) -> Result<Form2> {
     let dpath = m.path_of("derivatives");
     let eqs: Vec<&str> = FORM2_DERIVS.iter().map(|(e, _)| *e).collect();
     let dobj = Obj::new(m.req("derivatives")?, &dpath, &eqs)?;
-    let mut derivs = BTreeMap::new();
+    let mut derivs = CoefMap::new();
     for (eq, names) in FORM2_DERIVS {
         if let Some(ev) = dobj.get(eq) {
             let eobj = Obj::new(ev, &join(&dpath, eq), names)?;

@@ -105,13 +105,25 @@ impl JsAircraft {
 /// Most samples [`JsAircraft::derivatives`] returns.
 pub const MAX_DERIVATIVE_SAMPLES: usize = 2001;
 
-/// Derivatives sampled across the alpha range, one array per name.
-#[derive(Serialize)]
-#[serde(rename_all = "camelCase")]
+/// Derivatives sampled across the alpha range, one array per name:
+/// `{ alphaDeg, l_b, l_da, ... }`, the names in sorted order (as the
+/// `BTreeMap` with `#[serde(flatten)]` this replaces gave them, without its
+/// B-tree and flatten code).
 struct DerivativeSamples {
     alpha_deg: Vec<f64>,
-    #[serde(flatten)]
-    values: std::collections::BTreeMap<&'static str, Vec<f64>>,
+    values: Vec<(&'static str, Vec<f64>)>,
+}
+
+impl Serialize for DerivativeSamples {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut m = s.serialize_map(None)?;
+        m.serialize_entry("alphaDeg", &self.alpha_deg)?;
+        for (name, v) in &self.values {
+            m.serialize_entry(name, v)?;
+        }
+        m.end()
+    }
 }
 
 #[wasm_bindgen(js_class = Aircraft)]
@@ -127,42 +139,49 @@ impl JsAircraft {
             )));
         }
         let (lo, hi) = self.inner.alpha_range_deg;
-        let mut out = DerivativeSamples {
-            alpha_deg: Vec::with_capacity(samples),
-            values: Default::default(),
-        };
+        let mut alpha_deg = Vec::with_capacity(samples);
+        let mut values: Vec<(&'static str, Vec<f64>)> = Vec::new();
         for i in 0..samples {
             let a = lo + (hi - lo) * i as f64 / (samples - 1) as f64;
             let c = self.inner.model.coeffs(a * crate::model::DEG);
-            out.alpha_deg.push(a);
-            for (name, v) in [
+            alpha_deg.push(a);
+            // sorted by name (the order of the object's keys)
+            let row = [
                 ("l_b", c.l_b),
+                ("l_da", c.l_da),
+                ("l_dr", c.l_dr),
                 ("l_p", c.l_p),
                 ("l_q", c.l_q),
                 ("l_r", c.l_r),
-                ("l_da", c.l_da),
-                ("l_dr", c.l_dr),
                 ("m0", c.m0),
-                ("m_q", c.m_q),
                 ("m_ad", c.m_ad),
                 ("m_de", c.m_de),
+                ("m_q", c.m_q),
                 ("n_b", c.n_b),
+                ("n_da", c.n_da),
+                ("n_dr", c.n_dr),
                 ("n_p", c.n_p),
                 ("n_q", c.n_q),
                 ("n_r", c.n_r),
-                ("n_da", c.n_da),
-                ("n_dr", c.n_dr),
-                ("z0", c.z0),
-                ("z_de", c.z_de),
                 ("y_b", c.y_b),
-                ("y_p", c.y_p),
-                ("y_r", c.y_r),
                 ("y_da", c.y_da),
                 ("y_dr", c.y_dr),
-            ] {
-                out.values.entry(name).or_default().push(v);
+                ("y_p", c.y_p),
+                ("y_r", c.y_r),
+                ("z0", c.z0),
+                ("z_de", c.z_de),
+            ];
+            if values.is_empty() {
+                values = row
+                    .iter()
+                    .map(|(name, _)| (*name, Vec::with_capacity(samples)))
+                    .collect();
+            }
+            for ((_, col), (_, v)) in values.iter_mut().zip(row) {
+                col.push(v);
             }
         }
+        let out = DerivativeSamples { alpha_deg, values };
         to_js(&out)
     }
 }

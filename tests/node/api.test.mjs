@@ -59,6 +59,11 @@ test("Aircraft handle: parse, name, summary, derivatives, free", () => {
   assert.equal(a.name, a.summary().name);
   const d = a.derivatives(11);
   assert.equal(d.alphaDeg.length, 11);
+  // alphaDeg, then the 23 derivatives by name in sorted order
+  const names = Object.keys(d).slice(1);
+  assert.equal(Object.keys(d)[0], "alphaDeg");
+  assert.equal(names.length, 23);
+  assert.deepEqual(names, [...names].sort());
   for (const k of ["l_b", "n_b", "l_p", "n_r", "m_q", "z0", "y_b"]) {
     assert.equal(d[k].length, 11, k);
     for (const v of d[k]) assert.ok(Number.isFinite(v), `${k}: ${v}`);

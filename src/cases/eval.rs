@@ -1012,7 +1012,7 @@ impl Ctx<'_> {
                 .filter(|o| o.1 <= lo + 1e-6)
                 .map(|o| o.0)
                 .collect();
-            n.sort_unstable();
+            crate::sort::sort_by(&mut n, usize::cmp); // not sort_unstable: one more std sort instance
             n.dedup();
             (n, lo)
         });

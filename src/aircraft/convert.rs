@@ -795,45 +795,78 @@ pub(crate) fn build_form1(common: Common, f: Form1) -> Result<Aircraft> {
             &grid_field,
         )
     };
+    // One loop, one error path (23 `mk(..)?` in the struct literal expanded 23 calls
+    // with their drop paths: most of this function's wasm).
+    let specs = [
+        ("Clb", kl),
+        ("Clp", kl * lat_rate),
+        ("Clq", kl * lon_rate),
+        ("Clr", kl * lat_rate),
+        ("Clda", kl),
+        ("Cldr", kl),
+        ("Cm", km),
+        ("Cmq", km * lon_rate),
+        ("Cmadot", km * lon_rate),
+        ("Cmde", km),
+        ("Cnb", kn),
+        ("Cnp", kn * lat_rate),
+        ("Cnq", kn * lon_rate),
+        ("Cnr", kn * lat_rate),
+        ("Cnda", kn),
+        ("Cndr", kn),
+        ("CZ", kf),
+        ("CZde", kf),
+        ("CYb", kf),
+        ("CYp", kf * lat_rate),
+        ("CYr", kf * lat_rate),
+        ("CYda", kf),
+        ("CYdr", kf),
+    ];
+    let mut curves = [const { Curve::Const(0.0) }; 23];
+    for (slot, (name, k)) in curves.iter_mut().zip(specs) {
+        *slot = mk(name, k)?;
+    }
+    let [clb, clp, clq, clr, clda, cldr, cm, cmq, cmadot, cmde, cnb, cnp, cnq, cnr, cnda, cndr, cz, czde, cyb, cyp, cyr, cyda, cydr] =
+        curves;
     let model = Model {
         jx,
         jy,
         jz,
         g_over_v,
         roll: RollDerivs {
-            beta: mk("Clb", kl)?,
-            p: mk("Clp", kl * lat_rate)?,
-            q: mk("Clq", kl * lon_rate)?,
-            r: mk("Clr", kl * lat_rate)?,
-            da: mk("Clda", kl)?,
-            dr: mk("Cldr", kl)?,
+            beta: clb,
+            p: clp,
+            q: clq,
+            r: clr,
+            da: clda,
+            dr: cldr,
         },
         pitch: PitchDerivs {
-            constant: mk("Cm", km)?,
+            constant: cm,
             alpha: Curve::Const(0.0),
-            q: mk("Cmq", km * lon_rate)?,
-            alphadot: mk("Cmadot", km * lon_rate)?,
-            de: mk("Cmde", km)?,
+            q: cmq,
+            alphadot: cmadot,
+            de: cmde,
         },
         yaw: YawDerivs {
-            beta: mk("Cnb", kn)?,
-            p: mk("Cnp", kn * lat_rate)?,
-            q: mk("Cnq", kn * lon_rate)?,
-            r: mk("Cnr", kn * lat_rate)?,
-            da: mk("Cnda", kn)?,
-            dr: mk("Cndr", kn)?,
+            beta: cnb,
+            p: cnp,
+            q: cnq,
+            r: cnr,
+            da: cnda,
+            dr: cndr,
         },
         alpha: AlphaDerivs {
-            constant: mk("CZ", kf)?,
+            constant: cz,
             alpha: Curve::Const(0.0),
-            de: mk("CZde", kf)?,
+            de: czde,
         },
         beta: BetaDerivs {
-            beta: mk("CYb", kf)?,
-            p: mk("CYp", kf * lat_rate)?,
-            r: mk("CYr", kf * lat_rate)?,
-            da: mk("CYda", kf)?,
-            dr: mk("CYdr", kf)?,
+            beta: cyb,
+            p: cyp,
+            r: cyr,
+            da: cyda,
+            dr: cydr,
         },
     };
     let (alpha_range_deg, table_limits_deg) = range_and_limits(
@@ -939,45 +972,79 @@ pub(crate) fn build_form2(common: Common, f: Form2) -> Result<Aircraft> {
             &grid_field,
         )
     };
+    // One loop, one error path (as in build_form1).
+    let specs = [
+        ("roll", "beta"),
+        ("roll", "p"),
+        ("roll", "q"),
+        ("roll", "r"),
+        ("roll", "da"),
+        ("roll", "dr"),
+        ("pitch", "const"),
+        ("pitch", "alpha"),
+        ("pitch", "q"),
+        ("pitch", "alphadot"),
+        ("pitch", "de"),
+        ("yaw", "beta"),
+        ("yaw", "p"),
+        ("yaw", "q"),
+        ("yaw", "r"),
+        ("yaw", "da"),
+        ("yaw", "dr"),
+        ("alpha", "const"),
+        ("alpha", "alpha"),
+        ("alpha", "de"),
+        ("beta", "beta"),
+        ("beta", "p"),
+        ("beta", "r"),
+        ("beta", "da"),
+        ("beta", "dr"),
+    ];
+    let mut curves = [const { Curve::Const(0.0) }; 25];
+    for (slot, (eq, n)) in curves.iter_mut().zip(specs) {
+        *slot = mk(eq, n)?;
+    }
+    let [rb, rp, rq, rr, rda, rdr, pc, pa, pq, pad, pde, yb, yp, yq, yr, yda, ydr, ac, aa, ade, bb, bp, br, bda, bdr] =
+        curves;
     let model = Model {
         jx: f.jx,
         jy: f.jy,
         jz: f.jz,
         g_over_v: f.g_over_v,
         roll: RollDerivs {
-            beta: mk("roll", "beta")?,
-            p: mk("roll", "p")?,
-            q: mk("roll", "q")?,
-            r: mk("roll", "r")?,
-            da: mk("roll", "da")?,
-            dr: mk("roll", "dr")?,
+            beta: rb,
+            p: rp,
+            q: rq,
+            r: rr,
+            da: rda,
+            dr: rdr,
         },
         pitch: PitchDerivs {
-            constant: mk("pitch", "const")?,
-            alpha: mk("pitch", "alpha")?,
-            q: mk("pitch", "q")?,
-            alphadot: mk("pitch", "alphadot")?,
-            de: mk("pitch", "de")?,
+            constant: pc,
+            alpha: pa,
+            q: pq,
+            alphadot: pad,
+            de: pde,
         },
         yaw: YawDerivs {
-            beta: mk("yaw", "beta")?,
-            p: mk("yaw", "p")?,
-            q: mk("yaw", "q")?,
-            r: mk("yaw", "r")?,
-            da: mk("yaw", "da")?,
-            dr: mk("yaw", "dr")?,
+            beta: yb,
+            p: yp,
+            q: yq,
+            r: yr,
+            da: yda,
+            dr: ydr,
         },
         alpha: AlphaDerivs {
-            constant: mk("alpha", "const")?,
-            alpha: mk("alpha", "alpha")?,
-            de: mk("alpha", "de")?,
+            constant: ac,
+            alpha: aa,
+            de: ade,
         },
         beta: BetaDerivs {
-            beta: mk("beta", "beta")?,
-            p: mk("beta", "p")?,
-            r: mk("beta", "r")?,
-            da: mk("beta", "da")?,
-            dr: mk("beta", "dr")?,
+            beta: bb,
+            p: bp,
+            r: br,
+            da: bda,
+            dr: bdr,
         },
     };
     let (alpha_range_deg, table_limits_deg) = range_and_limits(

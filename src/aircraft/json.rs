@@ -55,7 +55,10 @@ pub(crate) fn shorten(s: &str) -> String {
 /// `f64::from_str` (correctly rounded). serde_json calls the visitor once per
 /// number, in text order, so the n-th numeric visit is the n-th number token
 /// of the text (for text that parses at all: strings are skipped; outside
-/// them `-` and digits only occur in numbers).
+/// them `-` and digits only occur in numbers). One difference remains: serde_json
+/// decides "number out of range" itself, so a literal less than half a unit
+/// above f64::MAX (e.g. 1.7976931348623158e308, which rounds to MAX) is that
+/// syntax error rather than MAX (which every reader then refuses as too large).
 pub(crate) struct ExactNumbers<'a> {
     text: &'a str,
     pos: std::cell::Cell<usize>,
@@ -457,14 +460,7 @@ mod tests {
                 vals.push(v);
             }
         }
-        vals.extend([
-            0.1,
-            0.3,
-            2.2250738585072011e-308,
-            1.7976931348623157e308,
-            5e-324,
-            -0.0,
-        ]);
+        vals.extend([0.1, 0.3, f64::MIN_POSITIVE, f64::MAX, 5e-324, -0.0]);
         let text = |form: usize| {
             let items: Vec<String> = vals
                 .iter()
@@ -504,6 +500,23 @@ mod tests {
                 ])
             );
         }
+        // hard cases as written in a file: each reads as f64::from_str reads it
+        let texts = [
+            "2.2250738585072011e-308",
+            "2.2250738585072012e-308",
+            "9007199254740993.0",
+            "0.1000000000000000055511151231257827",
+            "1.00000000000000011102230246251565404236316680908203125",
+            "7.3177701707893310e+15",
+            "4.9406564584124654e-324",
+            "1e-400",
+        ];
+        let j = parse(&format!("[{}]", texts.join(", "))).unwrap();
+        let want: Vec<Json> = texts
+            .iter()
+            .map(|t| Json::Num(t.parse().unwrap()))
+            .collect();
+        assert_eq!(j, Json::Arr(want));
     }
 
     #[test]

@@ -269,7 +269,12 @@ export class Workspace {
   async openLink(q) {
     try {
       const w = jc.workspaceFromQuery(q);
-      if (await this.apply(w, "link")) setStatus("ws-status", "ok", ["Opened the link."]);
+      if (await this.apply(w, "link")) {
+        // The URL shows this state now: a later hash change back to the previous link must
+        // not be taken for the page's own (debounced, up to 250 ms late) write.
+        this.written = q;
+        setStatus("ws-status", "ok", ["Opened the link."]);
+      }
     } catch (err) {
       setStatus("ws-status", "error", [...errorParts("This link could not be opened", err), "\nNothing was changed."]);
     }

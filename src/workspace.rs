@@ -481,7 +481,7 @@ impl AircraftRef {
                         "must be an object with the CSV metadata fields".to_string(),
                     ));
                 }
-                crate::aircraft::CsvMeta::from_json(&meta.to_string())?;
+                crate::aircraft::CsvMeta::from_value(meta)?;
                 file_name("aircraft.file_name", f)
             }
             AircraftRef::Inline { text, file_name: f } => {

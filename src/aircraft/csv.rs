@@ -99,8 +99,16 @@ impl CsvMeta {
     /// Read a metadata object from JSON text with the loader's precise errors
     /// (unknown fields, wrong types, paths).
     pub fn from_json(text: &str) -> Result<CsvMeta> {
-        let root = json::parse(text)?;
-        let o = Obj::new(&root, "", CSV_META_FIELDS)?;
+        Self::from_tree(&json::parse(text)?)
+    }
+
+    /// [`CsvMeta::from_json`] of a JSON value (a workspace's CSV aircraft).
+    pub(crate) fn from_value(v: &serde_json::Value) -> Result<CsvMeta> {
+        Self::from_tree(&json::from_value(v))
+    }
+
+    fn from_tree(root: &json::Json) -> Result<CsvMeta> {
+        let o = Obj::new(root, "", CSV_META_FIELDS)?;
         let mut opts = ModelOptions::default();
         read_options(&o, &mut opts)?;
         let interpolation = match o.keyword("interpolation", &["linear", "pchip"])? {

@@ -206,6 +206,20 @@ pub(crate) fn parse(text: &str) -> Result<Json> {
     from_str_seed(text, JsonSeed(&nums)).map_err(|e| json_syntax(text, &e))
 }
 
+/// A serde_json value as a tree (what parsing its text would give, without
+/// printing and re-reading it: keys in the map's order, numbers as `as_f64`).
+pub(crate) fn from_value(v: &serde_json::Value) -> Json {
+    use serde_json::Value;
+    match v {
+        Value::Null => Json::Null,
+        Value::Bool(b) => Json::Bool(*b),
+        Value::Number(n) => Json::Num(n.as_f64().unwrap_or(f64::NAN)),
+        Value::String(s) => Json::Str(s.clone()),
+        Value::Array(a) => Json::Arr(a.iter().map(from_value).collect()),
+        Value::Object(m) => Json::Obj(m.iter().map(|(k, x)| (k.clone(), from_value(x))).collect()),
+    }
+}
+
 /// A serde_json error as a `Syntax` error with line, column and a hint for
 /// the usual mistakes (NaN / Infinity, numbers beyond f64). Shared by every
 /// JSON input (aircraft files, CSV metadata, workspaces).

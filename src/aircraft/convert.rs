@@ -2,7 +2,7 @@
 //! form 1 (nondimensional coefficients, also used by the CSV import) and
 //! form 2 (dimensional derivatives).
 
-use std::collections::BTreeMap;
+use std::borrow::Borrow;
 
 use super::json::{check_number, join};
 use super::principal::{principal_axes, rotate, shift_poly, GridMixer, Lateral};
@@ -39,6 +39,75 @@ const PER_ANGLE: &[&str] = &[
 
 /// Aileron derivatives (negated with `aileron_sign: -1`).
 const AILERON: &[&str] = &["CYda", "Clda", "Cnda"];
+
+/// The coefficients of a file by name: a vector searched linearly (at most 25
+/// entries, looked up by name, never iterated in key order). A `BTreeMap` here
+/// instantiated the B-tree's insert/remove/clone code for each key type, ~10 kB of
+/// the wasm module.
+#[derive(Debug, Clone)]
+pub(crate) struct CoefMap<K>(Vec<(K, Coef)>);
+
+impl<K> Default for CoefMap<K> {
+    fn default() -> Self {
+        CoefMap(Vec::new())
+    }
+}
+
+impl<K: PartialEq> CoefMap<K> {
+    pub(crate) fn new() -> Self {
+        Self::default()
+    }
+
+    fn position<Q: PartialEq + ?Sized>(&self, k: &Q) -> Option<usize>
+    where
+        K: Borrow<Q>,
+    {
+        self.0.iter().position(|(x, _)| x.borrow() == k)
+    }
+
+    /// Insert or replace (the old value is returned, like `BTreeMap::insert`).
+    pub(crate) fn insert(&mut self, k: K, v: Coef) -> Option<Coef> {
+        match self.position(&k) {
+            Some(i) => Some(std::mem::replace(&mut self.0[i].1, v)),
+            None => {
+                self.0.push((k, v));
+                None
+            }
+        }
+    }
+
+    pub(crate) fn get<Q: PartialEq + ?Sized>(&self, k: &Q) -> Option<&Coef>
+    where
+        K: Borrow<Q>,
+    {
+        self.position(k).map(|i| &self.0[i].1)
+    }
+
+    pub(crate) fn get_mut<Q: PartialEq + ?Sized>(&mut self, k: &Q) -> Option<&mut Coef>
+    where
+        K: Borrow<Q>,
+    {
+        self.position(k).map(|i| &mut self.0[i].1)
+    }
+
+    pub(crate) fn contains_key<Q: PartialEq + ?Sized>(&self, k: &Q) -> bool
+    where
+        K: Borrow<Q>,
+    {
+        self.position(k).is_some()
+    }
+
+    pub(crate) fn remove<Q: PartialEq + ?Sized>(&mut self, k: &Q) -> Option<Coef>
+    where
+        K: Borrow<Q>,
+    {
+        self.position(k).map(|i| self.0.remove(i).1)
+    }
+
+    pub(crate) fn values_mut(&mut self) -> impl Iterator<Item = &mut Coef> {
+        self.0.iter_mut().map(|(_, v)| v)
+    }
+}
 
 /// One coefficient or derivative before it becomes a [`Curve`].
 #[derive(Debug, Clone, PartialEq)]
@@ -115,7 +184,7 @@ pub(crate) struct Form1 {
     /// Checked: finite, strictly increasing, at least two rows.
     pub alpha_deg: Option<Vec<f64>>,
     /// Coefficients by name (names from [`COEFFICIENT_NAMES`]); tables have the grid's length.
-    pub coeffs: BTreeMap<&'static str, Coef>,
+    pub coeffs: CoefMap<&'static str>,
 }
 
 /// Form 2 before validation.
@@ -128,7 +197,7 @@ pub(crate) struct Form2 {
     pub g_over_v: f64,
     pub alpha_deg: Option<Vec<f64>>,
     /// (equation, derivative) -> value; e.g. ("roll", "beta").
-    pub derivs: BTreeMap<(&'static str, &'static str), Coef>,
+    pub derivs: CoefMap<(&'static str, &'static str)>,
 }
 
 /// The derivatives of form 2, by equation.
@@ -404,7 +473,7 @@ fn range_and_limits(
     Ok((range, limits))
 }
 
-fn take(map: &mut BTreeMap<&'static str, Coef>, name: &str) -> Coef {
+fn take(map: &mut CoefMap<&'static str>, name: &str) -> Coef {
     map.remove(name).unwrap_or(Coef::Const(0.0))
 }
 
@@ -726,45 +795,78 @@ pub(crate) fn build_form1(common: Common, f: Form1) -> Result<Aircraft> {
             &grid_field,
         )
     };
+    // One loop, one error path (23 `mk(..)?` in the struct literal expanded 23 calls
+    // with their drop paths: most of this function's wasm).
+    let specs = [
+        ("Clb", kl),
+        ("Clp", kl * lat_rate),
+        ("Clq", kl * lon_rate),
+        ("Clr", kl * lat_rate),
+        ("Clda", kl),
+        ("Cldr", kl),
+        ("Cm", km),
+        ("Cmq", km * lon_rate),
+        ("Cmadot", km * lon_rate),
+        ("Cmde", km),
+        ("Cnb", kn),
+        ("Cnp", kn * lat_rate),
+        ("Cnq", kn * lon_rate),
+        ("Cnr", kn * lat_rate),
+        ("Cnda", kn),
+        ("Cndr", kn),
+        ("CZ", kf),
+        ("CZde", kf),
+        ("CYb", kf),
+        ("CYp", kf * lat_rate),
+        ("CYr", kf * lat_rate),
+        ("CYda", kf),
+        ("CYdr", kf),
+    ];
+    let mut curves = [const { Curve::Const(0.0) }; 23];
+    for (slot, (name, k)) in curves.iter_mut().zip(specs) {
+        *slot = mk(name, k)?;
+    }
+    let [clb, clp, clq, clr, clda, cldr, cm, cmq, cmadot, cmde, cnb, cnp, cnq, cnr, cnda, cndr, cz, czde, cyb, cyp, cyr, cyda, cydr] =
+        curves;
     let model = Model {
         jx,
         jy,
         jz,
         g_over_v,
         roll: RollDerivs {
-            beta: mk("Clb", kl)?,
-            p: mk("Clp", kl * lat_rate)?,
-            q: mk("Clq", kl * lon_rate)?,
-            r: mk("Clr", kl * lat_rate)?,
-            da: mk("Clda", kl)?,
-            dr: mk("Cldr", kl)?,
+            beta: clb,
+            p: clp,
+            q: clq,
+            r: clr,
+            da: clda,
+            dr: cldr,
         },
         pitch: PitchDerivs {
-            constant: mk("Cm", km)?,
+            constant: cm,
             alpha: Curve::Const(0.0),
-            q: mk("Cmq", km * lon_rate)?,
-            alphadot: mk("Cmadot", km * lon_rate)?,
-            de: mk("Cmde", km)?,
+            q: cmq,
+            alphadot: cmadot,
+            de: cmde,
         },
         yaw: YawDerivs {
-            beta: mk("Cnb", kn)?,
-            p: mk("Cnp", kn * lat_rate)?,
-            q: mk("Cnq", kn * lon_rate)?,
-            r: mk("Cnr", kn * lat_rate)?,
-            da: mk("Cnda", kn)?,
-            dr: mk("Cndr", kn)?,
+            beta: cnb,
+            p: cnp,
+            q: cnq,
+            r: cnr,
+            da: cnda,
+            dr: cndr,
         },
         alpha: AlphaDerivs {
-            constant: mk("CZ", kf)?,
+            constant: cz,
             alpha: Curve::Const(0.0),
-            de: mk("CZde", kf)?,
+            de: czde,
         },
         beta: BetaDerivs {
-            beta: mk("CYb", kf)?,
-            p: mk("CYp", kf * lat_rate)?,
-            r: mk("CYr", kf * lat_rate)?,
-            da: mk("CYda", kf)?,
-            dr: mk("CYdr", kf)?,
+            beta: cyb,
+            p: cyp,
+            r: cyr,
+            da: cyda,
+            dr: cydr,
         },
     };
     let (alpha_range_deg, table_limits_deg) = range_and_limits(
@@ -870,45 +972,79 @@ pub(crate) fn build_form2(common: Common, f: Form2) -> Result<Aircraft> {
             &grid_field,
         )
     };
+    // One loop, one error path (as in build_form1).
+    let specs = [
+        ("roll", "beta"),
+        ("roll", "p"),
+        ("roll", "q"),
+        ("roll", "r"),
+        ("roll", "da"),
+        ("roll", "dr"),
+        ("pitch", "const"),
+        ("pitch", "alpha"),
+        ("pitch", "q"),
+        ("pitch", "alphadot"),
+        ("pitch", "de"),
+        ("yaw", "beta"),
+        ("yaw", "p"),
+        ("yaw", "q"),
+        ("yaw", "r"),
+        ("yaw", "da"),
+        ("yaw", "dr"),
+        ("alpha", "const"),
+        ("alpha", "alpha"),
+        ("alpha", "de"),
+        ("beta", "beta"),
+        ("beta", "p"),
+        ("beta", "r"),
+        ("beta", "da"),
+        ("beta", "dr"),
+    ];
+    let mut curves = [const { Curve::Const(0.0) }; 25];
+    for (slot, (eq, n)) in curves.iter_mut().zip(specs) {
+        *slot = mk(eq, n)?;
+    }
+    let [rb, rp, rq, rr, rda, rdr, pc, pa, pq, pad, pde, yb, yp, yq, yr, yda, ydr, ac, aa, ade, bb, bp, br, bda, bdr] =
+        curves;
     let model = Model {
         jx: f.jx,
         jy: f.jy,
         jz: f.jz,
         g_over_v: f.g_over_v,
         roll: RollDerivs {
-            beta: mk("roll", "beta")?,
-            p: mk("roll", "p")?,
-            q: mk("roll", "q")?,
-            r: mk("roll", "r")?,
-            da: mk("roll", "da")?,
-            dr: mk("roll", "dr")?,
+            beta: rb,
+            p: rp,
+            q: rq,
+            r: rr,
+            da: rda,
+            dr: rdr,
         },
         pitch: PitchDerivs {
-            constant: mk("pitch", "const")?,
-            alpha: mk("pitch", "alpha")?,
-            q: mk("pitch", "q")?,
-            alphadot: mk("pitch", "alphadot")?,
-            de: mk("pitch", "de")?,
+            constant: pc,
+            alpha: pa,
+            q: pq,
+            alphadot: pad,
+            de: pde,
         },
         yaw: YawDerivs {
-            beta: mk("yaw", "beta")?,
-            p: mk("yaw", "p")?,
-            q: mk("yaw", "q")?,
-            r: mk("yaw", "r")?,
-            da: mk("yaw", "da")?,
-            dr: mk("yaw", "dr")?,
+            beta: yb,
+            p: yp,
+            q: yq,
+            r: yr,
+            da: yda,
+            dr: ydr,
         },
         alpha: AlphaDerivs {
-            constant: mk("alpha", "const")?,
-            alpha: mk("alpha", "alpha")?,
-            de: mk("alpha", "de")?,
+            constant: ac,
+            alpha: aa,
+            de: ade,
         },
         beta: BetaDerivs {
-            beta: mk("beta", "beta")?,
-            p: mk("beta", "p")?,
-            r: mk("beta", "r")?,
-            da: mk("beta", "da")?,
-            dr: mk("beta", "dr")?,
+            beta: bb,
+            p: bp,
+            r: br,
+            da: bda,
+            dr: bdr,
         },
     };
     let (alpha_range_deg, table_limits_deg) = range_and_limits(

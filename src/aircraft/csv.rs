@@ -1,12 +1,10 @@
 //! CSV import of form-1 coefficient tables: a header row `alpha_deg,<names...>`
 //! and one row per alpha, plus a [`CsvMeta`] with everything that is not a table.
 
-use std::collections::BTreeMap;
-
 use serde::{Deserialize, Serialize};
 
 use super::convert::{
-    build_form1, check_alpha_deg, AngleUnit, Coef, Common, Form1, COEFFICIENT_NAMES,
+    build_form1, check_alpha_deg, AngleUnit, Coef, CoefMap, Common, Form1, COEFFICIENT_NAMES,
 };
 use super::document::{check_theta0, read_options};
 use super::json::{self, check_number, number_array, shorten, Obj};
@@ -101,8 +99,16 @@ impl CsvMeta {
     /// Read a metadata object from JSON text with the loader's precise errors
     /// (unknown fields, wrong types, paths).
     pub fn from_json(text: &str) -> Result<CsvMeta> {
-        let root = json::parse(text)?;
-        let o = Obj::new(&root, "", CSV_META_FIELDS)?;
+        Self::from_tree(&json::parse(text)?)
+    }
+
+    /// [`CsvMeta::from_json`] of a JSON value (a workspace's CSV aircraft).
+    pub(crate) fn from_value(v: &serde_json::Value) -> Result<CsvMeta> {
+        Self::from_tree(&json::from_value(v))
+    }
+
+    fn from_tree(root: &json::Json) -> Result<CsvMeta> {
+        let o = Obj::new(root, "", CSV_META_FIELDS)?;
         let mut opts = ModelOptions::default();
         read_options(&o, &mut opts)?;
         let interpolation = match o.keyword("interpolation", &["linear", "pchip"])? {
@@ -338,7 +344,7 @@ pub fn parse_coefficient_csv(text: &str, meta: &CsvMeta) -> Result<Aircraft> {
     if meta.name.trim().is_empty() {
         return Err(Error::invalid("name", None, "must not be empty"));
     }
-    let mut coeffs = BTreeMap::new();
+    let mut coeffs = CoefMap::new();
     for (n, v) in names.iter().zip(values) {
         coeffs.insert(*n, Coef::Table(v));
     }

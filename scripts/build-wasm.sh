@@ -34,10 +34,17 @@ fi
 # module). -O3, not -Oz: on the opt-level-3 module -O3 gave both the smaller gzip and
 # 4-10% faster workloads in Node (one machine's A/B runs, see README "Benchmarks").
 # Skipped when node_modules is missing (run `npm ci`).
+# -ocimfs 400: binaryen inlines a function with one caller only when it is small,
+# so the sweep's analysis and the per-setting PSS search stay separate functions
+# (the Rust side marks them #[inline(never)]). V8 compiles each hot function
+# with TurboFan while the first sweep runs, and that compile is what makes the
+# first sweep slow; one 40 kB function was the worst of it. Bytes tiered up in
+# the first sweeps 198 -> 171 kB; served first diagram, 9 alternating runs,
+# median 625 -> 548 ms; Node W2/W3 unchanged (21/47 ms).
 npm_wasm_opt=node_modules/.bin/wasm-opt
 if [[ -x "$npm_wasm_opt" ]]; then
   # The features Rust's wasm32-unknown-unknown target enables by default.
-  "$npm_wasm_opt" -O3 --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
+  "$npm_wasm_opt" -O3 -ocimfs 400 --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
     --enable-mutable-globals --enable-reference-types --enable-multivalue \
     www/pkg/jumpcalc_bg.wasm -o www/pkg/jumpcalc_bg.opt.wasm
   mv www/pkg/jumpcalc_bg.opt.wasm www/pkg/jumpcalc_bg.wasm

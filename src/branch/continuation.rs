@@ -102,6 +102,14 @@ impl<'a> Problem<'a> {
         Vector6::new(a[0], a[1], a[2], a[3], a[4], lambda)
     }
 
+    /// The model's table breakpoints (precomputed with the fast form).
+    pub fn kinks(&self) -> std::borrow::Cow<'a, [f64]> {
+        match self.fast {
+            Some(f) => std::borrow::Cow::Borrowed(f.breakpoints()),
+            None => std::borrow::Cow::Owned(self.model.breakpoints()),
+        }
+    }
+
     /// Where the coefficients come from.
     pub fn src(&self) -> CoeffSource<'a> {
         CoeffSource {
@@ -282,9 +290,9 @@ impl<'a> Problem<'a> {
         let mut travelled = 0.0;
         let mut corner_restarts = 0;
         let kinks: Vec<f64> = self
-            .model
-            .breakpoints()
-            .into_iter()
+            .kinks()
+            .iter()
+            .copied()
             .filter(|k| *k > b.alpha.0 && *k < b.alpha.1)
             .collect();
         for _ in 0..b.max_steps {
@@ -494,11 +502,7 @@ impl<'a> Problem<'a> {
     /// oriented to move away from the breakpoint into that side.
     fn tangent_across_kink(&self, y: &Vector6<f64>, t: &Vector6<f64>) -> Option<Vector6<f64>> {
         let a = y[2];
-        let on_kink = self
-            .model
-            .breakpoints()
-            .iter()
-            .any(|k| (k - a).abs() < 1e-7);
+        let on_kink = self.kinks().iter().any(|k| (k - a).abs() < 1e-7);
         if !on_kink || t[2] == 0.0 {
             return None;
         }

@@ -304,7 +304,7 @@ pub(super) fn analyse(
 ) -> Result<(Vec<Branch>, Critical)> {
     let mut crit = Critical::default();
     let mut fold_pts: Vec<(Vector6<f64>, FoldKind)> = Vec::new();
-    let kinks = pb.model.breakpoints();
+    let kinks = pb.kinks();
     let mut segs: Vec<Seg> = Vec::new();
     for (path, basic) in paths {
         let mut cur = Seg {

@@ -34,6 +34,8 @@ pub struct FastCoeffs {
     pieces: Vec<[Piece; NSLOTS]>,
     /// Slots evaluated as curves (polynomials, PCHIP tables).
     curve_slots: Vec<usize>,
+    /// [`Model::breakpoints`], computed once (continuation asks for them often).
+    breakpoints: Vec<f64>,
 }
 
 /// How a slot is evaluated.
@@ -127,7 +129,13 @@ impl FastCoeffs {
             knots,
             pieces,
             curve_slots,
+            breakpoints: model.breakpoints(),
         }
+    }
+
+    /// [`Model::breakpoints`] of the model.
+    pub fn breakpoints(&self) -> &[f64] {
+        &self.breakpoints
     }
 
     /// Values and alpha-slopes of every derivative: the same numbers as

@@ -12,7 +12,11 @@ function median(xs) {
 // Each sample times `batch` calls: browsers coarsen performance.now() (to
 // 0.1 ms without cross-origin isolation), too coarse for sub-ms workloads.
 function time(reps, f, batch = 1) {
-  f(); // warm-up
+  // Warm-up: V8 compiles hot wasm functions with TurboFan in the background
+  // during the first calls (criterion natively warms up for 3 s); at least
+  // three calls and half a second, so the medians are of optimised code.
+  const t0 = performance.now();
+  for (let k = 0; k < 3 || performance.now() - t0 < 500; k++) f();
   const t = [];
   for (let i = 0; i < reps; i++) {
     const t0 = performance.now();

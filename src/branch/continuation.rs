@@ -181,9 +181,34 @@ impl<'a> Problem<'a> {
         Some(if t.dot(prev) < 0.0 { -t } else { t })
     }
 
-    /// A tangent with no previous direction: the null vector of the 5x6 Jacobian (via SVD).
+    /// A tangent with no previous direction: the null vector of the 5x6
+    /// Jacobian. With J of rank 5 it solves [J; e_k] t = e_6 for each unit
+    /// vector e_k and keeps the shortest solution (the best conditioned: the
+    /// null vector's largest component is k); where none is usable (J of
+    /// lower rank) the eigenvector of J^T J with the smallest eigenvalue.
     pub fn initial_tangent(&self, y: &Vector6<f64>, lambda_dir: f64) -> Option<Vector6<f64>> {
         let j = self.jac_z(y);
+        let mut best: Option<Vector6<f64>> = None;
+        for k in 0..6 {
+            let mut m = Matrix6::zeros();
+            m.fixed_view_mut::<5, 6>(0, 0).copy_from(&j);
+            m[(5, k)] = 1.0;
+            let mut rhs = Vector6::zeros();
+            rhs[5] = 1.0;
+            if let Some(t) = crate::linalg::solve_mat(&m, &rhs) {
+                if best.is_none_or(|b| t.norm() < b.norm()) {
+                    best = Some(t);
+                }
+            }
+        }
+        // |t| <= sqrt(6) when k is the largest component; far above that the
+        // solves were all ill-conditioned (a rank-deficient J)
+        if let Some(t) = best.filter(|t| t.norm() < 1e6) {
+            let t = t / t.norm();
+            if (j * t).norm() <= 1e-9 * j.norm() {
+                return Some(if t[5] * lambda_dir < 0.0 { -t } else { t });
+            }
+        }
         // null space of J (5x6): the eigenvector of J^T J with the smallest eigenvalue
         let jtj = j.transpose() * j;
         let eig = nalgebra::linalg::SymmetricEigen::try_new(jtj, f64::EPSILON, 10_000)?;

@@ -220,9 +220,14 @@ fn curve_points(
                     break;
                 };
                 let cm = counts(pb, so, &ym, near);
-                if cm == Some(c0) {
-                    break; // the bisection found no change (its fallback point)
-                }
+                // No change inside (the bisection's fallback point): the counts
+                // jump at the end point itself, a point on a table breakpoint
+                // where the Jacobian is discontinuous. The change is there.
+                let (ym, cm) = if cm == Some(c0) {
+                    (*y, Some(c))
+                } else {
+                    (ym, cm)
+                };
                 let (rep, mut bpm) = report_of(pb, so, &ym, near);
                 let kind = if cm.map(|cm| cm.0 != c0.0).unwrap_or(c.0 != c0.0) {
                     StabilityChangeKind::RealEigenvalue

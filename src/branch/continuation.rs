@@ -196,7 +196,7 @@ impl<'a> Problem<'a> {
             let mut rhs = Vector6::zeros();
             rhs[5] = 1.0;
             if let Some(t) = crate::linalg::solve_mat(&m, &rhs) {
-                if best.is_none_or(|b| t.norm() < b.norm()) {
+                if best.map_or(true, |b| t.norm() < b.norm()) {
                     best = Some(t);
                 }
             }

@@ -15,6 +15,13 @@ use crate::Result;
 use nalgebra::Vector6;
 use serde::Serialize;
 
+/// A point or tangent of a path (scaled or not).
+type Y6 = Vector6<f64>;
+
+/// The previous point of [`curve_points`]: state, tangent, unstable counts,
+/// its report, and how many halvings made it.
+type Prev = (Y6, Y6, (usize, usize), BranchPoint, u8);
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum FoldKind {
@@ -163,7 +170,7 @@ fn curve_points(
     changes: &mut Vec<StabilityChange>,
 ) -> Vec<BranchPoint> {
     let mut pts: Vec<BranchPoint> = Vec::new();
-    let mut prev: Option<(Vector6<f64>, Vector6<f64>, (usize, usize), BranchPoint, u8)> = None;
+    let mut prev: Option<Prev> = None;
     // the segment's points, with midpoints added where a pair of stability
     // changes could hide between two points of equal counts (depth <= 3)
     let mut todo: Vec<(Vector6<f64>, Vector6<f64>, u8)> = s
@@ -244,7 +251,7 @@ fn curve_points(
                 });
                 // the last change ends in the end point's class (the point just
                 // past a crossing has an eigenvalue at zero, to rounding)
-                let last = cm.is_none_or(|cm| cm == c);
+                let last = cm.map_or(true, |cm| cm == c);
                 if last {
                     bpm.stability = bp.stability;
                 }
@@ -350,8 +357,7 @@ pub(super) fn analyse(
             // a fold at point i itself (a turn on a breakpoint), then one inside
             // the interval (i, i + 1): (point, tangent before, tangent after, sign
             // of the control's direction before)
-            let mut folds: [Option<(Vector6<f64>, Vector6<f64>, Vector6<f64>, f64)>; 2] =
-                [None, None];
+            let mut folds: [Option<(Y6, Y6, Y6, f64)>; 2] = [None, None];
             if i > 0 && i + 1 < n && tb[5] * ta[5] < 0.0 {
                 cur.pts.pop();
                 cur.tans.pop();

@@ -230,11 +230,8 @@ fn curve_points(
                 // No change inside (the bisection's fallback point): the counts
                 // jump at the end point itself, a point on a table breakpoint
                 // where the Jacobian is discontinuous. The change is there.
-                let (ym, cm) = if cm == Some(c0) {
-                    (*y, Some(c))
-                } else {
-                    (ym, cm)
-                };
+                let at_end = cm == Some(c0);
+                let (ym, cm) = if at_end { (*y, Some(c)) } else { (ym, cm) };
                 let (rep, mut bpm) = report_of(pb, so, &ym, near);
                 let kind = if cm.map(|cm| cm.0 != c0.0).unwrap_or(c.0 != c0.0) {
                     StabilityChangeKind::RealEigenvalue
@@ -265,7 +262,9 @@ fn curve_points(
                     state: rep,
                 });
                 from = bpm.stability;
-                pts.push(bpm);
+                if !at_end {
+                    pts.push(bpm); // (at the end point: that point follows)
+                }
                 let rest = (scale(y) - scale(&ym)).norm();
                 match (last, cm) {
                     (false, Some(cm)) if rest > 1e-9 => {

@@ -142,22 +142,11 @@ impl FastCoeffs {
     /// [`Model::coeffs_with_slopes`].
     #[inline]
     pub fn coeffs_with_slopes(&self, alpha: f64) -> (Coeffs, Coeffs) {
-        let r = self.knots.partition_point(|k| *k < alpha);
-        if !alpha.is_finite() || self.knots.get(r) == Some(&alpha) {
+        let Some(row) = self.row(alpha) else {
             return self.model.coeffs_with_slopes(alpha);
-        }
-        let row = &self.pieces[r];
-        let mut v = [0.0; NSLOTS];
-        let mut d = [0.0; NSLOTS];
-        for k in 0..NSLOTS {
-            let p = row[k];
-            v[k] = if p.s == 0.0 {
-                p.y0
-            } else {
-                p.y0 + p.s * (alpha - p.x0)
-            };
-            d[k] = p.s;
-        }
+        };
+        let mut v = Self::values(row, alpha);
+        let mut d: [f64; NSLOTS] = std::array::from_fn(|k| row[k].s);
         if !self.curve_slots.is_empty() {
             let curves = self.model.slot_curves();
             for &k in &self.curve_slots {
@@ -171,20 +160,10 @@ impl FastCoeffs {
     /// computing the slopes (the scan's refinement needs no more).
     #[inline]
     pub fn coeffs(&self, alpha: f64) -> Coeffs {
-        let r = self.knots.partition_point(|k| *k < alpha);
-        if !alpha.is_finite() || self.knots.get(r) == Some(&alpha) {
+        let Some(row) = self.row(alpha) else {
             return self.model.coeffs(alpha);
-        }
-        let row = &self.pieces[r];
-        let mut v = [0.0; NSLOTS];
-        for k in 0..NSLOTS {
-            let p = row[k];
-            v[k] = if p.s == 0.0 {
-                p.y0
-            } else {
-                p.y0 + p.s * (alpha - p.x0)
-            };
-        }
+        };
+        let mut v = Self::values(row, alpha);
         if !self.curve_slots.is_empty() {
             let curves = self.model.slot_curves();
             for &k in &self.curve_slots {
@@ -192,6 +171,27 @@ impl FastCoeffs {
             }
         }
         Model::assemble_values(&v, alpha)
+    }
+
+    /// The pieces of alpha's region; None off the table (not finite) or on a
+    /// knot, where the curves themselves are evaluated.
+    #[inline]
+    fn row(&self, alpha: f64) -> Option<&[Piece; NSLOTS]> {
+        let r = self.knots.partition_point(|k| *k < alpha);
+        (alpha.is_finite() && self.knots.get(r) != Some(&alpha)).then(|| &self.pieces[r])
+    }
+
+    /// Every slot's piecewise-linear value at alpha.
+    #[inline]
+    fn values(row: &[Piece; NSLOTS], alpha: f64) -> [f64; NSLOTS] {
+        std::array::from_fn(|k| {
+            let p = row[k];
+            if p.s == 0.0 {
+                p.y0
+            } else {
+                p.y0 + p.s * (alpha - p.x0)
+            }
+        })
     }
 }
 

@@ -11,6 +11,22 @@ fn paper() -> Aircraft {
     jumpcalc::parse_aircraft(jumpcalc::presets::preset("paper-fighter").unwrap()).unwrap()
 }
 
+/// Model options (qr term on or off) and the default sweep over the aircraft's alpha range.
+fn options(ac: &Aircraft, qr: bool) -> (ModelOptions, SweepOptions) {
+    let mo = ModelOptions {
+        qr_term: qr,
+        ..Default::default()
+    };
+    let so = SweepOptions {
+        pss: PssOptions {
+            alpha_range_deg: ac.alpha_range_deg,
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    (mo, so)
+}
+
 fn run(ac: &Aircraft, de: f64) -> SweepResult {
     let so = SweepOptions {
         pss: PssOptions {
@@ -252,17 +268,7 @@ fn no_curve_is_traced_twice() {
         (&f16, true, &[1.0, 5.0], 0.0),
     ];
     for (ac, qr, des, dr) in runs {
-        let mo = ModelOptions {
-            qr_term: qr,
-            ..Default::default()
-        };
-        let so = SweepOptions {
-            pss: PssOptions {
-                alpha_range_deg: ac.alpha_range_deg,
-                ..Default::default()
-            },
-            ..Default::default()
-        };
+        let (mo, so) = options(ac, qr);
         for &de in des {
             let r = sweep(&ac.model, &mo, &Controls::from_deg(de, 0.0, dr), &so).unwrap();
             let ends = |b: &jumpcalc::branch::Branch| {
@@ -361,17 +367,7 @@ fn every_stability_change_of_a_densely_sampled_curve_is_reported() {
         (&f16, true, 1.0, 5.0),
     ];
     for (ac, qr, de, dr) in runs {
-        let mo = ModelOptions {
-            qr_term: qr,
-            ..Default::default()
-        };
-        let so = SweepOptions {
-            pss: PssOptions {
-                alpha_range_deg: ac.alpha_range_deg,
-                ..Default::default()
-            },
-            ..Default::default()
-        };
+        let (mo, so) = options(ac, qr);
         let base = Controls::from_deg(de, 0.0, dr);
         let r = sweep(&ac.model, &mo, &base, &so).unwrap();
         let pb = Problem {

@@ -1276,6 +1276,20 @@ mod tests {
 
     /// eig5 against the EISPACK port and Schur on one matrix; sorted like eig5, conjugate
     /// pairs exact, backward error of each eigenvalue below 1e-13 |A|.
+    /// Sorted by real part descending, and every complex eigenvalue comes
+    /// with its exact conjugate.
+    fn assert_sorted_with_conjugates(ev: &[(f64, f64)], what: &str) {
+        for w in ev.windows(2) {
+            assert!(w[0].0 >= w[1].0, "{what}: not sorted: {ev:?}");
+        }
+        for z in ev {
+            assert!(
+                z.1 == 0.0 || ev.iter().any(|w| w.0 == z.0 && w.1 == -z.1),
+                "{what}: {ev:?}"
+            );
+        }
+    }
+
     fn check(a: &Mat5, st: &mut Stats, what: &str) -> [(f64, f64); 5] {
         let new = eig5_array(a).expect("finite");
         assert_eq!(eig5(a).unwrap(), new.to_vec());
@@ -1285,15 +1299,8 @@ mod tests {
         };
         sort_desc(&mut old);
         let sch = eig5_schur(a).unwrap();
-        for w in new.windows(2) {
-            assert!(w[0].0 >= w[1].0, "{what}: not sorted: {new:?}");
-        }
+        assert_sorted_with_conjugates(&new, what);
         for z in &new {
-            // a complex eigenvalue comes with its exact conjugate
-            assert!(
-                z.1 == 0.0 || new.iter().any(|w| w.0 == z.0 && w.1 == -z.1),
-                "{what}: {new:?}"
-            );
             if fro(a) > 0.0 {
                 st.backward = st.backward.max(backward_error(a, *z));
             }
@@ -1723,14 +1730,8 @@ mod tests {
             let ev = eig5_near(a, near).unwrap();
             let reference = check(a, st, what);
             compare(a, &ev, &reference, 1e-10, what);
-            for w in ev.windows(2) {
-                assert!(w[0].0 >= w[1].0, "{what}: not sorted: {ev:?}");
-            }
+            assert_sorted_with_conjugates(&ev, what);
             for z in &ev {
-                assert!(
-                    z.1 == 0.0 || ev.iter().any(|w| w.0 == z.0 && w.1 == -z.1),
-                    "{what}: {ev:?}"
-                );
                 if fro(a) > 0.0 {
                     assert!(backward_error(a, *z) <= 1e-13, "{what}: {ev:?}");
                 }

@@ -573,24 +573,13 @@ pub fn make_pss(
     residual: f64,
     so: &StabilityOptions,
 ) -> Pss {
-    make_pss_with(&CoeffSource::plain(model), mopts, u, x, residual, so)
+    make_pss_near(&CoeffSource::plain(model), mopts, u, x, residual, so, &[])
 }
 
-/// [`make_pss`] with the coefficients from `src`.
+/// [`make_pss`] with the coefficients from `src`, for a state near one whose
+/// eigenvalues `near` are known (the previous point of a curve, the nearest
+/// PSS of a neighbouring setting; empty: none): [`eigenvalues_from_near`].
 #[inline(never)]
-pub fn make_pss_with(
-    src: &CoeffSource,
-    mopts: &ModelOptions,
-    u: &Controls,
-    x: State5,
-    residual: f64,
-    so: &StabilityOptions,
-) -> Pss {
-    make_pss_near(src, mopts, u, x, residual, so, &[])
-}
-
-/// [`make_pss_with`] for a state near one whose eigenvalues `near` are known
-/// (the previous point of a curve; empty: none): [`eigenvalues_from_near`].
 pub fn make_pss_near(
     src: &CoeffSource,
     mopts: &ModelOptions,

@@ -349,10 +349,14 @@ pub(super) fn analyse(
             ),
             false => path.tangents[i],
         };
+        // the tangent before point i + 1, computed in step i, is step i + 1's
+        let mut next_before = (n > 0).then(|| before(0));
         for i in 0..n {
             cur.pts.push(path.points[i]);
             cur.tans.push(path.tangents[i]);
-            let (tb, ta) = (before(i), after(i));
+            let tb = next_before.take().unwrap_or_else(|| before(i));
+            let ta = after(i);
+            next_before = (i + 1 < n).then(|| before(i + 1));
             // a fold at point i itself (a turn on a breakpoint), then one inside
             // the interval (i, i + 1): (point, tangent before, tangent after, sign
             // of the control's direction before)
@@ -362,7 +366,7 @@ pub(super) fn analyse(
                 cur.tans.pop();
                 folds[0] = Some((path.points[i], tb, ta, tb[5].signum()));
             }
-            if i + 1 < n && ta[5] * before(i + 1)[5] < 0.0 {
+            if next_before.is_some_and(|nb| ta[5] * nb[5] < 0.0) {
                 let (y, yb) = (path.points[i], path.points[i + 1]);
                 let len = chord(i).norm();
                 let u = chord(i) / len;

@@ -422,7 +422,8 @@ impl<'a> Problem<'a> {
             // the corrector converged fast (the longest step is then about 1 deg
             // of alpha or control), and shrinks where the curve bends (over
             // ~11 deg), so plotted curves stay smooth and close branches of the
-            // F-16 are never bridged.
+            // F-16 are not bridged (tests/branch.rs: the sweeps where
+            // longer steps once did, and a dense resampling of the curves).
             let bend = tn.dot(&t);
             let off = (scale(&yn) - zp).norm() / h;
             h = if landed {

@@ -57,11 +57,13 @@ pub struct Pair {
     pub t_scale: f64,
     pub a0_free: f64,
     pub b0_free: f64,
+    /// [`spurious_factors`] at this alpha and these controls.
+    pub spurious: [f64; 2],
 }
 
 /// Only the [`Pair`] of [`eliminate_sc`] (the same numbers; the numerators of
 /// q, r, beta are not assembled).
-#[inline]
+#[inline(always)]
 pub fn eliminate_pair(
     model: &Model,
     opts: &ModelOptions,
@@ -71,7 +73,10 @@ pub fn eliminate_pair(
     u: &Controls,
 ) -> Pair {
     let e = eliminate_sc(model, opts, c, alpha, sin_cos, u);
+    let d = [e.d.coef(1), e.d.coef(2), e.d.coef(3)];
+    let nb = [e.nb.coef(0), e.nb.coef(1), e.nb.coef(2)];
     Pair {
+        spurious: spurious_factors(d, nb, opts.qr_term),
         a: e.a,
         b: e.b,
         t: e.t,
@@ -108,18 +113,12 @@ pub fn eliminate_sc(
     // Determinant and Cramer numerators expanded by hand (ascending powers of p);
     // the module tests check them against generic polynomial arithmetic.
     let t = m0 - c.m_q * z0;
-    let d = [0.0, c.n_r * c.m_q - c.n_b * jy, -c.n_q * jy, jy * jz];
+    let (d, nb) = det_and_nb(model, c, n0, z0, t);
     let nq = [0.0, c.n_b * jy * z0 - c.n_r * m0, jy * n0, jy * c.n_p];
     let nr = [
         c.n_b * t,
         c.n_q * m0 - n0 * c.m_q,
         -jz * m0 - c.n_p * c.m_q,
-        0.0,
-    ];
-    let nb = [
-        -c.n_r * t,
-        jy * (n0 - c.n_q * z0),
-        jy * (jz * z0 + c.n_p),
         0.0,
     ];
     // (4) x D: (y_r - cos a) r + (sin a + y_p) p + y_b beta + y0 = 0       -> (10)
@@ -170,6 +169,129 @@ pub fn eliminate_sc(
         a0_free,
         b0_free,
     }
+}
+
+/// D (Eq. 6b, ascending powers of p) and the numerator of beta (Eq. 9) from
+/// the coefficients, n0 = n_da da + n_dr dr, Z0 and the trim function T.
+#[inline(always)]
+fn det_and_nb(model: &Model, c: &Coeffs, n0: f64, z0: f64, t: f64) -> ([f64; 4], [f64; 4]) {
+    let (jy, jz) = (model.jy, model.jz);
+    let d = [0.0, c.n_r * c.m_q - c.n_b * jy, -c.n_q * jy, jy * jz];
+    let nb = [
+        -c.n_r * t,
+        jy * (n0 - c.n_q * z0),
+        jy * (jz * z0 + c.n_p),
+        0.0,
+    ];
+    (d, nb)
+}
+
+/// The resultant's zeros that are no PSS at all, as a factor to divide out.
+///
+/// Where D(p*) = 0 the (q, r, beta) system (6a) is singular; its right null
+/// vector is (p*, -m_q / Jy, 1), so the adjugate has rank one with a unit beta
+/// component, and where also Nb(p*) = 0 every numerator (7)-(9) vanishes.
+/// Then (10) and (11) vanish at p* as well, and (12) = (D/p) (11) - Jx (Nq/p) Nr
+/// vanishes to second order: p* is a common root, yet not a PSS (spec section 3:
+/// roots of D are spurious). The alphas where this happens are the zeros of
+/// E = Res_p(D/p, Nb), the resultant of two quadratics, and R~ has E (E^2 with
+/// the qr term) as a factor. Dividing E out removes those zeros, which the scan
+/// would otherwise bracket, or minimise as a tangency, at every setting.
+///
+/// Returns [E^k, E_s^k] (k = 2 with the qr term, else 1), E_s = the form for
+/// the resultant in s = p^2 of the mirror-symmetric case, where D/p and Nb are
+/// even and E = E_s^2. A factor that vanishes identically (to rounding of its
+/// terms) is returned as 1: nothing is divided there. E^2 and E only change
+/// the sign at E's own zeros, so every other sign change of R~ stays where it is.
+#[inline]
+pub fn spurious_factors(d: [f64; 3], nb: [f64; 3], qr: bool) -> [f64; 2] {
+    let ([q0, q1, q2], [c0, c1, c2]) = (d, nb);
+    let (u, v, w) = (q2 * c0 - q0 * c2, q2 * c1 - q1 * c2, q1 * c0 - q0 * c1);
+    let u_terms = (q2 * c0).abs() + (q0 * c2).abs();
+    let e_terms = u_terms * u_terms
+        + ((q2 * c1).abs() + (q1 * c2).abs()) * ((q1 * c0).abs() + (q0 * c1).abs());
+    [
+        spurious_power(u * u - v * w, 1e-9 * e_terms, qr),
+        spurious_power(u, 1e-9 * u_terms, qr),
+    ]
+}
+
+/// E^k, or 1 where |E| is below `floor` (rounding of its terms) or E^k is not normal.
+#[inline(always)]
+fn spurious_power(e: f64, floor: f64, qr: bool) -> f64 {
+    let f = if qr { e * e } else { e };
+    if e.abs() > floor && f.is_normal() {
+        f
+    } else {
+        1.0
+    }
+}
+
+/// E of [`spurious_factors`] (the non-mirror one) at one alpha along a sweep,
+/// where the controls are u_lo + s (u_hi - u_lo): Nb is affine in the
+/// controls and D/p does not depend on them, so E is a quadratic in s.
+#[derive(Clone, Copy)]
+pub struct SpuriousAlongSweep {
+    e: [f64; 3],
+    floor: f64,
+}
+
+impl SpuriousAlongSweep {
+    pub fn new(
+        model: &Model,
+        opts: &ModelOptions,
+        c: &Coeffs,
+        u_lo: &Controls,
+        u_hi: &Controls,
+    ) -> Self {
+        let (d, lo) = spurious_terms(model, opts, c, u_lo);
+        let (_, hi) = spurious_terms(model, opts, c, u_hi);
+        let [q0, q1, q2] = d;
+        // u, v, w of spurious_factors, each affine in s: (value at 0, slope)
+        let uvw = |nb: [f64; 3]| {
+            let [c0, c1, c2] = nb;
+            let u_terms = (q2 * c0).abs() + (q0 * c2).abs();
+            let terms = u_terms * u_terms
+                + ((q2 * c1).abs() + (q1 * c2).abs()) * ((q1 * c0).abs() + (q0 * c1).abs());
+            (
+                [q2 * c0 - q0 * c2, q2 * c1 - q1 * c2, q1 * c0 - q0 * c1],
+                terms,
+            )
+        };
+        let ((a, ta), (b, tb)) = (uvw(lo), uvw(hi));
+        let [u0, v0, w0] = a;
+        let [u1, v1, w1] = std::array::from_fn(|j| b[j] - a[j]);
+        SpuriousAlongSweep {
+            e: [
+                u0 * u0 - v0 * w0,
+                2.0 * u0 * u1 - (v0 * w1 + v1 * w0),
+                u1 * u1 - v1 * w1,
+            ],
+            floor: 1e-9 * ta.max(tb),
+        }
+    }
+
+    /// E^k at s (k = 2 with the qr term), or 1 as in [`spurious_factors`].
+    #[inline]
+    pub fn factor(&self, s: f64, qr: bool) -> f64 {
+        spurious_power(self.e[0] + s * (self.e[1] + s * self.e[2]), self.floor, qr)
+    }
+}
+
+/// The arguments of [`spurious_factors`] straight from the coefficients (no
+/// elimination): D/p, which does not depend on the controls, and Nb, which is
+/// affine in them.
+fn spurious_terms(
+    model: &Model,
+    opts: &ModelOptions,
+    c: &Coeffs,
+    u: &Controls,
+) -> ([f64; 3], [f64; 3]) {
+    let n0 = c.n_da * u.da_rad + c.n_dr * u.dr_rad;
+    let m0 = c.m0 + c.m_de * u.de_rad;
+    let z0 = c.z0 + c.z_de * u.de_rad + opts.pss_gravity(model);
+    let (d, nb) = det_and_nb(model, c, n0, z0, m0 - c.m_q * z0);
+    ([d[1], d[2], d[3]], [nb[0], nb[1], nb[2]])
 }
 
 impl Elimination {
@@ -437,6 +559,68 @@ mod tests {
             let dv = e.d.eval(p);
             assert!((f[3] * dv - e.a.eval(p)).abs() < 1e-10 * (1.0 + e.a.norm()));
             assert!((f[4] * dv - e.b.eval(p)).abs() < 1e-10 * (1.0 + e.b.norm()));
+        }
+    }
+
+    /// R~ = E^k R^ near a zero of E: the quotient by E^k is smooth there
+    /// while R~ and E fall by orders of magnitude, and E^(k - 1) or E^(k + 1)
+    /// leave a zero or a pole. Paper fighter at de = -2.8, where E vanishes
+    /// near alpha = 4 deg (a root of D with every numerator zero).
+    #[test]
+    fn the_resultant_carries_the_spurious_factor_to_the_power_k() {
+        use crate::pss::resultant::{deflated_resultant, deflated_resultant_with_t};
+        let ac = crate::parse_aircraft(crate::presets::preset("paper-fighter").unwrap()).unwrap();
+        for (qr, da) in [(false, 0.5), (true, 0.5), (false, 0.0), (true, 0.0)] {
+            let mirror = da == 0.0;
+            let u = Controls::from_deg(-2.8, da, 0.0);
+            let pair = |a_deg: f64, qr: bool| {
+                let a = a_deg.to_radians();
+                let mo = ModelOptions {
+                    qr_term: qr,
+                    ..Default::default()
+                };
+                eliminate_pair(&ac.model, &mo, &ac.model.coeffs(a), a, a.sin_cos(), &u)
+            };
+            // E itself (the factor without the qr term), and R~ (in s = p^2 when mirrored)
+            let e = |a_deg: f64| pair(a_deg, false).spurious[mirror as usize];
+            let r = |a_deg: f64| {
+                let p = pair(a_deg, qr);
+                if mirror {
+                    let (a, b) = (p.a.even_part_in_square(), p.b.even_part_in_square());
+                    deflated_resultant(&a, &b, p.a0_free, p.b0_free)
+                } else {
+                    deflated_resultant_with_t(
+                        &p.a,
+                        &p.b,
+                        p.a0_free,
+                        p.b0_free,
+                        Some((p.t, p.t_scale)),
+                    )
+                }
+            };
+            let (mut lo, mut hi) = (3.5, 4.03);
+            assert!(e(lo) * e(hi) < 0.0, "qr {qr} da {da}: {} {}", e(lo), e(hi));
+            for _ in 0..60 {
+                let m = 0.5 * (lo + hi);
+                if e(m) * e(lo) > 0.0 {
+                    lo = m;
+                } else {
+                    hi = m;
+                }
+            }
+            let k = if qr { 2 } else { 1 };
+            for (power, smooth) in [(k, true), (k - 1, false), (k + 1, false)] {
+                let q = |d: f64| r(lo + d) / e(lo + d).powi(power);
+                let (near, far) = (q(1e-3), q(1e-2));
+                let agree = (near / far - 1.0).abs() < 0.05 && (q(-1e-3) / near - 1.0).abs() < 0.05;
+                assert_eq!(
+                    agree, smooth,
+                    "qr {qr} da {da} power {power}: {near:e} {far:e}"
+                );
+            }
+            // and R~ itself falls like distance^k
+            let fall = (r(lo + 1e-3) / r(lo + 1e-1)).abs();
+            assert!(fall < 3.0 * 0.01f64.powi(k), "qr {qr} da {da}: {fall:e}");
         }
     }
 }

@@ -11,8 +11,9 @@
 //! and the second determinant R~ is computed directly from the T-free
 //! constants: no division, no cancellation, no spurious zero. What is left
 //! vanishes exactly at the alpha of genuine common roots (p != 0), plus the
-//! isolated alpha where a common root is also a root of D, which the caller
-//! rejects.
+//! isolated alpha where a common root is also a root of D: there R~ has the
+//! factor E (E^2 with the qr term) of `elimination::spurious_factors`, which
+//! the scan divides out.
 
 use super::elimination::Pair;
 use super::poly::Poly;

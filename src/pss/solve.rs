@@ -1,6 +1,6 @@
 //! The complete PSS search for one control setting.
 
-use super::elimination::{eliminate, eliminate_pair, Elimination, Pair};
+use super::elimination::{eliminate, eliminate_pair, Elimination, Pair, SpuriousAlongSweep};
 use super::resultant::{deflated_resultant, deflated_resultant_with_t};
 use super::stability::{classify, eigenvalues_from, eigenvalues_from_near, StabilityOptions};
 use super::Pss;
@@ -294,6 +294,7 @@ pub(crate) fn find_all_presampled(
 
     let elim_with = |c: &Coeffs, a: f64| -> Elimination { eliminate(model, mopts, c, a, u) };
     let elim_at = |a: f64| -> Elimination { elim_with(&src.coeffs(a), a) };
+    // R~ with its spurious factor divided out (`spurious_factors`)
     let resultant_at = |e: &Pair| -> f64 {
         if mirror {
             deflated_resultant(
@@ -301,9 +302,10 @@ pub(crate) fn find_all_presampled(
                 &e.b.even_part_in_square(),
                 e.a0_free,
                 e.b0_free,
-            )
+            ) / e.spurious[1]
         } else {
             deflated_resultant_with_t(&e.a, &e.b, e.a0_free, e.b0_free, Some((e.t, e.t_scale)))
+                / e.spurious[0]
         }
     };
 
@@ -316,7 +318,7 @@ pub(crate) fn find_all_presampled(
             None => resultant_at(&e),
             Some(ur) => {
                 let k = eliminate_pair(model, mopts, &c, a, s, ur).norm_factors();
-                e.resultant_scaled(k)
+                e.resultant_scaled(k) / e.spurious[0]
             }
         }
     };
@@ -530,6 +532,12 @@ pub(crate) fn presample_sweep(
     let mut vp = vec![vec![0.0; n]; idx.len()];
     let mut vm = vec![vec![f64::NAN; n]; idx.len()];
     let mut f = vec![0.0; deg + 1];
+    // The spurious factor of each setting is divided out after the
+    // interpolation; along the sweep it is a quadratic per sample (value,
+    // right, left).
+    let (u_lo, u_hi) = (at(lo), at(hi));
+    let along = |c: &Coeffs| SpuriousAlongSweep::new(model, mopts, c, &u_lo, &u_hi);
+    let mut spurious = Vec::with_capacity(n);
     for i in 0..n {
         let a = sc.grid[i];
         let h = slope_step(a);
@@ -541,11 +549,24 @@ pub(crate) fn presample_sweep(
             node_values(c, a - h, sc.sc_minus[i], &mut f);
             interp(&f, &mut vm, i);
         }
+        spurious.push([
+            along(&sc.coeffs[i]),
+            along(&sc.plus[i]),
+            along(sc.minus[i].as_ref().unwrap_or(&sc.coeffs[i])),
+        ]);
     }
     for (r, &k) in idx.iter().enumerate() {
+        let s = (lam[k] - lo) / (hi - lo);
+        let qr = mopts.qr_term;
         let mut g_r = vec![0.0; n];
         let mut g_l = vec![0.0; n];
         for i in 0..n {
+            let [e, ep, em] = &spurious[i];
+            v[r][i] /= e.factor(s, qr);
+            vp[r][i] /= ep.factor(s, qr);
+            if sc.minus[i].is_some() {
+                vm[r][i] /= em.factor(s, qr);
+            }
             let h = slope_step(sc.grid[i]);
             g_r[i] = (vp[r][i] - v[r][i]) / h;
             g_l[i] = if sc.minus[i].is_some() {
@@ -615,8 +636,15 @@ pub fn make_pss_near(
 /// partner Newton found only one side of).
 fn symmetrise(found: &mut Vec<(State5, f64)>) {
     let mut extra = Vec::new();
+    let on_mirror = |x: &State5| x.p.abs() < 1e-12 && x.beta.abs() < 1e-12 && x.r.abs() < 1e-12;
+    for (x, _) in found.iter_mut() {
+        if on_mirror(x) {
+            // a symmetric trim: exactly p = r = beta = 0 (not -0, which would sort first)
+            (x.p, x.r, x.beta) = (0.0, 0.0, 0.0);
+        }
+    }
     for (x, r) in found.iter() {
-        if x.p.abs() < 1e-12 && x.beta.abs() < 1e-12 && x.r.abs() < 1e-12 {
+        if on_mirror(x) {
             continue;
         }
         let m = State5 {
@@ -1235,19 +1263,24 @@ mod tests {
                     let u = at(l);
                     let direct = find_all_in(&sc, m, &mo, &u, &po).unwrap();
                     if let Some(p) = &p {
-                        // the samples equal direct evaluations of the scaled resultant
+                        // the samples times the spurious factor equal direct
+                        // evaluations of the scaled resultant
                         let src = sc.coeff_source(m);
-                        let scale = p.v.iter().fold(0.0f64, |s, x| s.max(x.abs()));
+                        let pair = |a: f64, u: &Controls| {
+                            eliminate_pair(m, &mo, &src.coeffs(a), a, a.sin_cos(), u)
+                        };
+                        let undivided: Vec<f64> = (sc.grid.iter().zip(&p.v))
+                            .map(|(&a, v)| v * pair(a, &u).spurious[0])
+                            .collect();
+                        let scale = undivided.iter().fold(0.0f64, |s, x| s.max(x.abs()));
                         for i in (0..sc.grid.len()).step_by(7) {
                             let a = sc.grid[i];
-                            let c = src.coeffs(a);
-                            let sc_a = a.sin_cos();
-                            let k = eliminate_pair(m, &mo, &c, a, sc_a, &p.u_ref).norm_factors();
-                            let want = eliminate_pair(m, &mo, &c, a, sc_a, &u).resultant_scaled(k);
+                            let want =
+                                pair(a, &u).resultant_scaled(pair(a, &p.u_ref).norm_factors());
                             assert!(
-                                (want - p.v[i]).abs() <= 1e-11 * scale,
+                                (want - undivided[i]).abs() <= 1e-11 * scale,
                                 "qr {qr} case {which} lambda {l} alpha {a}: {want} vs {}",
-                                p.v[i]
+                                undivided[i]
                             );
                         }
                     }

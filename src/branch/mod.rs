@@ -229,7 +229,7 @@ pub fn sweep(
         Some(k) => sets[k].clone(),
         None => pss::find_all_in(&scan, model, mopts, &pb.controls(0.0), &so.pss)?.states,
     };
-    let basic_seed = basic_of(&zero_set).map(|p| Problem::pack(&p.state, 0.0));
+    let basic_seed = basic_of(&pb, &zero_set).map(|p| Problem::pack(&p.state, 0.0));
 
     let mut paths: Vec<(Path, bool)> = Vec::new();
     let mut covered: Vec<Vec<bool>> = sets.iter().map(|s| vec![false; s.len()]).collect();
@@ -298,13 +298,33 @@ pub fn sweep(
 }
 
 /// The basic solution among the PSS at zero swept control: stable preferred,
-/// then the smallest |p| (the paper's curve 1 starts at p = 0, da = 0).
-pub fn basic_of(states: &[pss::Pss]) -> Option<&pss::Pss> {
-    states.iter().min_by(|a, b| {
-        let ka = (a.stability != Stability::Stable, a.state.p.abs());
-        let kb = (b.stability != Stability::Stable, b.state.p.abs());
-        ka.0.cmp(&kb.0).then(ka.1.total_cmp(&kb.1))
-    })
+/// then the smallest |p| (the paper's curve 1 starts at p = 0, da = 0). The
+/// two members of a mirror pair tie up to rounding; then the one that rolls
+/// with the swept control (|p| grows as it increases along the curve) is
+/// taken, and if that does not decide, the one with p > 0: the choice never
+/// depends on the last bits.
+pub fn basic_of<'s>(pb: &Problem, states: &'s [pss::Pss]) -> Option<&'s pss::Pss> {
+    let key = |s: &pss::Pss| (s.stability != Stability::Stable, s.state.p.abs());
+    let best = states
+        .iter()
+        .map(key)
+        .min_by(|a, b| a.0.cmp(&b.0).then(a.1.total_cmp(&b.1)))?;
+    let tie = 1e-9 * (1.0 + best.1);
+    let rolls_with = |s: &pss::Pss| {
+        let t = pb.initial_tangent(&Problem::pack(&s.state, 0.0), 1.0);
+        t.is_some_and(|t| t[4] * s.state.p > 0.0)
+    };
+    let ties: Vec<&pss::Pss> = states
+        .iter()
+        .filter(|s| key(s).0 == best.0 && key(s).1 <= best.1 + tie)
+        .collect();
+    if ties.len() == 1 {
+        return ties.first().copied();
+    }
+    ties.into_iter()
+        .map(|s| (rolls_with(s), s))
+        .max_by(|a, b| a.0.cmp(&b.0).then(a.1.state.p.total_cmp(&b.1.state.p)))
+        .map(|(_, s)| s)
 }
 
 pub(crate) fn swept_name(s: Swept) -> &'static str {

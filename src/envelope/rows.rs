@@ -85,7 +85,7 @@ fn counts(sys: &Sys, pb: &Problem, y: &Vector6<f64>) -> Option<(usize, usize)> {
 /// The basic solution's zero-control seed at this c2.
 pub fn basic_seed(pb: &Problem, po: &PssOptions) -> Result<Option<Vector6<f64>>> {
     let set = pss::find_all(pb.model, pb.opts, &pb.controls(0.0), po)?.states;
-    Ok(crate::branch::basic_of(&set).map(|p| Problem::pack(&p.state, 0.0)))
+    Ok(crate::branch::basic_of(pb, &set).map(|p| Problem::pack(&p.state, 0.0)))
 }
 
 /// Follow the basic solution at `c2` over c1 in `c1_range` (rad, containing 0 after widening).

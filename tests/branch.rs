@@ -435,3 +435,39 @@ fn every_stability_change_of_a_densely_sampled_curve_is_reported() {
         assert!(checked > 0, "{} de {de}: no change sampled", ac.name);
     }
 }
+
+#[test]
+fn a_mirror_pair_basic_solution_is_the_member_that_rolls_with_the_aileron() {
+    // F-16 at de = 5 and 10 deg: no PSS is stable at da = 0 and the smallest
+    // |p| is a mirror pair, equal up to rounding. The basic curve starts from
+    // the member whose roll rate grows with the aileron (the other leaves the
+    // alpha range within a fraction of a degree and is no jump).
+    let f16 = jumpcalc::parse_aircraft(jumpcalc::presets::preset("f16").unwrap()).unwrap();
+    for qr in [false, true] {
+        let (mo, so) = options(&f16, qr);
+        for de in [5.0, 10.0] {
+            let r = sweep(&f16.model, &mo, &Controls::from_deg(de, 0.0, 0.0), &so).unwrap();
+            let basic = r.branches.iter().find(|b| b.basic).expect("a basic curve");
+            let (a, b) = (
+                &basic.points[0],
+                &basic.points[basic.points.len().min(3) - 1],
+            );
+            assert!(
+                a.control_deg.abs() < 1e-12 && a.state.p.abs() > 0.1,
+                "qr {qr} de {de}"
+            );
+            assert!(
+                b.state.p.abs() > a.state.p.abs() && b.control_deg > 0.0,
+                "qr {qr} de {de}: p {} at da 0 -> {} at da {}",
+                a.state.p,
+                b.state.p,
+                b.control_deg
+            );
+            assert!(basic.control_range_deg().1 > 20.0, "qr {qr} de {de}");
+            assert!(
+                r.critical.jumps.iter().all(|j| j.control_deg > 1.0),
+                "qr {qr} de {de}"
+            );
+        }
+    }
+}

@@ -79,7 +79,7 @@ pub struct BranchPoint {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Branch {
     pub number: usize,
-    /// Curve 1: the basic solution (smallest roll rate at zero swept control, stable preferred).
+    /// Curve 1: the basic solution (smallest roll rate at zero swept control, stable preferred; see `basic_of`).
     pub basic: bool,
     pub points: Vec<BranchPoint>,
 }

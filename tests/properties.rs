@@ -10,8 +10,8 @@
 //!   are below 1e-9;
 //! - with no lateral control (and no pitch-rate lateral moments) the set is
 //!   invariant under (p, r, beta) -> (-p, -r, -beta);
-//! - the set does not depend on the alpha grid (step 0.25 vs 0.1 deg: same
-//!   count, same states to 1e-7);
+//! - the set does not depend on the alpha grid (the default step, 0.5 deg,
+//!   vs 0.1 deg: same count, same states to 1e-7);
 //! - arbitrary finite controls within +-90 deg: no panic, `Ok`, and no NaN or
 //!   infinity anywhere in the output.
 //!
@@ -176,6 +176,11 @@ fn model_options() -> impl Strategy<Value = ModelOptions> {
     })
 }
 
+/// The shipped default alpha step (what the page and the CLI use).
+fn default_step() -> f64 {
+    PssOptions::default().alpha_step_deg
+}
+
 fn options(step: f64) -> PssOptions {
     PssOptions {
         alpha_range_deg: (-30.0, 60.0),
@@ -251,7 +256,7 @@ proptest! {
         u in controls(),
     ) {
         let m = p.build(false);
-        let set = solve(&m, &o, &u, 0.25);
+        let set = solve(&m, &o, &u, default_step());
         for s in &set.states {
             prop_assert!(s.residual < 1e-9, "reported residual {} at {}", s.residual, fmt(&s.state));
             let r = recomputed_residual(&m, &o, &s.state, &u);
@@ -267,7 +272,7 @@ proptest! {
     ) {
         let m = p.build(true);
         let u = Controls::from_deg(de, 0.0, 0.0);
-        let xs = states(&solve(&m, &o, &u, 0.25));
+        let xs = states(&solve(&m, &o, &u, default_step()));
         prop_assert!(
             xs.iter().any(|x| x.p.abs() < 1e-12 && x.r.abs() < 1e-12 && x.beta.abs() < 1e-12),
             "no symmetric trim among {} states", xs.len()
@@ -287,19 +292,19 @@ proptest! {
         u in controls(),
     ) {
         let m = p.build(false);
-        let coarse = states(&solve(&m, &o, &u, 0.25));
+        let coarse = states(&solve(&m, &o, &u, default_step()));
         let fine = states(&solve(&m, &o, &u, 0.1));
         for x in &fine {
             prop_assert!(
                 coarse.iter().any(|y| same(x, y, 1e-7)),
-                "step 0.1 finds {} that step 0.25 does not ({} vs {} states)",
+                "step 0.1 finds {} that the default step does not ({} vs {} states)",
                 fmt(x), fine.len(), coarse.len()
             );
         }
         for x in &coarse {
             prop_assert!(
                 fine.iter().any(|y| same(x, y, 1e-7)),
-                "step 0.25 finds {} that step 0.1 does not ({} vs {} states)",
+                "the default step finds {} that step 0.1 does not ({} vs {} states)",
                 fmt(x), coarse.len(), fine.len()
             );
         }
@@ -316,7 +321,7 @@ proptest! {
     ) {
         let m = p.build(false);
         let u = Controls::from_deg(de, da, dr);
-        let set = find_all(&m, &o, &u, &options(0.25));
+        let set = find_all(&m, &o, &u, &options(default_step()));
         prop_assert!(set.is_ok(), "find_all failed: {:?}", set.err());
         let set = set.unwrap();
         for s in &set.states {

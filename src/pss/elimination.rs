@@ -201,19 +201,31 @@ fn det_and_nb(model: &Model, c: &Coeffs, n0: f64, z0: f64, t: f64) -> ([f64; 4],
 /// Returns [E^k, E_s^k] (k = 2 with the qr term, else 1), E_s = the form for
 /// the resultant in s = p^2 of the mirror-symmetric case, where D/p and Nb are
 /// even and E = E_s^2. A factor that vanishes identically (to rounding of its
-/// terms) is returned as 1: nothing is divided there. E^2 and E only change
-/// the sign at E's own zeros, so every other sign change of R~ stays where it is.
+/// terms) is returned as 1: nothing is divided there. E^k changes sign only
+/// at E's own zeros (never for k = 2), so every other sign change of R~ stays
+/// where it is.
 #[inline]
 pub fn spurious_factors(d: [f64; 3], nb: [f64; 3], qr: bool) -> [f64; 2] {
-    let ([q0, q1, q2], [c0, c1, c2]) = (d, nb);
-    let (u, v, w) = (q2 * c0 - q0 * c2, q2 * c1 - q1 * c2, q1 * c0 - q0 * c1);
-    let u_terms = (q2 * c0).abs() + (q0 * c2).abs();
-    let e_terms = u_terms * u_terms
-        + ((q2 * c1).abs() + (q1 * c2).abs()) * ((q1 * c0).abs() + (q0 * c1).abs());
+    let ([u, v, w], u_terms, e_terms) = resultant_parts(d, nb);
     [
         spurious_power(u * u - v * w, 1e-9 * e_terms, qr),
         spurious_power(u, 1e-9 * u_terms, qr),
     ]
+}
+
+/// Res_p(D/p, Nb) = u^2 - v w of the quadratics d = D/p and nb = Nb (ascending
+/// coefficients): [u, v, w], and the sizes of the terms of u and of u^2 - v w.
+#[inline(always)]
+fn resultant_parts(d: [f64; 3], nb: [f64; 3]) -> ([f64; 3], f64, f64) {
+    let ([q0, q1, q2], [c0, c1, c2]) = (d, nb);
+    let u_terms = (q2 * c0).abs() + (q0 * c2).abs();
+    let e_terms = u_terms * u_terms
+        + ((q2 * c1).abs() + (q1 * c2).abs()) * ((q1 * c0).abs() + (q0 * c1).abs());
+    (
+        [q2 * c0 - q0 * c2, q2 * c1 - q1 * c2, q1 * c0 - q0 * c1],
+        u_terms,
+        e_terms,
+    )
 }
 
 /// E^k, or 1 where |E| is below `floor` (rounding of its terms) or E^k is not normal.
@@ -246,19 +258,8 @@ impl SpuriousAlongSweep {
     ) -> Self {
         let (d, lo) = spurious_terms(model, opts, c, u_lo);
         let (_, hi) = spurious_terms(model, opts, c, u_hi);
-        let [q0, q1, q2] = d;
-        // u, v, w of spurious_factors, each affine in s: (value at 0, slope)
-        let uvw = |nb: [f64; 3]| {
-            let [c0, c1, c2] = nb;
-            let u_terms = (q2 * c0).abs() + (q0 * c2).abs();
-            let terms = u_terms * u_terms
-                + ((q2 * c1).abs() + (q1 * c2).abs()) * ((q1 * c0).abs() + (q0 * c1).abs());
-            (
-                [q2 * c0 - q0 * c2, q2 * c1 - q1 * c2, q1 * c0 - q0 * c1],
-                terms,
-            )
-        };
-        let ((a, ta), (b, tb)) = (uvw(lo), uvw(hi));
+        // u, v, w of spurious_factors are affine in s
+        let ((a, _, ta), (b, _, tb)) = (resultant_parts(d, lo), resultant_parts(d, hi));
         let [u0, v0, w0] = a;
         let [u1, v1, w1] = std::array::from_fn(|j| b[j] - a[j]);
         SpuriousAlongSweep {

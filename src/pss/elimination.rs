@@ -272,10 +272,26 @@ impl SpuriousAlongSweep {
         }
     }
 
+    /// E at s.
+    #[inline]
+    pub fn e(&self, s: f64) -> f64 {
+        self.e[0] + s * (self.e[1] + s * self.e[2])
+    }
+
     /// E^k at s (k = 2 with the qr term), or 1 as in [`spurious_factors`].
     #[inline]
     pub fn factor(&self, s: f64, qr: bool) -> f64 {
-        spurious_power(self.e[0] + s * (self.e[1] + s * self.e[2]), self.floor, qr)
+        spurious_power(self.e(s), self.floor, qr)
+    }
+
+    /// The degree of E in s: 2, or less where the control does not enter
+    /// (for example an aileron sweep of a model with no yaw due to aileron).
+    pub fn degree(&self) -> usize {
+        match self.e {
+            [_, _, e2] if e2 != 0.0 => 2,
+            [_, e1, _] if e1 != 0.0 => 1,
+            _ => 0,
+        }
     }
 }
 

@@ -488,84 +488,74 @@ pub(crate) fn presample_sweep(
         return out; // (finite: the settings are filtered)
     }
     let (mid, half) = (0.5 * (lo + hi), 0.5 * (hi - lo));
-    let nodes: Vec<f64> = (0..=deg)
-        .map(|j| mid + half * (std::f64::consts::PI * j as f64 / deg as f64).cos())
-        .collect();
-    let w: Vec<f64> = (0..=deg)
-        .map(|j| {
-            let s = if j % 2 == 0 { 1.0 } else { -1.0 };
-            if j == 0 || j == deg {
-                0.5 * s
-            } else {
-                s
-            }
-        })
-        .collect();
-    let un: Vec<Controls> = nodes.iter().map(|&x| at(x)).collect();
     let u_ref = at(mid);
-    // barycentric weights of every setting
-    let coef: Vec<Vec<f64>> = idx
-        .iter()
-        .map(|&k| {
-            let l = lam[k];
-            if let Some(j) = nodes.iter().position(|&x| x == l) {
-                return (0..=deg).map(|i| if i == j { 1.0 } else { 0.0 }).collect();
-            }
-            let t: Vec<f64> = (0..=deg).map(|j| w[j] / (l - nodes[j])).collect();
-            let sum: f64 = t.iter().sum();
-            t.iter().map(|x| x / sum).collect()
-        })
-        .collect();
+    let s_of = |l: f64| (l - lo) / (hi - lo);
+    // R~ = E^k R^ (`spurious_factors`) with E of degree e_deg in the control,
+    // so R^ is a polynomial of degree deg - k e_deg: where E has degree 2 that
+    // is 6 (10 with qr) and R^ itself is interpolated, from fewer nodes. Node
+    // sets for the three degrees E can have (built when first needed).
+    let k_pow = if mopts.qr_term { 2 } else { 1 };
+    let mut sets: [Option<Nodes>; 3] = [None, None, None];
     let n = sc.grid.len();
-    let node_values = |c: &Coeffs, a: f64, s: (f64, f64), f: &mut [f64]| {
-        let k = eliminate_pair(model, mopts, c, a, s, &u_ref).norm_factors();
-        for (fj, uj) in f.iter_mut().zip(&un) {
-            *fj = eliminate_pair(model, mopts, c, a, s, uj).resultant_scaled(k);
-        }
-    };
-    let interp = |f: &[f64], dst: &mut Vec<Vec<f64>>, i: usize| {
-        for (row, cf) in dst.iter_mut().zip(&coef) {
-            row[i] = cf.iter().zip(f).map(|(c, v)| c * v).sum();
-        }
-    };
     let mut v = vec![vec![0.0; n]; idx.len()];
     let mut vp = vec![vec![0.0; n]; idx.len()];
     let mut vm = vec![vec![f64::NAN; n]; idx.len()];
-    let mut f = vec![0.0; deg + 1];
-    // The spurious factor of each setting is divided out after the
-    // interpolation; along the sweep it is a quadratic per sample (value,
-    // right, left).
+    // per sample and offset (value, right, left): the spurious factor still to
+    // divide out setting by setting, where R~ rather than R^ was interpolated
+    let mut undivided: Vec<[Option<SpuriousAlongSweep>; 3]> = vec![[None; 3]; n];
     let (u_lo, u_hi) = (at(lo), at(hi));
-    let along = |c: &Coeffs| SpuriousAlongSweep::new(model, mopts, c, &u_lo, &u_hi);
-    let mut spurious = Vec::with_capacity(n);
+    let mut f = Vec::with_capacity(deg + 1);
+    let mut sample =
+        |c: &Coeffs, a: f64, sin_cos: (f64, f64), dst: &mut Vec<Vec<f64>>, i: usize| {
+            let along = SpuriousAlongSweep::new(model, mopts, c, &u_lo, &u_hi);
+            let kr = eliminate_pair(model, mopts, c, a, sin_cos, &u_ref).norm_factors();
+            let r_at =
+                |u: &Controls| eliminate_pair(model, mopts, c, a, sin_cos, u).resultant_scaled(kr);
+            let e_deg = along.degree();
+            if e_deg > 0 {
+                let set = sets[e_deg].get_or_insert_with(|| {
+                    Nodes::new(deg - k_pow * e_deg, mid, half, lam, &idx, at)
+                });
+                // E^k at the nodes, away from its zeros (else R^ = R~ / E^k loses digits)
+                let ek = |s: f64| along.e(s).powi(k_pow as i32);
+                let big = set.u.iter().fold(0.0f64, |m, (s, _)| m.max(ek(*s).abs()));
+                if big.is_normal() && set.u.iter().all(|(s, _)| ek(*s).abs() >= 1e-3 * big) {
+                    f.clear();
+                    f.extend(set.u.iter().map(|(s, u)| r_at(u) / ek(*s)));
+                    set.interp(&f, dst, i);
+                    return None;
+                }
+            }
+            let set = sets[0].get_or_insert_with(|| Nodes::new(deg, mid, half, lam, &idx, at));
+            f.clear();
+            f.extend(set.u.iter().map(|(_, u)| r_at(u)));
+            set.interp(&f, dst, i);
+            Some(along)
+        };
     for i in 0..n {
         let a = sc.grid[i];
         let h = slope_step(a);
-        node_values(&sc.coeffs[i], a, sc.sc[i], &mut f);
-        interp(&f, &mut v, i);
-        node_values(&sc.plus[i], a + h, sc.sc_plus[i], &mut f);
-        interp(&f, &mut vp, i);
+        undivided[i][0] = sample(&sc.coeffs[i], a, sc.sc[i], &mut v, i);
+        undivided[i][1] = sample(&sc.plus[i], a + h, sc.sc_plus[i], &mut vp, i);
         if let Some(c) = &sc.minus[i] {
-            node_values(c, a - h, sc.sc_minus[i], &mut f);
-            interp(&f, &mut vm, i);
+            undivided[i][2] = sample(c, a - h, sc.sc_minus[i], &mut vm, i);
         }
-        spurious.push([
-            along(&sc.coeffs[i]),
-            along(&sc.plus[i]),
-            along(sc.minus[i].as_ref().unwrap_or(&sc.coeffs[i])),
-        ]);
     }
+    let qr = mopts.qr_term;
     for (r, &k) in idx.iter().enumerate() {
-        let s = (lam[k] - lo) / (hi - lo);
-        let qr = mopts.qr_term;
+        let s = s_of(lam[k]);
         let mut g_r = vec![0.0; n];
         let mut g_l = vec![0.0; n];
         for i in 0..n {
-            let [e, ep, em] = &spurious[i];
-            v[r][i] /= e.factor(s, qr);
-            vp[r][i] /= ep.factor(s, qr);
-            if sc.minus[i].is_some() {
-                vm[r][i] /= em.factor(s, qr);
+            let [e, ep, em] = &undivided[i];
+            if let Some(e) = e {
+                v[r][i] /= e.factor(s, qr);
+            }
+            if let Some(e) = ep {
+                vp[r][i] /= e.factor(s, qr);
+            }
+            if let Some(e) = em {
+                vm[r][i] /= e.factor(s, qr);
             }
             let h = slope_step(sc.grid[i]);
             g_r[i] = (vp[r][i] - v[r][i]) / h;
@@ -583,6 +573,64 @@ pub(crate) fn presample_sweep(
         });
     }
     out
+}
+
+/// Chebyshev points of a sweep's range for one polynomial degree: their
+/// controls (with s = their position in the range, 0..1) and every
+/// setting's barycentric weights.
+struct Nodes {
+    u: Vec<(f64, Controls)>,
+    weights: Vec<Vec<f64>>,
+}
+
+impl Nodes {
+    fn new(
+        deg: usize,
+        mid: f64,
+        half: f64,
+        lam: &[f64],
+        idx: &[usize],
+        at: &dyn Fn(f64) -> Controls,
+    ) -> Nodes {
+        let deg = deg.max(1);
+        let x: Vec<f64> = (0..=deg)
+            .map(|j| mid + half * (std::f64::consts::PI * j as f64 / deg as f64).cos())
+            .collect();
+        let w: Vec<f64> = (0..=deg)
+            .map(|j| {
+                let s = if j % 2 == 0 { 1.0 } else { -1.0 };
+                if j == 0 || j == deg {
+                    0.5 * s
+                } else {
+                    s
+                }
+            })
+            .collect();
+        let weights = idx
+            .iter()
+            .map(|&k| {
+                let l = lam[k];
+                if let Some(j) = x.iter().position(|&xj| xj == l) {
+                    return (0..=deg).map(|i| if i == j { 1.0 } else { 0.0 }).collect();
+                }
+                let t: Vec<f64> = (0..=deg).map(|j| w[j] / (l - x[j])).collect();
+                let sum: f64 = t.iter().sum();
+                t.iter().map(|v| v / sum).collect()
+            })
+            .collect();
+        let u = x
+            .iter()
+            .map(|&xj| ((xj - (mid - half)) / (2.0 * half), at(xj)))
+            .collect();
+        Nodes { u, weights }
+    }
+
+    /// The interpolant of the node values `f` at every setting, into column `i` of `dst`.
+    fn interp(&self, f: &[f64], dst: &mut [Vec<f64>], i: usize) {
+        for (row, cf) in dst.iter_mut().zip(&self.weights) {
+            row[i] = cf.iter().zip(f).map(|(c, v)| c * v).sum();
+        }
+    }
 }
 
 /// Attach stability to a converged state.

@@ -248,7 +248,7 @@ fn every_curve_point_solves_the_pss_equations_and_every_seed_lies_on_a_curve() {
 }
 
 #[test]
-fn no_curve_is_traced_twice() {
+fn no_curve_is_traced_twice_nor_lists_a_point_twice() {
     // With long continuation steps, fixed-control Newton could not tell a
     // fold's two close PSS apart, a seed on the basic path was not marked
     // covered and the whole path came out twice (de = -10.8 with qr: 10 curves
@@ -327,6 +327,22 @@ fn no_curve_is_traced_twice() {
                         ac.name,
                         a.number,
                         b.number
+                    );
+                }
+            }
+            // and no curve lists a point twice (every curve starting on the
+            // swept range's end once began with its first point twice)
+            for b in &r.branches {
+                for w in b.points.windows(2) {
+                    let d = (w[1].control_deg - w[0].control_deg).abs()
+                        + (w[1].state.p - w[0].state.p).abs()
+                        + (w[1].state.alpha - w[0].state.alpha).abs();
+                    assert!(
+                        d > 1e-10,
+                        "{} de {de} dr {dr} qr {qr}: curve {} repeats the point at {} deg",
+                        ac.name,
+                        b.number,
+                        w[0].control_deg
                     );
                 }
             }

@@ -383,10 +383,13 @@ impl<'a> Problem<'a> {
                 let lb = if yn[5] < lo { lo } else { hi };
                 let w = (lb - y[5]) / (yn[5] - y[5]);
                 let guess = y + (yn - y) * w;
-                if let Some(ye) = self.solve_at_lambda(&guess, lb) {
-                    if let Some(te) = self.tangent(&ye, &t) {
-                        pts.push(ye);
-                        tans.push(te);
+                // (a path that starts on the limit is already there: no second copy)
+                if y[5] != lb {
+                    if let Some(ye) = self.solve_at_lambda(&guess, lb) {
+                        if let Some(te) = self.tangent(&ye, &t) {
+                            pts.push(ye);
+                            tans.push(te);
+                        }
                     }
                 }
                 end = PathEnd::ControlLimit;

@@ -277,7 +277,21 @@ fn curve_points(
         prev = Some((*y, *t, c, bp.clone(), depth));
         pts.push(bp);
     }
-    pts
+    // A point can come twice, to 1e-9 (a stability change found at a fold
+    // point, a fold on a table breakpoint): list it once, with its own report.
+    let same = |a: &BranchPoint, b: &BranchPoint| {
+        let close = |x: f64, y: f64| (x - y).abs() <= 1e-9 * (1.0 + x.abs());
+        let (xa, xb) = (a.state.to_array(), b.state.to_array());
+        close(a.control_deg, b.control_deg) && xa.iter().zip(&xb).all(|(x, y)| close(*x, *y))
+    };
+    let mut out: Vec<BranchPoint> = Vec::with_capacity(pts.len());
+    for bp in pts {
+        match out.last_mut() {
+            Some(last) if same(last, &bp) => *last = bp,
+            _ => out.push(bp),
+        }
+    }
+    out
 }
 
 /// Eigenvalue real parts (1/s) within this much per scaled unit of curve

@@ -532,13 +532,13 @@ pub(crate) fn presample_sweep(
             set.interp(&f, dst, i);
             Some(along)
         };
-    for i in 0..n {
+    for (i, und) in undivided.iter_mut().enumerate() {
         let a = sc.grid[i];
         let h = slope_step(a);
-        undivided[i][0] = sample(&sc.coeffs[i], a, sc.sc[i], &mut v, i);
-        undivided[i][1] = sample(&sc.plus[i], a + h, sc.sc_plus[i], &mut vp, i);
+        und[0] = sample(&sc.coeffs[i], a, sc.sc[i], &mut v, i);
+        und[1] = sample(&sc.plus[i], a + h, sc.sc_plus[i], &mut vp, i);
         if let Some(c) = &sc.minus[i] {
-            undivided[i][2] = sample(c, a - h, sc.sc_minus[i], &mut vm, i);
+            und[2] = sample(c, a - h, sc.sc_minus[i], &mut vm, i);
         }
     }
     let qr = mopts.qr_term;
@@ -546,8 +546,7 @@ pub(crate) fn presample_sweep(
         let s = s_of(lam[k]);
         let mut g_r = vec![0.0; n];
         let mut g_l = vec![0.0; n];
-        for i in 0..n {
-            let [e, ep, em] = &undivided[i];
+        for (i, [e, ep, em]) in undivided.iter().enumerate() {
             if let Some(e) = e {
                 v[r][i] /= e.factor(s, qr);
             }

@@ -63,9 +63,13 @@ try {
 }
 
 const native = await nativeMs();
-const js = await readFile(path.join(pkg, "jumpcalc.js"));
-const app = await readFile(path.join(ROOT, "www", "app.js"));
-const shipped = Buffer.concat([wasmBytes, js, app]);
+// Everything the page loads that is wasm or JS: the module, its bindings, app.js and every
+// module of www/js (earlier tables counted app.js alone and missed www/js, ~27 kB gzipped).
+const jsDir = path.join(ROOT, "www", "js");
+const jsFiles = [path.join(pkg, "jumpcalc.js"), path.join(ROOT, "www", "app.js")].concat(
+  (await readdir(jsDir)).filter((n) => n.endsWith(".js")).sort().map((n) => path.join(jsDir, n)),
+);
+const shipped = Buffer.concat([wasmBytes, ...(await Promise.all(jsFiles.map((f) => readFile(f))))]);
 const rows = ids.map((id) => ({
   id,
   native_ms: native[id] ?? null,
@@ -76,7 +80,7 @@ const rows = ids.map((id) => ({
 const summary = {
   workloads: rows,
   peak_wasm_memory_bytes: { node: nodeMem, chromium: chromeMem },
-  shipped_bytes: { raw: shipped.length, gzip: gzipSync(shipped, { level: 9 }).length },
+  shipped_bytes: { raw: shipped.length, gzip: gzipSync(shipped, { level: 9 }).length, js_files: jsFiles.length },
   wasm_bytes: { raw: wasmBytes.length, gzip: gzipSync(wasmBytes, { level: 9 }).length },
 };
 await mkdir(path.join(ROOT, "target", "bench"), { recursive: true });
@@ -90,5 +94,5 @@ for (const r of rows) {
   );
 }
 console.log(`peak wasm memory: node ${nodeMem} B, chromium ${chromeMem} B`);
-console.log(`shipped wasm + JS: ${summary.shipped_bytes.raw} B raw, ${summary.shipped_bytes.gzip} B gzipped`);
+console.log(`shipped wasm + JS (${jsFiles.length} JS files): ${summary.shipped_bytes.raw} B raw, ${summary.shipped_bytes.gzip} B gzipped`);
 console.log("wrote target/bench/summary.json");

@@ -208,8 +208,8 @@ fn det_and_nb(model: &Model, c: &Coeffs, n0: f64, z0: f64, t: f64) -> ([f64; 4],
 pub fn spurious_factors(d: [f64; 3], nb: [f64; 3], qr: bool) -> [f64; 2] {
     let ([u, v, w], u_terms, e_terms) = resultant_parts(d, nb);
     [
-        spurious_power(u * u - v * w, 1e-9 * e_terms, qr),
-        spurious_power(u, 1e-9 * u_terms, qr),
+        spurious_power(u * u - v * w, 1e-12 * e_terms, qr),
+        spurious_power(u, 1e-12 * u_terms, qr),
     ]
 }
 
@@ -268,7 +268,7 @@ impl SpuriousAlongSweep {
                 2.0 * u0 * u1 - (v0 * w1 + v1 * w0),
                 u1 * u1 - v1 * w1,
             ],
-            floor: 1e-9 * ta.max(tb),
+            floor: 1e-12 * ta.max(tb),
         }
     }
 

@@ -1273,9 +1273,27 @@ mod tests {
     #[test]
     fn presampled_sweep_finds_the_same_pss_as_direct_searches() {
         let ac = crate::parse_aircraft(crate::presets::preset("paper-fighter").unwrap()).unwrap();
-        let m = &ac.model;
+        // and with no yaw due to aileron: the spurious factor then does not
+        // depend on the aileron, and an aileron sweep interpolates R~ itself
+        let mut no_yaw_da = ac.model.clone();
+        no_yaw_da.yaw.da = Curve::Const(0.0);
+        let (u0, u1) = (
+            Controls::from_deg(4.0, 0.0, 0.0),
+            Controls::from_deg(4.0, 30.0, 0.0),
+        );
+        let degree = |m: &Model| {
+            let c = m.coeffs(0.2);
+            SpuriousAlongSweep::new(m, &ModelOptions::default(), &c, &u0, &u1).degree()
+        };
+        assert_eq!((degree(&ac.model), degree(&no_yaw_da)), (2, 0));
+        for m in [&ac.model, &no_yaw_da] {
+            presampled_matches_direct(m, ac.alpha_range_deg);
+        }
+    }
+
+    fn presampled_matches_direct(m: &Model, alpha_range_deg: (f64, f64)) {
         let po = PssOptions {
-            alpha_range_deg: ac.alpha_range_deg,
+            alpha_range_deg,
             ..Default::default()
         };
         let sc = AlphaScan::new(m, &po).unwrap();

@@ -459,10 +459,11 @@ pub(crate) fn find_all_presampled(
 /// that is not mirror symmetric, by interpolation in the swept control.
 /// With the polynomials scaled by factors that do not depend on the control,
 /// the deflated resultant is a polynomial in it of degree at most 8 (14 with
-/// the qr term), so its values at that many + 1 Chebyshev points of the swept
-/// range give it exactly (barycentric formula, up to rounding) at every
-/// setting: 9 (15) evaluations per alpha sample instead of one per setting.
-/// None for a setting (or all) where that would not pay.
+/// the qr term), and R~ / E^k of degree 6 (10) where the spurious factor E is
+/// a quadratic in the control, so its values at that many + 1 Chebyshev points
+/// of the swept range give it exactly (barycentric formula, up to rounding) at
+/// every setting: 7 (11) evaluations per alpha sample instead of one per
+/// setting. None for a setting (or all) where that would not pay.
 #[inline(never)]
 pub(crate) fn presample_sweep(
     sc: &AlphaScan,

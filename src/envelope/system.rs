@@ -191,11 +191,7 @@ impl<'a> Sys<'a> {
 
     /// Stability matrix (exact or the paper's, per the stability options).
     pub fn stability_matrix(&self, y: &Vector7) -> [[f64; 5]; 5] {
-        let kind = if self.stab.paper_matrix {
-            JacobianKind::Paper
-        } else {
-            JacobianKind::Exact
-        };
+        let kind = self.stab.jacobian_kind();
         jacobian(self.model, self.opts, &state_of(y), &self.controls(y), kind)
     }
 

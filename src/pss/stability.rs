@@ -42,6 +42,17 @@ pub struct StabilityOptions {
     pub real_tol_per_s: f64,
 }
 
+impl StabilityOptions {
+    /// The stability matrix these options ask for.
+    pub fn jacobian_kind(&self) -> JacobianKind {
+        if self.paper_matrix {
+            JacobianKind::Paper
+        } else {
+            JacobianKind::Exact
+        }
+    }
+}
+
 impl Default for StabilityOptions {
     fn default() -> Self {
         StabilityOptions {
@@ -72,14 +83,19 @@ pub fn eigenvalues_from(
     u: &Controls,
     so: &StabilityOptions,
 ) -> Option<Vec<(f64, f64)>> {
-    let kind = if so.paper_matrix {
-        JacobianKind::Paper
-    } else {
-        JacobianKind::Exact
-    };
+    eig5(&stability_matrix(src, opts, x, u, so))
+}
+
+/// The 5x5 stability matrix at `x`: the exact Jacobian, or the paper's printed one.
+fn stability_matrix(
+    src: &CoeffSource,
+    opts: &ModelOptions,
+    x: &State5,
+    u: &Controls,
+    so: &StabilityOptions,
+) -> Mat5 {
     let (c, d) = src.coeffs_with_slopes(x.alpha);
-    let a = jacobian_at(src.model, opts, &c, &d, x, u, kind);
-    eig5(&a)
+    jacobian_at(src.model, opts, &c, &d, x, u, so.jacobian_kind())
 }
 
 /// A 5x5 matrix, rows first.
@@ -95,14 +111,7 @@ pub fn eigenvalues_from_near(
     so: &StabilityOptions,
     near: &[(f64, f64)],
 ) -> Option<Vec<(f64, f64)>> {
-    let kind = if so.paper_matrix {
-        JacobianKind::Paper
-    } else {
-        JacobianKind::Exact
-    };
-    let (c, d) = src.coeffs_with_slopes(x.alpha);
-    let a = jacobian_at(src.model, opts, &c, &d, x, u, kind);
-    eig5_near(&a, near)
+    eig5_near(&stability_matrix(src, opts, x, u, so), near)
 }
 
 /// Eigenvalues of a 5x5 matrix, sorted by real part descending (conjugate

@@ -518,11 +518,15 @@ pub(crate) fn presample_sweep(
                     Nodes::new(deg - k_pow * e_deg, mid, half, lam, &idx, at)
                 });
                 // E^k at the nodes, away from its zeros (else R^ = R~ / E^k loses digits)
-                let ek = |s: f64| along.e(s).powi(k_pow as i32);
-                let big = set.u.iter().fold(0.0f64, |m, (s, _)| m.max(ek(*s).abs()));
-                if big.is_normal() && set.u.iter().all(|(s, _)| ek(*s).abs() >= 1e-3 * big) {
+                let mut ek = [0.0; 16]; // (at most 15 nodes)
+                for (e, (s, _)) in ek.iter_mut().zip(&set.u) {
+                    *e = along.e(*s).powi(k_pow as i32);
+                }
+                let ek = &ek[..set.u.len()];
+                let big = ek.iter().fold(0.0f64, |m, e| m.max(e.abs()));
+                if big.is_normal() && ek.iter().all(|e| e.abs() >= 1e-3 * big) {
                     f.clear();
-                    f.extend(set.u.iter().map(|(s, u)| r_at(u) / ek(*s)));
+                    f.extend(set.u.iter().zip(ek).map(|((_, u), e)| r_at(u) / e));
                     set.interp(&f, dst, i);
                     return None;
                 }

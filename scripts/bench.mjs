@@ -63,13 +63,16 @@ try {
 }
 
 const native = await nativeMs();
-// Everything the page loads that is wasm or JS: the module, its bindings, app.js and every
-// module of www/js (earlier tables counted app.js alone and missed www/js, ~27 kB gzipped).
+// Everything the page loads that is wasm or JS: the module, its bindings, app.js, every
+// module of www/js (earlier tables counted app.js alone and missed www/js, ~27 kB gzipped)
+// and index.html's inline early-start script.
 const jsDir = path.join(ROOT, "www", "js");
 const jsFiles = [path.join(pkg, "jumpcalc.js"), path.join(ROOT, "www", "app.js")].concat(
   (await readdir(jsDir)).filter((n) => n.endsWith(".js")).sort().map((n) => path.join(jsDir, n)),
 );
-const shipped = Buffer.concat([wasmBytes, ...(await Promise.all(jsFiles.map((f) => readFile(f))))]);
+const html = await readFile(path.join(ROOT, "www", "index.html"), "utf8");
+const inlineJs = [...html.matchAll(/<script>([\s\S]*?)<\/script>/g)].map((m) => Buffer.from(m[1]));
+const shipped = Buffer.concat([wasmBytes, ...(await Promise.all(jsFiles.map((f) => readFile(f)))), ...inlineJs]);
 const rows = ids.map((id) => ({
   id,
   native_ms: native[id] ?? null,
@@ -80,7 +83,7 @@ const rows = ids.map((id) => ({
 const summary = {
   workloads: rows,
   peak_wasm_memory_bytes: { node: nodeMem, chromium: chromeMem },
-  shipped_bytes: { raw: shipped.length, gzip: gzipSync(shipped, { level: 9 }).length, js_files: jsFiles.length },
+  shipped_bytes: { raw: shipped.length, gzip: gzipSync(shipped, { level: 9 }).length, js_files: jsFiles.length, inline_scripts: inlineJs.length },
   wasm_bytes: { raw: wasmBytes.length, gzip: gzipSync(wasmBytes, { level: 9 }).length },
 };
 await mkdir(path.join(ROOT, "target", "bench"), { recursive: true });
@@ -94,5 +97,5 @@ for (const r of rows) {
   );
 }
 console.log(`peak wasm memory: node ${nodeMem} B, chromium ${chromeMem} B`);
-console.log(`shipped wasm + JS (${jsFiles.length} JS files): ${summary.shipped_bytes.raw} B raw, ${summary.shipped_bytes.gzip} B gzipped`);
+console.log(`shipped wasm + JS (${jsFiles.length} JS files and ${inlineJs.length} inline script): ${summary.shipped_bytes.raw} B raw, ${summary.shipped_bytes.gzip} B gzipped`);
 console.log("wrote target/bench/summary.json");

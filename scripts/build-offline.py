@@ -11,7 +11,9 @@ keywords are dropped, the glue import line `import init, * as jc from
 and `export` keywords of the modules are dropped. The modules share one
 block scope, so a top-level name defined twice fails the build. The wasm
 goes into a non-executable base64 block that the page compiles once and
-posts to the workers. The page's CSP is replaced by one that allows exactly
+posts to the workers. The served page's inline early-start script (the
+only inline script of index.html) moves after the wasm and worker blocks it
+reads. The page's CSP is replaced by one that allows exactly
 the inline blocks by their SHA-256 hashes (no 'unsafe-inline', no
 'unsafe-eval') and Blob-URL workers.
 Usage: build-offline.py WWW_DIR OUT_FILE
@@ -113,7 +115,15 @@ def main():
     worker = worker.replace("import.meta.url", "self.location.href")
     if "import.meta" in worker:
         fail("worker script uses import.meta beyond import.meta.url")
-    for name, text in (("inline script", script), ("worker script", worker)):
+    # The served page's inline early start (the only inline script of index.html):
+    # its CSP must allow it by hash; here it moves after the blocks it reads.
+    boots = re.findall(r"<script>(.*?)</script>\n", html, flags=re.S)
+    if len(boots) != 1:
+        fail(f"index.html has {len(boots)} inline <script> blocks, expected 1 (the early start)")
+    early = boots[0]
+    if sha256(early) not in html:
+        fail(f"index.html's CSP does not allow its inline script: put {sha256(early)} in its script-src")
+    for name, text in (("inline script", script), ("worker script", worker), ("boot script", early)):
         if "</script" in text.lower():
             fail(f"{name} contains </script")
     style = "\n" + css + "\n"
@@ -122,7 +132,7 @@ def main():
 
     csp = (
         "default-src 'none'; "
-        f"script-src {sha256(script)} 'wasm-unsafe-eval'; "
+        f"script-src {sha256(early)} {sha256(script)} 'wasm-unsafe-eval'; "
         "worker-src blob:; "
         f"style-src {sha256(style)}; "
         "img-src data: blob:; object-src 'none'; base-uri 'none'; form-action 'none'"
@@ -131,21 +141,21 @@ def main():
     wrapped = "\n".join(b64[i : i + 100] for i in range(0, len(b64), 100))
 
     subs = [
-        # the served page's early start (js/boot.js): everything is inline here
-        (r'<script type="module" async src="js/boot.js"></script>\n', ""),
+        (r"<script>.*?</script>\n", ""),
         (r'<meta http-equiv="Content-Security-Policy"[^>]*>', f'<meta http-equiv="Content-Security-Policy" content="{csp}">'),
         (r'<link rel="stylesheet" href="style.css">', f"<style>{style}</style>"),
         (
             r'<script type="module" src="app.js"></script>',
-            f'<script type="application/wasm-base64" id="jumpcalc-wasm">\n{wrapped}\n</script>\n'
             f'<script type="text/plain" id="jumpcalc-worker-src">{worker}</script>\n'
+            f'<script type="application/wasm-base64" id="jumpcalc-wasm">\n{wrapped}\n</script>\n'
+            f"<script>{early}</script>\n"
             f'<script type="module">{script}</script>',
         ),
     ]
     html = re.sub(r'<!-- Fetch the module graph[^>]*-->\n', "", html)
     html = re.sub(r'<link rel="(?:module)?preload"[^>]*>\n', "", html)
     for pattern, repl in subs:
-        html, n = re.subn(pattern, lambda _m, r=repl: r, html, count=1)
+        html, n = re.subn(pattern, lambda _m, r=repl: r, html, count=1, flags=re.S)
         if n != 1:
             fail(f"index.html has no {pattern!r}")
     if re.search(r'\b(src|href)="(?!#|data:|blob:)[^"]+"', html):

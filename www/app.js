@@ -14,6 +14,9 @@ import { ComparePanel } from "./js/compare.js";
 import { CasesPanel } from "./js/cases.js";
 import { Workspace } from "./js/state.js";
 
+/** At start-up the aircraft panel waits at most this long for the first diagram. */
+const FIRST_PANEL_WAIT_MS = 400;
+
 class App {
   /** `lanes`: the two compute lanes, started before the page's own module. */
   constructor(module, lanes) {
@@ -72,8 +75,18 @@ class App {
       return false; // a newer load won
     }
     this.current = { source, summary: checked.summary, label };
-    // The sweep is posted first: the page draws the aircraft panel while the worker computes.
-    if (opts.run !== false) this.runViews();
+    // The sweep is posted first. The first time, the aircraft panel waits for
+    // the diagram (on two cores its plots would compete with the sweep), but
+    // not for long: a permalink's fine sweep must not leave the panel empty.
+    const first = opts.run !== false && this.branch.first;
+    const drawn = opts.run !== false ? this.runViews() : null;
+    if (first) {
+      await Promise.race([drawn, new Promise((resolve) => setTimeout(resolve, FIRST_PANEL_WAIT_MS))]);
+      if (token !== this.loadToken) {
+        checked.aircraft.free();
+        return false; // a newer load came while the first diagram computed
+      }
+    }
     this.aircraft.show(checked.aircraft, checked.summary);
     checked.aircraft.free();
     setStatus("status", "ok", [`Loaded ${this.fullLabel()}.`]);
@@ -86,15 +99,15 @@ class App {
    * Draw the branch diagram and the time history. Until the first diagram is
    * on screen the time history waits for it, so that on a machine with few
    * cores the first diagram does not share them with the simulation, nor
-   * with the batch worker's start.
+   * with the batch worker's start. Returns the diagram's run (it reports its own errors).
    */
   runViews() {
     if (!this.branch.first) {
-      this.branch.run();
+      const drawn = this.branch.run();
       this.history.run();
-      return;
+      return drawn;
     }
-    this.branch.run().finally(() => {
+    return this.branch.run().finally(() => {
       this.batch.begin();
       this.history.run();
     }); // run() reports its own errors

@@ -122,7 +122,8 @@ test("served page: default aircraft, plot, no foreign requests, clean console", 
   const { page, problems } = await openPage(browser.context, server.url, sameOrigin(origin));
   await checkDefaultAircraft(page, problems);
   const csp = await page.getAttribute('meta[http-equiv="Content-Security-Policy"]', "content");
-  assert.match(csp, /script-src 'self' 'wasm-unsafe-eval'/);
+  // own files, the inline early start by its hash, and wasm compilation; nothing else
+  assert.match(csp, /script-src 'self' 'sha256-[A-Za-z0-9+/]{43}=' 'wasm-unsafe-eval';/);
   assert.doesNotMatch(csp, /'unsafe-eval'|'unsafe-inline'/);
   await screenshot(page, "served-default");
   await page.close();

@@ -59,15 +59,19 @@ async function recordFirstDiagram(page, label, file) {
   await writeFile(path.join(ROOT, "target", "bench", file), JSON.stringify({ first_diagram_ms: t.first, marks: t.marks }) + "\n");
 }
 
+/** index.html's inline early start began the compile and the live worker before app.js ran, and the page took both over. */
+async function assertTookOverEarlyStart(page) {
+  assert.equal(
+    await page.evaluate(() => window.jumpcalcBoot.module instanceof Promise && window.jumpcalcBoot.worker === null && !window.jumpcalcBoot.workerFailed),
+    true,
+    "the page took over the early start's compile and worker",
+  );
+}
+
 test("computation runs in workers; the first diagram's time after load is recorded", async () => {
   const { page, problems } = await fresh();
   assert.equal(await page.evaluate(() => window.jumpcalc.workers()), true, "both lanes use a Web Worker");
-  // js/boot.js started the compile and the live worker before app.js had loaded
-  assert.equal(
-    await page.evaluate(() => window.jumpcalcBoot.module instanceof Promise && window.jumpcalcBoot.worker === null),
-    true,
-    "the page took over boot.js's compile and worker",
-  );
+  await assertTookOverEarlyStart(page);
   await recordFirstDiagram(page, "served page", "page-load.json");
   assertClean(problems);
   await page.close();
@@ -80,6 +84,7 @@ test("the offline single file's first diagram time in a fresh browser is recorde
   try {
     const url = pathToFileURL(path.join(WWW, "dist", "jumpcalc.html")).href;
     const { page, problems } = await openReady(own.context, url, (u) => u === url || u.startsWith("data:") || u.startsWith("blob:"));
+    await assertTookOverEarlyStart(page);
     await recordFirstDiagram(page, "offline file", "page-load-offline.json");
     assertClean(problems);
   } finally {

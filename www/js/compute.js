@@ -8,7 +8,7 @@ import { jc } from "./wasm.js";
 import { JOBS, makeAircraft, cancelled } from "./jobs.js";
 
 function createWorker() {
-  // the worker js/boot.js started early (once, for the first lane: the live one)
+  // the worker index.html's early start made (once, for the first lane: the live one)
   const boot = window.jumpcalcBoot;
   if (boot && boot.worker) {
     const w = boot.worker;

@@ -7,13 +7,28 @@ use super::{Coeffs, Controls, Gravity, Kinematics, Model, ModelOptions, State5, 
 /// Full 7-state vector for time histories: (r, q, alpha, beta, p, phi, theta).
 pub type State7 = [f64; 7];
 
+/// sin and cos of `x`. On wasm32 std's `sin_cos` is two libm calls, each with
+/// its own argument reduction; `libm::sincos` shares one and gives the same
+/// values (std's sin and cos there are the same libm code).
+#[inline]
+pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
+    #[cfg(target_arch = "wasm32")]
+    {
+        libm::sincos(x)
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        x.sin_cos()
+    }
+}
+
 /// sin/cos of alpha as the kinematic option requires, with their alpha-derivatives.
 #[inline]
 fn kin(k: Kinematics, alpha: f64) -> (f64, f64, f64, f64) {
     match k {
         // (sin, cos, dsin, dcos)
         Kinematics::Exact => {
-            let (s, c) = alpha.sin_cos();
+            let (s, c) = sin_cos(alpha);
             (s, c, c, -s)
         }
         Kinematics::SmallAngle => (alpha, 1.0, 1.0, 0.0),
@@ -61,11 +76,10 @@ pub fn rates7_from(
     let c = src.coeffs(s5.alpha);
     let t = aero_terms(&c, &s5, u);
     let (sa, ca, _, _) = kin(opts.kinematics, s5.alpha);
+    let (sp, cp) = sin_cos(phi);
+    let (st, ct) = sin_cos(theta);
     let (gz, gy) = match opts.gravity {
-        Gravity::Varying => (
-            model.g_over_v * theta.cos() * phi.cos(),
-            model.g_over_v * theta.cos() * phi.sin(),
-        ),
+        Gravity::Varying => (model.g_over_v * ct * cp, model.g_over_v * ct * sp),
         Gravity::Constant => (model.g_over_v * (opts.theta0_deg * DEG).cos(), 0.0),
         Gravity::None => (0.0, 0.0),
     };
@@ -75,8 +89,7 @@ pub fn rates7_from(
     let q_dot = model.jy * p * r + t[1] + c.m_ad * alpha_dot; // (A2), alpha' substituted
     let beta_dot = -r * ca + p * sa + t[3] + gy; // (A4)
     let p_dot = -model.jx * q * r + t[4]; // (A5)
-    let (sp, cp) = phi.sin_cos();
-    let phi_dot = p + theta.tan() * (q * sp + r * cp); // (A6)
+    let phi_dot = p + st / ct * (q * sp + r * cp); // (A6)
     let theta_dot = q * cp - r * sp; // (A7)
     [r_dot, q_dot, alpha_dot, beta_dot, p_dot, phi_dot, theta_dot]
 }
@@ -252,6 +265,28 @@ pub fn jacobian_at(
 pub(crate) mod tests {
     use super::*;
     use crate::model::{AlphaDerivs, BetaDerivs, Curve, PitchDerivs, RollDerivs, YawDerivs};
+
+    #[test]
+    fn libm_sincos_gives_libm_sin_and_cos_bit_for_bit() {
+        // sin_cos on wasm32 is libm::sincos, where std's sin and cos are libm's
+        // own (compiler_builtins); the time histories must not depend on which.
+        // Angles of every size class: the kernels' range, pi/4 multiples, the
+        // medium and the large (Payne-Hanek) argument reductions.
+        for k in 0..50_000u32 {
+            let t = f64::from(k) / 50_000.0;
+            for x in [
+                8.0 * t - 4.0,
+                400.0 * t - 200.0,
+                1e9 * t,
+                (1.0 + t) * 1e300,
+                -1e-3 * t,
+            ] {
+                let (s, c) = libm::sincos(x);
+                assert_eq!(s.to_bits(), libm::sin(x).to_bits(), "sin({x:e})");
+                assert_eq!(c.to_bits(), libm::cos(x).to_bits(), "cos({x:e})");
+            }
+        }
+    }
 
     /// A model whose every derivative varies with alpha, so that the slope column is exercised.
     pub(crate) fn wiggly_model() -> Model {

@@ -8,6 +8,7 @@
 //! The extra pitch-rate moments roll.q and yaw.q keep the structure.
 
 use super::poly::Poly;
+use crate::model::equations::sin_cos;
 use crate::model::{Coeffs, Controls, Kinematics, Model, ModelOptions};
 
 /// The polynomials in p at one alpha.
@@ -41,7 +42,7 @@ pub fn eliminate(
     u: &Controls,
 ) -> Elimination {
     let sc = match opts.kinematics {
-        Kinematics::Exact => alpha.sin_cos(),
+        Kinematics::Exact => sin_cos(alpha),
         Kinematics::SmallAngle => (alpha, 1.0),
     };
     eliminate_sc(model, opts, c, alpha, sc, u)

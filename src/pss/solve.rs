@@ -4,7 +4,7 @@ use super::elimination::{eliminate, eliminate_pair, Elimination, Pair, SpuriousA
 use super::resultant::{deflated_resultant, deflated_resultant_with_t};
 use super::stability::{classify, eigenvalues_from, eigenvalues_from_near, StabilityOptions};
 use super::Pss;
-use crate::model::equations::{jacobian_at, pss_residual_at, JacobianKind};
+use crate::model::equations::{jacobian_at, pss_residual_at, sin_cos, JacobianKind};
 use crate::model::{
     CoeffSource, Coeffs, Controls, Curve, FastCoeffs, Model, ModelOptions, State5, DEG,
 };
@@ -151,15 +151,9 @@ impl AlphaScan {
                 (i > 0 && (kink || i + 1 == n)).then(|| fast.coeffs(a - slope_step(a)))
             })
             .collect();
-        let sc = grid.iter().map(|a| a.sin_cos()).collect();
-        let sc_plus = grid
-            .iter()
-            .map(|a| (a + slope_step(*a)).sin_cos())
-            .collect();
-        let sc_minus = grid
-            .iter()
-            .map(|a| (a - slope_step(*a)).sin_cos())
-            .collect();
+        let sc = grid.iter().map(|a| sin_cos(*a)).collect();
+        let sc_plus = grid.iter().map(|a| sin_cos(a + slope_step(*a))).collect();
+        let sc_minus = grid.iter().map(|a| sin_cos(a - slope_step(*a))).collect();
         Ok(AlphaScan {
             sc,
             sc_plus,
@@ -312,7 +306,7 @@ pub(crate) fn find_all_presampled(
     // the scan function at alpha (refinement between the samples)
     let scan_fn = |a: f64| -> f64 {
         let c = src.coeffs(a);
-        let s = a.sin_cos();
+        let s = sin_cos(a);
         let e = eliminate_pair(model, mopts, &c, a, s, u);
         match &u_ref {
             None => resultant_at(&e),

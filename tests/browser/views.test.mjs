@@ -59,13 +59,15 @@ async function recordFirstDiagram(page, label, file) {
   await writeFile(path.join(ROOT, "target", "bench", file), JSON.stringify({ first_diagram_ms: t.first, marks: t.marks }) + "\n");
 }
 
-/** index.html's inline early start began the compile and the live worker before app.js ran, and the page took both over. */
+/** index.html's inline early start began the compile, the live worker and its default diagram before app.js ran, and the page took them over. */
 async function assertTookOverEarlyStart(page) {
   assert.equal(
     await page.evaluate(() => window.jumpcalcBoot.module instanceof Promise && window.jumpcalcBoot.worker === null && !window.jumpcalcBoot.workerFailed),
     true,
     "the page took over the early start's compile and worker",
   );
+  // ... and the worker had started the default diagram before the page asked for it
+  assert.equal(await page.evaluate(() => window.jumpcalc.app.live.keptResults), 1, "the first diagram is the one computed ahead");
 }
 
 test("computation runs in workers; the first diagram's time after load is recorded", async () => {

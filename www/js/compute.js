@@ -42,6 +42,7 @@ export class Lane {
     this.worker = null;
     this.inline = null; // main-thread fallback: { a, b } wasm aircraft
     this.isReady = false; // once true, run() posts synchronously (no await before it)
+    this.keptResults = 0; // results the worker had computed before they were asked for (js/worker.js `keep`)
     this.begun = !deferred;
     this.ready = deferred ? new Promise((resolve) => (this.startDeferred = resolve)).then(() => this.start()) : this.start();
   }
@@ -103,6 +104,7 @@ export class Lane {
     }
     this.pending.delete(m.id);
     if (m.type === "result") {
+      if (m.kept) this.keptResults++;
       p.resolve(m.value);
       return;
     }

@@ -10,7 +10,7 @@
 //!   are below 1e-9;
 //! - with no lateral control (and no pitch-rate lateral moments) the set is
 //!   invariant under (p, r, beta) -> (-p, -r, -beta);
-//! - the set does not depend on the alpha grid (the default step, 0.5 deg,
+//! - the set does not depend on the alpha grid (the default step, 0.25 deg,
 //!   vs 0.1 deg: same count, same states to 1e-7);
 //! - arbitrary finite controls within +-90 deg: no panic, `Ok`, and no NaN or
 //!   infinity anywhere in the output.
@@ -240,6 +240,14 @@ fn recomputed_residual(m: &Model, o: &ModelOptions, x: &State5, u: &Controls) ->
         .fold(0.0, f64::max)
 }
 
+/// The longitudinal trim function T(alpha) of the symmetric PSS (p = r =
+/// beta = 0): Eq. (2) with q from Eq. (3), q = -(z0 + z_de de + g/V cos theta0).
+fn trim_function(m: &Model, o: &ModelOptions, u: &Controls, alpha: f64) -> f64 {
+    let c = m.coeffs(alpha);
+    let z0 = c.z0 + c.z_de * u.de_rad + o.pss_gravity(m);
+    c.m0 + c.m_de * u.de_rad - c.m_q * z0
+}
+
 /// A regular-range control setting (deg).
 fn controls() -> impl Strategy<Value = Controls> {
     (-10.0f64..=5.0, -30.0f64..=30.0, -5.0f64..=5.0)
@@ -273,10 +281,16 @@ proptest! {
         let m = p.build(true);
         let u = Controls::from_deg(de, 0.0, 0.0);
         let xs = states(&solve(&m, &o, &u, default_step()));
-        prop_assert!(
-            xs.iter().any(|x| x.p.abs() < 1e-12 && x.r.abs() < 1e-12 && x.beta.abs() < 1e-12),
-            "no symmetric trim among {} states", xs.len()
-        );
+        // A symmetric trim (a root of T(alpha), Eqs. (2)-(3)) must be found
+        // where T changes sign over the alpha range; some aircraft trim
+        // beyond it (the regression 7842...: T > 0 from -30 to 60 deg).
+        let (lo, hi) = options(default_step()).alpha_range_deg;
+        if trim_function(&m, &o, &u, lo * DEG) * trim_function(&m, &o, &u, hi * DEG) < 0.0 {
+            prop_assert!(
+                xs.iter().any(|x| x.p.abs() < 1e-12 && x.r.abs() < 1e-12 && x.beta.abs() < 1e-12),
+                "no symmetric trim among {} states", xs.len()
+            );
+        }
         for x in &xs {
             prop_assert!(
                 xs.iter().any(|y| same(y, &mirror(x), 1e-9)),

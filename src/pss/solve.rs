@@ -765,7 +765,9 @@ fn alpha_grid(model: &Model, lo: f64, hi: f64, step: f64) -> Vec<f64> {
 /// Otherwise the interval is bisected with real evaluations (depth-limited)
 /// and, at the finest level, minimised: so pairs and triples of zeros closer
 /// than the grid, and tangencies (folds), are found. Cubic Hermite data are
-/// exact for the local cubic shape of three merging zeros.
+/// exact for the local cubic shape of three merging zeros; a pair beside a
+/// zero that the cubic does not show is found by deflating the zero
+/// ([`refine_beside`]).
 pub(crate) fn scan(
     f: &mut dyn FnMut(f64) -> f64,
     grid: &[f64],
@@ -881,7 +883,9 @@ fn refine(f: &mut dyn FnMut(f64) -> f64, iv: Interval, depth: u32, out: &mut Vec
     };
     if clean || depth == 0 {
         if opposite {
-            out.push(brent_root(f, iv.a, iv.b, iv.fa, iv.fb));
+            let x = brent_root(f, iv.a, iv.b, iv.fa, iv.fb);
+            out.push(x);
+            refine_beside(f, &iv, x, depth, out);
         } else if !clean {
             let s = iv.fa.signum();
             let (xm, fm) = golden_min(&mut |x| s * f(x), iv.a, iv.b);
@@ -920,6 +924,48 @@ fn refine(f: &mut dyn FnMut(f64) -> f64, iv: Interval, depth: u32, out: &mut Vec
     };
     refine(f, left, depth - 1, out);
     refine(f, right, depth - 1, out);
+}
+
+/// After the zero `x` of an interval whose ends have opposite signs: two
+/// more zeros beside it (a pair of PSS close to a fold a few hundredths of a
+/// degree from a third PSS, or three PSS within 0.08 deg: the regressions
+/// 0e95... and cb24... of tests/properties.rs) leave the ends' signs as they
+/// are and need not show in the interval's cubic. f / (alpha - x) has no zero
+/// at x, ends of equal sign, and the pair's zeros: [`refine`]'s checks for
+/// equal signs (a dip towards zero) find them. The check uses the interval's
+/// data only; it evaluates f where it flags the interval (W2: +1.2% instructions).
+fn refine_beside(
+    f: &mut dyn FnMut(f64) -> f64,
+    iv: &Interval,
+    x: f64,
+    depth: u32,
+    out: &mut Vec<f64>,
+) {
+    let (da, db) = (iv.a - x, iv.b - x);
+    if !(da < 0.0 && db > 0.0) {
+        return;
+    }
+    let (fa, fb) = (iv.fa / da, iv.fb / db);
+    // (f / (alpha - x))' = (f' - f / (alpha - x)) / (alpha - x)
+    let g = Interval {
+        fa,
+        fb,
+        ga: (iv.ga - fa) / da,
+        gb: (iv.gb - fb) / db,
+        ..*iv
+    };
+    if ![g.fa, g.fb, g.ga, g.gb].iter().all(|v| v.is_finite()) {
+        return;
+    }
+    let mut deflated = |y: f64| {
+        let d = y - x;
+        if d == 0.0 {
+            f64::NAN
+        } else {
+            f(y) / d
+        }
+    };
+    refine(&mut deflated, g, depth, out);
 }
 
 /// Brent's root finder on a bracket with f(a) f(b) < 0.
@@ -1265,6 +1311,38 @@ pub fn newton_with(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A zero with a close pair of zeros beside it, all in one interval whose
+    /// ends have opposite signs: the interval's cubic shows one sign change,
+    /// and only the deflated check (`refine_beside`) finds the pair.
+    #[test]
+    fn a_close_pair_beside_a_zero_in_one_interval_is_found() {
+        let f = |x: f64| (x - 0.7) * ((x - 0.6).powi(2) - 1e-6);
+        let df = |x: f64| ((x - 0.6).powi(2) - 1e-6) + 2.0 * (x - 0.7) * (x - 0.6);
+        let grid = [0.5, 1.0];
+        let (v, g) = (grid.map(f), grid.map(df));
+        let iv = Interval {
+            a: grid[0],
+            b: grid[1],
+            fa: v[0],
+            fb: v[1],
+            ga: g[0],
+            gb: g[1],
+        };
+        assert!(v[0] * v[1] < 0.0);
+        assert_eq!(hermite_check(&iv).0, 1, "the cubic shows one sign change");
+        let mut evals = 0;
+        let mut counted = |x: f64| {
+            evals += 1;
+            f(x)
+        };
+        let roots = scan(&mut counted, &grid, &v, &g, &g);
+        assert_eq!(roots.len(), 3, "{roots:?}");
+        for (r, want) in roots.iter().zip([0.599, 0.601, 0.7]) {
+            assert!((r - want).abs() < 1e-9, "{r} vs {want} in {roots:?}");
+        }
+        assert!(evals < 300, "{evals} evaluations");
+    }
 
     /// A sweep's interpolated scan-function samples find the same PSS as the
     /// direct search at every setting, for each swept control, with and

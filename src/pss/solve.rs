@@ -984,8 +984,8 @@ fn brent_root(
     let mut mflag = true;
     let mut d = 0.0;
     for _ in 0..200 {
-        // Newton on the five equations polishes afterwards: 1e-12 rad is plenty
-        if fb == 0.0 || (b - a).abs() < 1e-12 * (1.0 + b.abs()) {
+        // Newton on the five equations polishes afterwards: 1e-10 rad is plenty
+        if fb == 0.0 || (b - a).abs() < 1e-10 * (1.0 + b.abs()) {
             break;
         }
         let mut s = if fa != fc && fb != fc {
@@ -1009,7 +1009,7 @@ fn brent_root(
         // An interpolation step this short means b is already that close to
         // the root (superlinear convergence); waiting for the bracket itself
         // to shrink costs several more evaluations when one end stays put.
-        let tiny = !mflag && (s - b).abs() < 1e-13 * (1.0 + b.abs());
+        let tiny = !mflag && (s - b).abs() < 1e-11 * (1.0 + b.abs());
         d = c;
         c = b;
         fc = fb;

@@ -9,7 +9,7 @@
 
 use crate::model::equations::{jacobian_at, pss_residual_at, JacobianKind};
 use crate::model::{CoeffSource, Coeffs, Controls, FastCoeffs, Model, ModelOptions, State5, DEG};
-use crate::pss::solve::scaled_residual_from;
+use crate::pss::solve::{residuals_at, scaled_residual_from};
 use nalgebra::{Matrix5, Matrix6, SMatrix, Vector5, Vector6};
 use serde::{Deserialize, Serialize};
 
@@ -225,15 +225,23 @@ impl<'a> Problem<'a> {
     /// Newton corrector from `zp` on F = 0 and t . (z - zp) = c. Returns y.
     pub fn correct(&self, zp: &Vector6<f64>, t: &Vector6<f64>) -> Option<(Vector6<f64>, usize)> {
         let mut z = *zp;
+        let mut last_step = f64::INFINITY;
         for it in 0..10 {
             let y = unscale(&z);
             // one coefficient evaluation for the residual and the Jacobian
             let (x, l) = Self::state(&y);
+            let u = self.controls(l);
             let (c, d) = self.src().coeffs_with_slopes(x.alpha);
-            let f =
-                Vector5::from(pss_residual_at(self.model, self.opts, &c, &x, &self.controls(l)).0);
+            let (f, res) = residuals_at(self.model, self.opts, &c, &x, &u);
+            let f = Vector5::from(f);
             if f.iter().any(|v| !v.is_finite()) {
                 return None;
+            }
+            // Newton converges quadratically here: after a step under 1e-6 the
+            // next is ~1e-12, below the 1e-11 that ends the loop, so the point
+            // is accepted on its residual without it (counted as that step).
+            if last_step < 1e-6 && res < 1e-10 {
+                return Some((y, it + 1));
             }
             let j = Self::scale_jac(self.jac_with(&y, &c, &d));
             let mut m = Matrix6::zeros();
@@ -246,7 +254,8 @@ impl<'a> Problem<'a> {
             rhs[5] = -t.dot(&(z - zp));
             let dz = crate::linalg::solve_mat(&m, &rhs)?;
             z += dz;
-            if dz.norm() < 1e-11 {
+            last_step = dz.norm();
+            if last_step < 1e-11 {
                 let y = unscale(&z);
                 if self.residual(&y) < 1e-10 {
                     return Some((y, it + 1));

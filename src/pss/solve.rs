@@ -1135,9 +1135,18 @@ fn residual_eval(
     x: &State5,
     u: &Controls,
 ) -> ([f64; 5], f64) {
-    let model = src.model;
-    let c = src.coeffs(x.alpha);
-    let (f, s) = pss_residual_at(model, mopts, &c, x, u);
+    residuals_at(src.model, mopts, &src.coeffs(x.alpha), x, u)
+}
+
+/// [`residual_eval`] with the coefficients at `x.alpha` given.
+pub(crate) fn residuals_at(
+    model: &Model,
+    mopts: &ModelOptions,
+    c: &Coeffs,
+    x: &State5,
+    u: &Controls,
+) -> ([f64; 5], f64) {
+    let (f, s) = pss_residual_at(model, mopts, c, x, u);
     // floor: the size of the terms for a 1e-9 rad (rad/s) perturbation
     let fl = [
         c.n_b.abs() + c.n_p.abs() + c.n_r.abs() + c.n_q.abs() + model.jz.abs(),

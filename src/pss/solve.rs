@@ -578,7 +578,9 @@ pub(crate) fn presample_sweep(
 /// setting's barycentric weights.
 struct Nodes {
     u: Vec<(f64, Controls)>,
-    weights: Vec<Vec<f64>>,
+    /// Setting r's weight of node j at `weights[r * u.len() + j]` (one flat
+    /// block: `interp` runs for every alpha sample and every setting).
+    weights: Vec<f64>,
 }
 
 impl Nodes {
@@ -606,14 +608,14 @@ impl Nodes {
             .collect();
         let weights = idx
             .iter()
-            .map(|&k| {
+            .flat_map(|&k| {
                 let l = lam[k];
                 if let Some(j) = x.iter().position(|&xj| xj == l) {
                     return (0..=deg).map(|i| if i == j { 1.0 } else { 0.0 }).collect();
                 }
                 let t: Vec<f64> = (0..=deg).map(|j| w[j] / (l - x[j])).collect();
                 let sum: f64 = t.iter().sum();
-                t.iter().map(|v| v / sum).collect()
+                t.iter().map(|v| v / sum).collect::<Vec<f64>>()
             })
             .collect();
         let u = x
@@ -625,9 +627,26 @@ impl Nodes {
 
     /// The interpolant of the node values `f` at every setting, into column `i` of `dst`.
     fn interp(&self, f: &[f64], dst: &mut [Vec<f64>], i: usize) {
-        for (row, cf) in dst.iter_mut().zip(&self.weights) {
+        // the usual node counts (R^ of degree 6, 10) as fixed-size dot products
+        if let Ok(f) = <&[f64; 7]>::try_from(f) {
+            return dot_rows(&self.weights, f, dst, i);
+        }
+        if let Ok(f) = <&[f64; 11]>::try_from(f) {
+            return dot_rows(&self.weights, f, dst, i);
+        }
+        for (row, cf) in dst
+            .iter_mut()
+            .zip(self.weights.chunks_exact(f.len().max(1)))
+        {
             row[i] = cf.iter().zip(f).map(|(c, v)| c * v).sum();
         }
+    }
+}
+
+/// Row r of `dst`, column i: the dot product of f with the r-th block of N weights.
+fn dot_rows<const N: usize>(weights: &[f64], f: &[f64; N], dst: &mut [Vec<f64>], i: usize) {
+    for (row, cf) in dst.iter_mut().zip(weights.chunks_exact(N)) {
+        row[i] = cf.iter().zip(f).fold(0.0, |s, (c, v)| s + c * v);
     }
 }
 

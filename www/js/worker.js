@@ -14,7 +14,6 @@ import { JOBS, makeAircraft } from "./jobs.js";
 const slots = { a: null, b: null };
 const sourceKey = { a: null, b: null };
 let kept = null; // { key, value }: a `keep` run's result, until the next run or aircraft change
-let servedKept = false; // the reply being made is a kept result
 
 /** The same text for equal plain objects, whatever their keys' order. */
 function canonical(v) {
@@ -32,6 +31,7 @@ function reply(msg) {
   self.postMessage(msg);
 }
 
+/** The reply's fields for message `m`: { value } or, for a kept result, { value, kept: true }. */
 async function handle(m) {
   switch (m.type) {
     case "init":
@@ -39,33 +39,31 @@ async function handle(m) {
       // the async path took 40-70 ms more in Node (V8).
       if (m.module instanceof WebAssembly.Module) jc.initSync({ module: m.module });
       else await init({ module_or_path: m.module });
-      return jc.version();
+      return { value: jc.version() };
     case "aircraft": {
       const key = m.source ? canonical(m.source) : null;
-      if (key !== null && key === sourceKey[m.slot]) return slots[m.slot].name; // the same aircraft again
+      if (key !== null && key === sourceKey[m.slot]) return { value: slots[m.slot].name }; // the same aircraft again
       const next = m.source ? makeAircraft(jc, m.source) : null;
       const old = slots[m.slot];
       slots[m.slot] = next;
       sourceKey[m.slot] = key;
       kept = null;
       if (old) old.free();
-      return next ? next.name : null;
+      return { value: next ? next.name : null };
     }
     case "run": {
       const job = JOBS[m.method];
       if (!job) throw Object.assign(new Error(`unknown job ${m.method}`), { name: "InvalidOption" });
       if (!slots.a) throw Object.assign(new Error("no aircraft loaded"), { name: "InvalidOption" });
-      const key = canonical([m.method, m.args]);
+      // (the key only when there is a kept result to match or one to keep: not per slider step)
+      const key = kept || m.keep ? canonical([m.method, m.args]) : null;
       const hit = kept && kept.key === key ? kept.value : null;
       kept = null;
-      if (hit) {
-        servedKept = true;
-        return hit;
-      }
+      if (hit) return { value: hit, kept: true };
       const progress = (done, total, label) => reply({ id: m.id, type: "progress", done, total, label });
       const value = job(slots.a, m.args, progress, slots.b);
       if (m.keep) kept = { key, value };
-      return value;
+      return { value };
     }
     default:
       throw Object.assign(new Error(`unknown message ${m.type}`), { name: "InvalidOption" });
@@ -75,9 +73,7 @@ async function handle(m) {
 self.onmessage = async (e) => {
   const m = e.data;
   try {
-    servedKept = false;
-    const value = await handle(m);
-    reply(servedKept ? { id: m.id, type: "result", value, kept: true } : { id: m.id, type: "result", value });
+    reply({ id: m.id, type: "result", ...(await handle(m)) });
   } catch (err) {
     reply({ id: m.id, type: "error", name: (err && err.name) || "Error", message: (err && err.message) || String(err) });
   }

@@ -1,10 +1,12 @@
 //! Plots drawn in Rust with plotters into SVG strings.
 //!
-//! The page inserts the strings as images, so every figure (branch diagrams,
+//! The page places the strings inline, so every figure (branch diagrams,
 //! time histories) is one call of [`line_plot_svg`] on a [`PlotSpec`].
 //!
-//! plotters draws the shapes; the text (title, axis labels, ticks, legend,
-//! curve labels) is written by this module as SVG `<text>` elements, because
+//! plotters draws the background, map cells, grid and axes; the curves,
+//! reference lines and legend are written by this module (one element per
+//! curve, with an SVG dash pattern, see [`shape`]), and so is the text (title,
+//! axis labels, ticks, legend, curve labels) as SVG `<text>` elements, because
 //! on wasm32 plotters measures every text through the DOM with an inline
 //! `style` attribute: that traps in Node and Web Workers and is blocked by
 //! the page's CSP (`style-src 'self'`). So this works the same natively, in
@@ -14,10 +16,12 @@
 //! separate pieces (use `NaN` to break a branch), empty or degenerate data
 //! get a unit range, and sizes and counts are bounded.
 
+mod shape;
+
 use plotters::coord::Shift;
-use plotters::element::{DashedPathElement, DottedPathElement};
 use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
+use shape::{Dash, Shape};
 
 use crate::Error;
 
@@ -536,7 +540,7 @@ pub fn line_plot_svg(spec: &PlotSpec) -> Result<String, Error> {
 pub fn line_plot(spec: &PlotSpec) -> Result<(String, Frame), Error> {
     spec.validate()?;
     let mut svg = String::new();
-    let (texts, frame) = {
+    let (Drawn { texts, shapes }, frame) = {
         let root = SVGBackend::with_string(&mut svg, (spec.width, spec.height)).into_drawing_area();
         let drawn = draw(spec, &root)?;
         root.present().map_err(plot_error)?;
@@ -545,7 +549,11 @@ pub fn line_plot(spec: &PlotSpec) -> Result<(String, Frame), Error> {
     let Some(end) = svg.rfind("</svg>") else {
         return Err(plot_error("the SVG backend wrote no closing tag"));
     };
-    let mut layer = String::from("<g class=\"text\">\n");
+    let mut layer = String::new();
+    for s in &shapes {
+        s.write_svg(&mut layer);
+    }
+    layer.push_str("<g class=\"text\">\n");
     for t in &texts {
         layer.push_str(&t.svg());
     }
@@ -558,11 +566,18 @@ const GRID: RGBColor = RGBColor(0xE4, 0xE4, 0xE4);
 const AXIS: RGBColor = RGBColor(0x44, 0x44, 0x44);
 const REF: RGBColor = RGBColor(0x77, 0x77, 0x77);
 
+/// What [`draw`] leaves to be written after plotters' part, in drawing order.
+struct Drawn {
+    shapes: Vec<Shape>,
+    texts: Vec<TextItem>,
+}
+
 fn draw(
     spec: &PlotSpec,
     root: &DrawingArea<SVGBackend<'_>, Shift>,
-) -> Result<(Vec<TextItem>, Frame), Error> {
+) -> Result<(Drawn, Frame), Error> {
     let mut texts = Vec::new();
+    let mut shapes = Vec::new();
     root.fill(&WHITE).map_err(plot_error)?;
     let cell_corners: Vec<(f64, f64)> = spec
         .cells
@@ -704,13 +719,12 @@ fn draw(
             continue;
         }
         let (_, by) = at(x_range.0, r.y);
-        root.draw(&DashedPathElement::new(
-            vec![(px.start, by), (px.end, by)],
-            6,
-            4,
-            REF.stroke_width(1),
-        ))
-        .map_err(plot_error)?;
+        shapes.push(Shape::line(
+            [(px.start, by), (px.end, by)],
+            REF,
+            1,
+            Dash::Dashed { on: 6, off: 4 },
+        ));
         if let Some(label) = &r.label {
             let mut t = TextItem::new(px.start + 6, by - 4, label, 12, "start");
             t.colour = REF;
@@ -730,26 +744,25 @@ fn draw(
         .collect();
     for (i, s) in spec.series.iter().enumerate() {
         let colour = series_colour(i, s.colour);
-        let style = colour.stroke_width(2);
         let visible: Vec<Vec<(f64, f64)>> = pieces(&s.points)
             .iter()
             .flat_map(|p| clip_piece(p, x_range, y_range))
             .collect();
         for piece in &visible {
-            let path: Vec<(i32, i32)> = piece.iter().map(|&(x, y)| at(x, y)).collect();
-            if path.len() == 1 {
-                root.draw(&Circle::new(path[0], 2, colour.filled()))
-                    .map_err(plot_error)?;
+            if let [p] = piece[..] {
+                shapes.push(Shape::Dot {
+                    at: at(p.0, p.1),
+                    r: 2,
+                    colour,
+                });
                 continue;
             }
-            match s.style {
-                LineStyle::Solid => root.draw(&PathElement::new(path, style)),
-                LineStyle::Dashed => root.draw(&DashedPathElement::new(path, 8, 5, style)),
-                LineStyle::Dotted => root.draw(&DottedPathElement::new(path, 0, 6, move |c| {
-                    Circle::new(c, 1.5, colour.filled())
-                })),
-            }
-            .map_err(plot_error)?;
+            let path = piece.iter().map(|&(x, y)| at(x, y));
+            shapes.push(match s.style {
+                LineStyle::Solid => Shape::line(path, colour, 2, Dash::Solid),
+                LineStyle::Dashed => Shape::line(path, colour, 2, Dash::Dashed { on: 8, off: 5 }),
+                LineStyle::Dotted => Shape::line(path, colour, 3, Dash::Dotted { every: 6 }),
+            });
         }
         if !s.name.is_empty() {
             legend.push((s.name.as_str(), Some(s.style), colour));
@@ -818,38 +831,32 @@ fn draw(
             .min_by_key(|c| covered(c))
             .unwrap_or(corners[0]);
         let (x1, y1) = (x0 + box_w, y0 + box_h);
-        root.draw(&Rectangle::new(
-            [(x0, y0), (x1, y1)],
-            WHITE.mix(0.9).filled(),
-        ))
-        .map_err(plot_error)?;
-        root.draw(&Rectangle::new(
-            [(x0, y0), (x1, y1)],
-            RGBColor(0xBB, 0xBB, 0xBB),
-        ))
-        .map_err(plot_error)?;
+        shapes.push(Shape::Rect {
+            a: (x0, y0),
+            b: (x1, y1),
+            fill: Some((WHITE, 0.9)),
+            stroke: Some(RGBColor(0xBB, 0xBB, 0xBB)),
+        });
         for (k, (name, kind, colour)) in legend.into_iter().enumerate() {
             let y = y0 + 4 + row / 2 + row * k as i32;
-            let seg = vec![(x0 + 8, y), (x0 + 32, y)];
-            let style = colour.stroke_width(2);
-            match kind {
-                None => root.draw(&Rectangle::new(
-                    [(x0 + 12, y - 6), (x0 + 28, y + 6)],
-                    colour.filled(),
-                )),
-                Some(LineStyle::Solid) => root.draw(&PathElement::new(seg, style)),
-                Some(LineStyle::Dashed) => root.draw(&DashedPathElement::new(seg, 6, 4, style)),
-                Some(LineStyle::Dotted) => {
-                    root.draw(&DottedPathElement::new(seg, 0, 6, move |c| {
-                        Circle::new(c, 1.5, colour.filled())
-                    }))
+            let seg = [(x0 + 8, y), (x0 + 32, y)];
+            shapes.push(match kind {
+                None => Shape::Rect {
+                    a: (x0 + 12, y - 6),
+                    b: (x0 + 28, y + 6),
+                    fill: Some((colour, 1.0)),
+                    stroke: None,
+                },
+                Some(LineStyle::Solid) => Shape::line(seg, colour, 2, Dash::Solid),
+                Some(LineStyle::Dashed) => {
+                    Shape::line(seg, colour, 2, Dash::Dashed { on: 6, off: 4 })
                 }
-            }
-            .map_err(plot_error)?;
+                Some(LineStyle::Dotted) => Shape::line(seg, colour, 3, Dash::Dotted { every: 6 }),
+            });
             texts.push(TextItem::new(x0 + 38, y + 4, name, 12, "start"));
         }
     }
-    Ok((texts, frame))
+    Ok((Drawn { shapes, texts }, frame))
 }
 
 #[cfg(test)]
@@ -910,8 +917,9 @@ mod tests {
         }
         assert!(svg.contains("#0072B2"), "palette colour of series 0");
         assert!(svg.contains("#D55E00"), "palette colour of series 1");
-        // Dotted series are drawn as circles.
-        assert!(svg.contains("<circle"));
+        // Dotted series are one line of round dots.
+        assert!(svg.contains("stroke-linecap=\"round\" stroke-dasharray=\"0 6\""));
+        assert!(!svg.contains("<circle"));
         // The curve label is in its series' colour; all text is in the text layer.
         let label = svg
             .lines()
@@ -1026,13 +1034,13 @@ mod tests {
             }];
             let svg = line_plot_svg(&s).expect("plot");
             out.push((
-                svg.matches("#0072B2").count(),
-                svg.matches("<circle").count(),
+                svg.matches("stroke=\"#0072B2\"").count(),
+                svg.matches("stroke-dasharray=\"8 5\"").count(),
+                svg.matches("stroke-dasharray=\"0 6\"").count(),
             ));
         }
-        // Solid: one polyline; dashed: many; dotted: circles.
-        assert!(out[1].0 > out[0].0 + 5, "{out:?}");
-        assert!(out[2].1 > 5, "{out:?}");
+        // Each style is one polyline, with its own dash pattern.
+        assert_eq!(out, [(1, 0, 0), (1, 1, 0), (1, 0, 1)]);
     }
 
     #[test]

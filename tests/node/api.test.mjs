@@ -135,7 +135,8 @@ test("plotSvg draws text-bearing plots in Node too (text is laid out in Rust)", 
   }
   assert.ok(!svg.includes("<p>"), "text is escaped");
   assert.ok(svg.includes("#0072B2") && svg.includes("#D55E00"), "Okabe-Ito colours");
-  assert.ok(svg.includes("<circle"), "dotted series drawn as dots");
+  assert.ok(svg.includes('stroke-dasharray="0 6"'), "dotted series drawn as a line of dots");
+  assert.ok(svg.includes('stroke-dasharray="8 5"'), "dashed series drawn with a dash pattern");
   // The module keeps working afterwards.
   assert.equal(typeof jc.version(), "string");
 });

@@ -156,7 +156,7 @@ test("served page: preset switch, file open, drag-and-drop, bad files keep the a
   await page.fill("#sw-de", "-2.8");
   await page.click("#sw-run");
   await page.waitForFunction(() => /No jump/.test(document.getElementById("branch-critical").textContent));
-  assert.match(await page.getAttribute("#branch-plot img", "alt"), /\u03b4e = -2\.8 deg/);
+  assert.match(await page.getAttribute("#branch-plot svg", "aria-label"), /\u03b4e = -2\.8 deg/);
   await page.fill("#sw-step", "");
   await page.click("#sw-run");
   await page.waitForFunction(() => document.getElementById("branch-status").dataset.state === "error");

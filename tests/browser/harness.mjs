@@ -117,14 +117,21 @@ export async function screenshot(page, name) {
   await page.screenshot({ path: path.join(SCREENSHOTS, `${name}.png`), fullPage: true });
 }
 
-/** The SVG shown in a plot panel (after its <img> has loaded), or null. */
+/**
+ * The SVG text of a plot panel, or null when it shows none; "" when the
+ * picture on the page has no size or the text is not a well-formed SVG
+ * document (as the SVG export saves it).
+ */
 export function plotSvgText(page, panelId) {
-  return page.evaluate(async (id) => {
-    const img = document.querySelector(`#${id} img`);
-    if (!img) return null;
-    if (!img.complete) await new Promise((r) => img.addEventListener("load", r, { once: true }));
-    if (img.naturalWidth === 0) return "";
-    return window.jumpcalc.svgOf(id) ?? null;
+  return page.evaluate((id) => {
+    const pic = document.querySelector(`#${id} svg`);
+    if (!pic) return null;
+    const text = window.jumpcalc.svgOf(id) ?? null;
+    if (text === null) return null;
+    const doc = new DOMParser().parseFromString(text, "image/svg+xml");
+    const r = pic.getBoundingClientRect();
+    if (doc.querySelector("parsererror") || doc.documentElement.localName !== "svg" || !(r.width > 0 && r.height > 0)) return "";
+    return text;
   }, panelId);
 }
 

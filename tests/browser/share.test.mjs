@@ -77,7 +77,7 @@ test("permalink: the state goes into the URL and a fresh page restores it", asyn
   const { page, problems } = await open();
   await page.fill("#sw-de", "-2.8");
   await page.click("#sw-run");
-  await page.waitForFunction(() => /\u03b4e = -2\.8 deg/.test(document.querySelector("#branch-plot img")?.alt ?? ""));
+  await page.waitForFunction(() => /\u03b4e = -2\.8 deg/.test(document.querySelector("#branch-plot svg")?.getAttribute("aria-label") ?? ""));
   await page.fill("#sim-schedule", "0:da=18;5:da=24");
   await page.fill("#sim-end", "12");
   await page.click("#sim-run");
@@ -95,7 +95,7 @@ test("permalink: the state goes into the URL and a fresh page restores it", asyn
     location.hash = location.hash.replace("de=-2.8", "de=-10.8");
   });
   await fresh.page.waitForFunction(() => document.getElementById("sw-de").value === "-10.8");
-  await fresh.page.waitForFunction(() => /\u03b4e = -10\.8 deg/.test(document.querySelector("#branch-plot img")?.alt ?? ""));
+  await fresh.page.waitForFunction(() => /\u03b4e = -10\.8 deg/.test(document.querySelector("#branch-plot svg")?.getAttribute("aria-label") ?? ""));
   await fresh.page.evaluate(() => {
     location.hash = location.hash.replace("de=-10.8", "de=-2.8");
   });

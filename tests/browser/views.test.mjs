@@ -97,14 +97,14 @@ test("the offline single file's first diagram time in a fresh browser is recorde
 test("hover shows a PSS with its eigenvalues; the elevator slider redraws live; exports download", async () => {
   const { page, problems } = await fresh();
   // Point at the middle of the basic curve.
-  await page.locator("#branch-plot img").scrollIntoViewIfNeeded();
+  await page.locator("#branch-plot svg").scrollIntoViewIfNeeded();
   const at = await page.evaluate(() => {
     const b = window.jumpcalc.app.branch;
     const basic = b.report.curves.find((c) => c.basic);
     const p = basic.points[Math.floor(basic.points.length / 2)];
     const view = b.views[0];
     const { px, py } = view.toPixels(p.control_deg, p.p_radps);
-    const r = view.img.getBoundingClientRect();
+    const r = view.picture.getBoundingClientRect();
     return { x: r.left + (px * r.width) / view.frame.width, y: r.top + (py * r.height) / view.frame.height };
   });
   await page.mouse.move(at.x, at.y);
@@ -122,7 +122,7 @@ test("hover shows a PSS with its eigenvalues; the elevator slider redraws live; 
       s.dispatchEvent(new Event("input", { bubbles: true }));
     }
   });
-  await page.waitForFunction(() => /\u03b4e = -2\.8 deg/.test(document.querySelector("#branch-plot img")?.alt ?? ""));
+  await page.waitForFunction(() => /\u03b4e = -2\.8 deg/.test(document.querySelector("#branch-plot svg")?.getAttribute("aria-label") ?? ""));
   await waitState(page, "branch-status", "ok");
   assert.equal(await page.inputValue("#sw-de"), "-2.8");
   assert.match(await page.textContent("#branch-critical"), /No jump/);
@@ -147,7 +147,7 @@ test("hover shows a PSS with its eigenvalues; the elevator slider redraws live; 
   await page.fill("#sw-to", "6");
   await page.fill("#sw-da", "10");
   await page.click("#sw-run");
-  await page.waitForFunction(() => /\u03b4a = 10 deg/.test(document.querySelector("#branch-plot img")?.alt ?? ""));
+  await page.waitForFunction(() => /\u03b4a = 10 deg/.test(document.querySelector("#branch-plot svg")?.getAttribute("aria-label") ?? ""));
   await waitState(page, "branch-status", "ok");
   assert.ok((await plotSvgText(page, "branch-plot")).includes("elevator deflection"));
   assertClean(problems);
@@ -189,8 +189,8 @@ test("da-de map with boundary, sensitivity ranking, comparison; cancel keeps the
   const map = await plotSvgText(page, "map-plot");
   assert.ok(map.includes("fold: the basic solution ends (jump)"), "fold boundary drawn");
   assert.ok(map.includes("basic solution, the only stable PSS"), "grid legend");
-  await page.locator("#map-plot img").scrollIntoViewIfNeeded();
-  const box = await page.locator("#map-plot img").boundingBox();
+  await page.locator("#map-plot svg").scrollIntoViewIfNeeded();
+  const box = await page.locator("#map-plot svg").boundingBox();
   await page.mouse.move(box.x + box.width * 0.55, box.y + box.height * 0.5);
   await page.waitForFunction(() => !document.getElementById("map-readout").hidden);
   assert.match(await page.textContent("#map-readout"), /the critical aileron is/);

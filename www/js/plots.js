@@ -1,5 +1,5 @@
-// A plot panel: an SVG drawn by the wasm module (plotters), shown as an
-// <img>, with pointer mapping to data coordinates and SVG / PNG export.
+// A plot panel: an SVG drawn by the wasm module (plotters), placed inline,
+// with pointer mapping to data coordinates and SVG / PNG export.
 import { jc } from "./wasm.js";
 import { el, download, slug } from "./dom.js";
 
@@ -15,8 +15,7 @@ export class PlotView {
     this.svg = null;
     this.frame = null;
     this.spec = null;
-    this.url = null;
-    this.img = null;
+    this.picture = null; // the <svg> element on the page
     this.marker = el("div", { className: "marker", hidden: true });
   }
 
@@ -31,23 +30,35 @@ export class PlotView {
       );
       return false;
     }
-    if (this.url) URL.revokeObjectURL(this.url);
     this.svg = drawn.svg;
     this.frame = drawn.frame;
     this.spec = spec;
-    this.url = URL.createObjectURL(new Blob([drawn.svg], { type: "image/svg+xml" }));
-    const img = el("img", { src: this.url, alt: spec.title || this.name, draggable: false });
-    this.img = img;
+    // Inline rather than an <img> of a Blob URL: every SVG image is an isolated
+    // document of its own, and parsing, laying out and painting the branch
+    // diagram's three took about 40 ms of each live redraw (headless Chromium,
+    // 2 cores). The markup is the module's own (plot/shape.rs; text is escaped
+    // there), and a <template> parses it inert; the CSP forbids inline scripts
+    // and event handlers besides.
+    const tpl = document.createElement("template");
+    tpl.innerHTML = drawn.svg;
+    const pic = tpl.content.firstElementChild;
+    if (!(pic instanceof SVGSVGElement)) {
+      this.container.replaceChildren(el("p", { className: "status error", textContent: "Plot failed: the module returned no SVG" }));
+      return false;
+    }
+    pic.setAttribute("role", "img");
+    pic.setAttribute("aria-label", spec.title || this.name);
+    this.picture = pic;
     if (this.onPointer) {
       const send = (e, click) => {
         const d = this.toData(e);
         if (d) this.onPointer({ ...d, click });
       };
-      img.addEventListener("pointermove", (e) => send(e, false));
-      img.addEventListener("click", (e) => send(e, true));
-      img.addEventListener("pointerleave", () => this.onPointer(null));
+      pic.addEventListener("pointermove", (e) => send(e, false));
+      pic.addEventListener("click", (e) => send(e, true));
+      pic.addEventListener("pointerleave", () => this.onPointer(null));
     }
-    const wrap = el("div", { className: "plot-wrap" }, img, this.marker);
+    const wrap = el("div", { className: "plot-wrap" }, pic, this.marker);
     this.marker.hidden = true;
     this.container.replaceChildren(wrap);
     return true;
@@ -56,8 +67,8 @@ export class PlotView {
   /** Pointer event -> data coordinates of the plot area, or null outside it. */
   toData(e) {
     const f = this.frame;
-    if (!f || !this.img) return null;
-    const r = this.img.getBoundingClientRect();
+    if (!f || !this.picture) return null;
+    const r = this.picture.getBoundingClientRect();
     const px = ((e.clientX - r.left) * f.width) / r.width;
     const py = ((e.clientY - r.top) * f.height) / r.height;
     if (px < f.left || px > f.right || py < f.top || py > f.bottom) return null;
@@ -80,7 +91,7 @@ export class PlotView {
 
   /** Put the marker on a data point (null hides it). */
   mark(x, y) {
-    if (x == null || !this.frame || !this.img) {
+    if (x == null || !this.frame || !this.picture) {
       this.marker.hidden = true;
       return;
     }

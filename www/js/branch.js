@@ -1,7 +1,7 @@
 // The branch-diagram panel: p, alpha and beta of every PSS against the swept
 // control (the paper's Figs. 3-5), the critical inputs, a readout of the
 // state and eigenvalues under the pointer, and the simulated trajectory.
-import { $, el, setStatus, errorParts, fmt, shorten, num, perFrame } from "./dom.js";
+import { $, el, setStatus, errorParts, fmt, shorten, num } from "./dom.js";
 import { PlotView } from "./plots.js";
 import { plotExports, sweepCsv, criticalCsv, json } from "./exports.js";
 
@@ -85,7 +85,9 @@ export class BranchPanel {
         { label: "JSON", make: () => this.report && { suffix: ".json", text: json({ settings: this.args, result: this.report }), type: "application/json" } },
       ],
     );
-    const live = perFrame(() => this.run());
+    // Posted at once, not at the next frame: Lane.latest() already runs only
+    // the newest of the requests that arrive while a sweep computes.
+    const live = () => this.run();
     const de = $("sw-de");
     const slider = $("sw-de-slider");
     slider.addEventListener("input", () => {

@@ -78,22 +78,6 @@ export function num(id, fallback = NaN) {
   return Number.isFinite(v) ? v : fallback;
 }
 
-/** Call f at most once per animation frame with the latest arguments. */
-export function perFrame(f) {
-  let pending = null;
-  return (...args) => {
-    const first = pending === null;
-    pending = args;
-    if (first) {
-      requestAnimationFrame(() => {
-        const a = pending;
-        pending = null;
-        f(...a);
-      });
-    }
-  };
-}
-
 /**
  * Run `work()` as a panel's job: a busy status, the Run button disabled and
  * Cancel enabled meanwhile. On failure the status says why (a cancel is not

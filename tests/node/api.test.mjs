@@ -141,6 +141,28 @@ test("plotSvg draws text-bearing plots in Node too (text is laid out in Rust)", 
   assert.equal(typeof jc.version(), "string");
 });
 
+test("plot points may be a Float64Array of x, y pairs: the same picture as [x, y] arrays", () => {
+  const pairs = [[0, 1], [2.5, -3], [NaN, NaN], [4, 0.25], [7, 8]];
+  const spec = (points, extra = {}) => ({
+    title: "t",
+    x_label: "x",
+    y_label: "y",
+    series: [
+      { name: "arrays", points: [[0, 0], [1, 1]], style: "solid", ...extra },
+      { name: "typed", points, style: "dotted", label: "A" },
+    ],
+  });
+  const typed = jc.plot(spec(Float64Array.from(pairs.flat())));
+  const arrays = jc.plot(spec(pairs));
+  assert.equal(typed.svg, arrays.svg);
+  assert.deepEqual(typed.frame, arrays.frame);
+  const odd = new Float64Array([0, 1, 2]);
+  const e = throwsKind(() => jc.plotSvg(spec(odd)), "InvalidOption");
+  assert.match(e.message, /plot\.series\[1\]\.points.*even length, not 3/);
+  // the checks of the other fields still apply to a spec with typed points
+  throwsKind(() => jc.plotSvg(spec(new Float64Array(4), { colour_: 1 })), "UnknownField");
+});
+
 test("findAll: every PSS at fixed controls, in the report schema", () => {
   const a = jc.Aircraft.preset("paper-fighter");
   const r = a.findAll({ de_deg: 4, da_deg: 10 });

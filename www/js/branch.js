@@ -29,21 +29,22 @@ export function branchSeries(report, key, opts = {}) {
     let run = null;
     const runs = [];
     for (const pt of curve.points) {
-      const xy = [pt.control_deg, pt[key]];
+      const x = pt.control_deg;
+      const y = pt[key];
       seen.add(pt.stability);
       if (!run || run.stability !== pt.stability) {
-        if (run) run.points.push(xy); // join the runs at the change
-        run = { stability: pt.stability, points: [xy] };
+        if (run) run.xy.push(x, y); // join the runs at the change
+        run = { stability: pt.stability, xy: [x, y] };
         runs.push(run);
       } else {
-        run.points.push(xy);
+        run.xy.push(x, y);
       }
     }
-    const longest = runs.reduce((a, b) => (!a || b.points.length > a.points.length ? b : a), null);
+    const longest = runs.reduce((a, b) => (!a || b.xy.length > a.xy.length ? b : a), null);
     for (const r of runs) {
       series.push({
         name: "",
-        points: r.points,
+        points: new Float64Array(r.xy), // x, y pairs: the module reads them in one copy
         style: opts.style ?? STYLE_OF[r.stability] ?? "solid",
         colour: opts.colour ?? CURVE_COLOURS[ci % CURVE_COLOURS.length],
         label: r === longest ? `${opts.prefix ?? ""}${curve.number}` : null,

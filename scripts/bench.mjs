@@ -1,12 +1,15 @@
 // Prints the benchmark table and writes target/bench/summary.json: the median
 // time per workload natively (criterion's estimates from `cargo bench`), in
 // wasm under Node and in headless Chromium, the wasm/native ratio, peak wasm
-// memory, and the shipped wasm + JS size raw and gzipped. Run via scripts/bench.sh.
+// memory, the shipped wasm + JS size raw and gzipped, and the page's live
+// redraw (one elevator-slider step to the frame that paints the new branch
+// diagram, tests/bench/live-redraw.mjs). Run via scripts/bench.sh.
 import { readFile, readdir, mkdir, writeFile } from "node:fs/promises";
 import { gzipSync } from "node:zlib";
 import path from "node:path";
 import { ROOT, serve, launch } from "../tests/browser/harness.mjs";
 import { runWorkloads } from "../tests/bench/workloads.mjs";
+import { measureLiveRedraw } from "../tests/bench/live-redraw.mjs";
 
 const ids = ["W1", "W2", "W3", "W4", "W5", "W6"];
 
@@ -50,6 +53,7 @@ const server = await serve(ROOT);
 const { context, close } = await launch();
 let chrome = {};
 let chromeMem = null;
+let live = null;
 try {
   const page = await context.newPage();
   await page.goto(server.url + "tests/bench/bench.html");
@@ -57,6 +61,8 @@ try {
   const r = await page.evaluate(() => window.benchResult);
   chrome = r.ms;
   chromeMem = r.memory_bytes;
+  await page.close();
+  live = await measureLiveRedraw(context, server.url + "www/");
 } finally {
   await close();
   await server.stop();
@@ -83,6 +89,7 @@ const rows = ids.map((id) => ({
 const summary = {
   workloads: rows,
   peak_wasm_memory_bytes: { node: nodeMem, chromium: chromeMem },
+  live_redraw: live,
   shipped_bytes: { raw: shipped.length, gzip: gzipSync(shipped, { level: 9 }).length, js_files: jsFiles.length, inline_scripts: inlineJs.length },
   wasm_bytes: { raw: wasmBytes.length, gzip: gzipSync(wasmBytes, { level: 9 }).length },
 };
@@ -97,5 +104,8 @@ for (const r of rows) {
   );
 }
 console.log(`peak wasm memory: node ${nodeMem} B, chromium ${chromeMem} B`);
+console.log(
+  `live redraw (elevator slider step to the frame that paints the branch diagram, served page, Chromium): median ${live.median_ms.toFixed(1)} ms, p90 ${live.p90_ms.toFixed(1)} ms over ${live.steps} steps`,
+);
 console.log(`shipped wasm + JS (${jsFiles.length} JS files and ${inlineJs.length} inline script): ${summary.shipped_bytes.raw} B raw, ${summary.shipped_bytes.gzip} B gzipped`);
 console.log("wrote target/bench/summary.json");

@@ -46,11 +46,13 @@ fn decode(spec: JsValue) -> Result<PlotSpec, JsValue> {
     Ok(decoded)
 }
 
+type Points = Vec<(f64, f64)>;
+
 /// Series whose `points` are a Float64Array of x, y pairs: their points,
 /// read with one copy each, and the spec with those arrays left empty for
 /// serde, which reads an array of `[x, y]` arrays one JS call per number
 /// (2.6 ms of the 4.3 ms that the live branch diagram's three plots took).
-fn take_typed_points(spec: &JsValue) -> Result<(JsValue, Vec<Option<Vec<(f64, f64)>>>), JsValue> {
+fn take_typed_points(spec: &JsValue) -> Result<(JsValue, Vec<Option<Points>>), JsValue> {
     let key = |k: &str| JsValue::from_str(k);
     let series = Reflect::get(spec, &key("series")).unwrap_or(JsValue::UNDEFINED);
     if !Array::is_array(&series) {
@@ -68,7 +70,7 @@ fn take_typed_points(spec: &JsValue) -> Result<(JsValue, Vec<Option<Vec<(f64, f6
         let flat = xy.to_vec();
         if flat.len() % 2 != 0 {
             return Err(js_error(&Error::option(
-                &format!("plot.series[{i}].points"),
+                format!("plot.series[{i}].points"),
                 format!(
                     "a Float64Array of x, y pairs needs an even length, not {}",
                     flat.len()

@@ -14,14 +14,14 @@ const SCENARIOS = {
 
 const MAX_OVERLAY_POINTS = 4000;
 
-/** (x, y) pairs of two sample columns, at most `max` of them. */
+/** The (x, y) pairs of two sample columns, flat, at most `max` of them. */
 function pairs(xs, ys, max = Infinity) {
   const n = xs.length;
   const stride = Math.max(1, Math.ceil(n / max));
   const out = [];
-  for (let i = 0; i < n; i += stride) out.push([xs[i], ys[i]]);
-  if (n && (n - 1) % stride) out.push([xs[n - 1], ys[n - 1]]);
-  return out;
+  for (let i = 0; i < n; i += stride) out.push(xs[i], ys[i]);
+  if (n && (n - 1) % stride) out.push(xs[n - 1], ys[n - 1]);
+  return new Float64Array(out); // x, y pairs: the plot binding reads them in one copy
 }
 
 export class HistoryPanel {

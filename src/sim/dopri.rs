@@ -164,6 +164,8 @@ const SAFE: f64 = 0.9;
 const FAC_MIN: f64 = 0.2; // h may shrink to 0.2 h
 const FAC_MAX: f64 = 10.0; // and grow to 10 h
 const PI_BETA: f64 = 0.04;
+/// ln(1e-4): the floor of facold (as in Hairer's DOPRI5).
+const LN_FACOLD0: f64 = -9.210340371976182;
 
 fn all_finite<const N: usize>(y: &[f64; N]) -> bool {
     y.iter().all(|v| v.is_finite())
@@ -179,7 +181,8 @@ pub struct Dopri5<const N: usize> {
     k1: [f64; N],
     /// Proposed next step.
     h: f64,
-    facold: f64,
+    /// ln of the last accepted step's error (at least 1e-4), for the PI control.
+    ln_facold: f64,
     stats: Stats,
     attempts: usize,
     /// Dense output of the last accepted step: t_old, h, coefficients.
@@ -202,7 +205,7 @@ impl<const N: usize> Dopri5<N> {
             y: y0,
             k1: [0.0; N],
             h: 0.0,
-            facold: 1e-4,
+            ln_facold: LN_FACOLD0,
             stats: Stats::default(),
             attempts: 0,
             t_old: t0,
@@ -238,7 +241,7 @@ impl<const N: usize> Dopri5<N> {
         if !all_finite(&self.k1) {
             return Err(DopriStatus::NonFinite);
         }
-        self.facold = 1e-4;
+        self.ln_facold = LN_FACOLD0;
         self.last_reject = false;
         let h = match h.or(self.opts.h_init) {
             Some(h) => h,
@@ -389,22 +392,25 @@ impl<const N: usize> Dopri5<N> {
                 }
                 continue;
             }
-            // step-size factor (h_new = h / fac)
-            let fac11 = err.powf(match o.control {
+            // Step-size factor (h_new = h / fac): err^e1 / facold^beta (Hairer's
+            // PI control; e1 = 1/5 without it) as exp of logarithms, one ln and
+            // one exp per step instead of two powf (slow in libm on wasm).
+            let e1 = match o.control {
                 StepControl::Pi => 0.2 - PI_BETA * 0.75,
                 StepControl::Standard => 0.2,
-            });
+            };
+            let ln_err = err.ln();
             if err <= 1.0 {
                 let mut fac = match o.control {
-                    StepControl::Pi => fac11 / self.facold.powf(PI_BETA),
-                    StepControl::Standard => fac11,
+                    StepControl::Pi => (e1 * ln_err - PI_BETA * self.ln_facold).exp(),
+                    StepControl::Standard => (e1 * ln_err).exp(),
                 };
                 fac = (fac / SAFE).clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
                 let mut h_new = h / fac;
                 if self.last_reject {
                     h_new = h_new.min(h); // no growth right after a rejection
                 }
-                self.facold = err.max(1e-4);
+                self.ln_facold = ln_err.max(LN_FACOLD0);
                 self.last_reject = false;
                 // dense output coefficients
                 let mut rc = [[0.0; N]; 5];
@@ -437,7 +443,7 @@ impl<const N: usize> Dopri5<N> {
             }
             self.stats.rejected += 1;
             self.last_reject = true;
-            self.h = h / (1.0 / FAC_MIN).min(fac11 / SAFE);
+            self.h = h / (1.0 / FAC_MIN).min((e1 * ln_err).exp() / SAFE);
         }
     }
 
@@ -540,6 +546,11 @@ mod tests {
 
     fn osc(_t: f64, y: &[f64; 2]) -> [f64; 2] {
         [y[1], -y[0]]
+    }
+
+    #[test]
+    fn the_facold_floor_is_ln_1e_minus_4() {
+        assert_eq!(LN_FACOLD0, 1e-4f64.ln());
     }
 
     #[test]

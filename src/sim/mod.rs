@@ -523,8 +523,9 @@ fn run_from(
     let mut y = y0;
     let mut stats = Stats::default();
     'segments: for &seg_end in &bps {
-        let ts = seg_start;
-        let mut f = |t: f64, x: &State7| rates7_from(&src, mo, x, &sched.piece_at(&base, ts, t));
+        // the schedule's pieces for this segment, resolved once (not per evaluation)
+        let seg = sched.segment(&base, seg_start);
+        let mut f = |t: f64, x: &State7| rates7_from(&src, mo, x, &seg.at(t));
         let st = match stepper.as_mut() {
             None => match Dopri5::new(&mut f, seg_start, y, so.integrator) {
                 Ok(s) => stepper.insert(s),

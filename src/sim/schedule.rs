@@ -303,7 +303,24 @@ impl Schedule {
     /// integration segment starting at `t_piece` this is smooth, also at the
     /// segment's right end (where [`Schedule::at`] would already jump).
     pub fn piece_at(&self, base: &Controls, t_piece: f64, t: f64) -> Controls {
-        let p = self.pieces(base, t_piece);
+        self.segment(base, t_piece).at(t)
+    }
+
+    /// The pieces active at `t_piece`, resolved once for a whole integration
+    /// segment ([`Segment::at`] is [`Schedule::piece_at`] with this `t_piece`).
+    pub fn segment(&self, base: &Controls, t_piece: f64) -> Segment {
+        Segment(self.pieces(base, t_piece))
+    }
+}
+
+/// The controls of one integration segment (see [`Schedule::segment`]).
+#[derive(Debug, Clone, Copy)]
+pub struct Segment([Piece; 3]);
+
+impl Segment {
+    /// Controls at time `t`.
+    pub fn at(&self, t: f64) -> Controls {
+        let p = &self.0;
         Controls {
             de_rad: p[0].at(t) * DEG,
             da_rad: p[1].at(t) * DEG,
@@ -332,6 +349,10 @@ mod tests {
         assert!((deg(s.at(&base, 4.999)).1 - 18.0).abs() < 1e-12);
         assert!((deg(s.at(&base, 5.0)).1 - 24.0).abs() < 1e-12);
         assert!((deg(s.piece_at(&base, 0.0, 5.0)).1 - 18.0).abs() < 1e-12);
+        let seg = s.segment(&base, 0.0);
+        for t in [0.0, 2.5, 4.999, 5.0, 7.0] {
+            assert_eq!(deg(seg.at(t)), deg(s.piece_at(&base, 0.0, t)));
+        }
         assert!((deg(s.at(&base, 1.0)).0 - 4.0).abs() < 1e-12);
 
         let s = Schedule::parse(" 0:da=0 ; 2:da=0..30@20 ;").unwrap();

@@ -199,7 +199,7 @@ impl Samples {
     pub fn is_empty(&self) -> bool {
         self.t_s.is_empty()
     }
-    fn push(&mut self, model: &Model, t: f64, x: &State7, u: &Controls) {
+    fn push(&mut self, src: &CoeffSource, t: f64, x: &State7, u: &Controls) {
         self.t_s.push(t);
         self.p_radps.push(x[4]);
         self.q_radps.push(x[1]);
@@ -211,7 +211,7 @@ impl Samples {
         self.da_deg.push(u.da_rad / DEG);
         self.de_deg.push(u.de_rad / DEG);
         self.dr_deg.push(u.dr_rad / DEG);
-        self.nz_g.push(load_factor(model, x[2], u));
+        self.nz_g.push(load_factor_from(src, x[2], u));
     }
     /// (p, alpha, beta) of sample i in rad/s and rad.
     pub fn pab(&self, i: usize) -> (f64, f64, f64) {
@@ -254,10 +254,17 @@ impl Samples {
 /// (m V) is the normal-force term of (A3). It equals -qbar S CZ_total / W.
 /// NaN when g/V = 0.
 pub fn load_factor(model: &Model, alpha: f64, u: &Controls) -> f64 {
-    let c = model.coeffs(alpha);
+    load_factor_from(&CoeffSource::plain(model), alpha, u)
+}
+
+/// [`load_factor`] with the coefficients from `src` (the same numbers; a
+/// time history's samples take them from its precomputed pieces).
+fn load_factor_from(src: &CoeffSource, alpha: f64, u: &Controls) -> f64 {
+    let model = src.model;
     if model.g_over_v == 0.0 {
         return f64::NAN;
     }
+    let c = src.coeffs(alpha);
     -(c.z0 + c.z_de * u.de_rad) / model.g_over_v
 }
 
@@ -494,9 +501,9 @@ fn run_from(
         None
     };
     let u0 = sched.at(&base, 0.0);
-    samples.push(model, 0.0, &y0, &u0);
+    samples.push(&src, 0.0, &y0, &u0);
     if let Some(r) = raw.as_mut() {
-        r.push(model, 0.0, &y0, &u0);
+        r.push(&src, 0.0, &y0, &u0);
     }
     let mut status = SimStatus::Finished;
     let mut t_stop = 0.0;
@@ -590,18 +597,18 @@ fn run_from(
                 } else {
                     (tk, st.dense(tk))
                 };
-                samples.push(model, tt, &yy, &sched.at(&base, tt));
+                samples.push(&src, tt, &yy, &sched.at(&base, tt));
                 k += 1;
             }
             if let Some(r) = raw.as_mut() {
-                r.push(model, t_last, &y_last, &sched.at(&base, t_last));
+                r.push(&src, t_last, &y_last, &sched.at(&base, t_last));
             }
             y = y_last;
             t_stop = t_last;
             if status != SimStatus::Finished {
                 // final state sample at the event time
                 if samples.t_s.last().is_some_and(|&l| l < t_last) {
-                    samples.push(model, t_last, &y_last, &sched.at(&base, t_last));
+                    samples.push(&src, t_last, &y_last, &sched.at(&base, t_last));
                 }
                 stats = st.stats();
                 break 'segments;
@@ -611,7 +618,7 @@ fn run_from(
         seg_start = seg_end;
     }
     if status == SimStatus::Finished && samples.t_s.last().is_some_and(|&l| l < t_end) {
-        samples.push(model, t_end, &y, &sched.at(&base, t_end));
+        samples.push(&src, t_end, &y, &sched.at(&base, t_end));
     }
     Ok(SimResult {
         samples,

@@ -30,9 +30,6 @@ export class PlotView {
       );
       return false;
     }
-    this.svg = drawn.svg;
-    this.frame = drawn.frame;
-    this.spec = spec;
     // Inline rather than an <img> of a Blob URL: every SVG image is an isolated
     // document of its own, and parsing, laying out and painting the branch
     // diagram's three took about 40 ms of each live redraw (headless Chromium,
@@ -46,6 +43,9 @@ export class PlotView {
       this.container.replaceChildren(el("p", { className: "status error", textContent: "Plot failed: the module returned no SVG" }));
       return false;
     }
+    this.svg = drawn.svg;
+    this.frame = drawn.frame;
+    this.spec = spec;
     pic.setAttribute("role", "img");
     pic.setAttribute("aria-label", spec.title || this.name);
     this.picture = pic;

@@ -419,10 +419,13 @@ impl TextItem {
     }
 
     fn svg(&self) -> String {
-        let RGBColor(r, g, b) = self.colour;
         let mut s = format!(
-            "<text x=\"{}\" y=\"{}\" font-family=\"sans-serif\" font-size=\"{}\" text-anchor=\"{}\" fill=\"#{r:02X}{g:02X}{b:02X}\"",
-            self.x, self.y, self.size, self.anchor
+            "<text x=\"{}\" y=\"{}\" font-family=\"sans-serif\" font-size=\"{}\" text-anchor=\"{}\" fill=\"{}\"",
+            self.x,
+            self.y,
+            self.size,
+            self.anchor,
+            shape::hex(self.colour)
         );
         if self.bold {
             s.push_str(" font-weight=\"bold\"");

@@ -47,7 +47,8 @@ pub(super) enum Shape {
     },
 }
 
-fn hex(RGBColor(r, g, b): RGBColor) -> String {
+/// `#RRGGBB`.
+pub(super) fn hex(RGBColor(r, g, b): RGBColor) -> String {
     format!("#{r:02X}{g:02X}{b:02X}")
 }
 

@@ -27,7 +27,10 @@ export async function measureLiveRedraw(context, url, { steps = 40, warmup = 8 }
           const t0 = performance.now();
           slider.value = String(de);
           slider.dispatchEvent(new Event("input", { bubbles: true }));
-          while (views.some((v, j) => v.svg === before[j])) await new Promise((r) => setTimeout(r, 0));
+          while (views.some((v, j) => v.svg === before[j])) {
+            if (performance.now() - t0 > 10000) throw new Error(`slider step ${k} (de = ${de} deg): the diagram was not redrawn within 10 s`);
+            await new Promise((r) => setTimeout(r, 0));
+          }
           await frame();
           if (k >= warmup) out.push(performance.now() - t0);
           await frame();

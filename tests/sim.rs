@@ -351,6 +351,33 @@ fn step_times_are_hit_exactly_and_controls_are_right_continuous() {
 }
 
 #[test]
+fn sample_load_factors_are_those_of_the_model_at_the_sample() {
+    // the samples take n_z from the run's precomputed coefficient pieces
+    let ac = fighter();
+    let (res, _) = run(
+        &ac,
+        4.0,
+        "0:da=18;2:da=24,de=-2;3:da=10..20@1.3",
+        Gravity::Varying,
+        5.0,
+        SimOptions::default(),
+    );
+    let s = &res.samples;
+    assert!(s.len() > 50);
+    for i in 0..s.len() {
+        // -(Z + Zde de) / (g/V) from the model's own curves
+        let c = ac.model.coeffs(s.alpha_deg[i] * DEG);
+        let want = -(c.z0 + c.z_de * s.de_deg[i] * DEG) / ac.model.g_over_v;
+        assert!(
+            (s.nz_g[i] - want).abs() <= 1e-12 * (1.0 + want.abs()),
+            "sample {i} at t = {}: n_z {} against {want}",
+            s.t_s[i],
+            s.nz_g[i]
+        );
+    }
+}
+
+#[test]
 fn tightening_tolerances_converges() {
     let ac = fighter();
     let end = |rtol: f64| {

@@ -349,16 +349,23 @@ mod tests {
         assert!((deg(s.at(&base, 4.999)).1 - 18.0).abs() < 1e-12);
         assert!((deg(s.at(&base, 5.0)).1 - 24.0).abs() < 1e-12);
         assert!((deg(s.piece_at(&base, 0.0, 5.0)).1 - 18.0).abs() < 1e-12);
-        let seg = s.segment(&base, 0.0);
-        for t in [0.0, 2.5, 4.999, 5.0, 7.0] {
-            assert_eq!(deg(seg.at(t)), deg(s.piece_at(&base, 0.0, t)));
-        }
+        // a segment keeps its pieces up to and past its end; the next one has the new value
+        let (seg0, seg5) = (s.segment(&base, 0.0), s.segment(&base, 5.0));
+        assert_eq!(deg(seg0.at(0.0)), (4.0, 18.0, 0.0));
+        assert_eq!(deg(seg0.at(5.0)), (4.0, 18.0, 0.0));
+        assert_eq!(deg(seg5.at(5.0)), (4.0, 24.0, 0.0));
         assert!((deg(s.at(&base, 1.0)).0 - 4.0).abs() < 1e-12);
 
         let s = Schedule::parse(" 0:da=0 ; 2:da=0..30@20 ;").unwrap();
         assert_eq!(s.breakpoints(), vec![0.0, 2.0, 22.0]);
         assert!((deg(s.at(&base, 12.0)).1 - 15.0).abs() < 1e-12);
         assert!((deg(s.at(&base, 30.0)).1 - 30.0).abs() < 1e-12);
+        let ramp = s.segment(&base, 2.0);
+        assert!((deg(ramp.at(12.0)).1 - 15.0).abs() < 1e-12);
+        assert!(
+            (deg(ramp.at(23.0)).1 - 30.0).abs() < 1e-12,
+            "held after the ramp"
+        );
 
         let s = Schedule::parse("0:da=10,dr=2;1:da=20@2;2:de=-1").unwrap();
         let u = deg(s.at(&base, 2.0));

@@ -952,7 +952,7 @@ fn refine(f: &mut dyn FnMut(f64) -> f64, iv: Interval, depth: u32, out: &mut Vec
 /// are and need not show in the interval's cubic. f / (alpha - x) has no zero
 /// at x, ends of equal sign, and the pair's zeros: [`refine`]'s checks for
 /// equal signs (a dip towards zero) find them. The check uses the interval's
-/// data only; it evaluates f where it flags the interval (W2: +1.2% instructions).
+/// data only; it evaluates f only where it flags the interval.
 fn refine_beside(
     f: &mut dyn FnMut(f64) -> f64,
     iv: &Interval,

@@ -51,7 +51,7 @@ type Points = Vec<(f64, f64)>;
 /// Series whose `points` are a Float64Array of x, y pairs: their points,
 /// read with one copy each, and the spec with those arrays left empty for
 /// serde, which reads an array of `[x, y]` arrays one JS call per number
-/// (2.6 ms of the 4.3 ms that the live branch diagram's three plots took).
+/// (most of a live branch diagram's plot calls went into that).
 fn take_typed_points(spec: &JsValue) -> Result<(JsValue, Vec<Option<Points>>), JsValue> {
     let key = |k: &str| JsValue::from_str(k);
     let series = Reflect::get(spec, &key("series")).unwrap_or(JsValue::UNDEFINED);

@@ -31,11 +31,10 @@ export class PlotView {
       return false;
     }
     // Inline rather than an <img> of a Blob URL: every SVG image is an isolated
-    // document of its own, and parsing, laying out and painting the branch
-    // diagram's three took about 40 ms of each live redraw (headless Chromium,
-    // 2 cores). The markup is the module's own (plot/shape.rs; text is escaped
-    // there), and a <template> parses it inert; the CSP forbids inline scripts
-    // and event handlers besides.
+    // document of its own, and loading the branch diagram's three was the
+    // largest part of each live redraw (README "Benchmarks"). The markup is
+    // the module's own (plot/shape.rs; text is escaped there), and a <template>
+    // parses it inert; the CSP forbids inline scripts and event handlers besides.
     const tpl = document.createElement("template");
     tpl.innerHTML = drawn.svg;
     const pic = tpl.content.firstElementChild;

@@ -281,16 +281,23 @@ proptest! {
         let m = p.build(true);
         let u = Controls::from_deg(de, 0.0, 0.0);
         let xs = states(&solve(&m, &o, &u, default_step()));
-        // A symmetric trim (a root of T(alpha), Eqs. (2)-(3)) must be found
-        // where T changes sign over the alpha range; some aircraft trim
-        // beyond it (the regression 7842...: T > 0 from -30 to 60 deg).
+        // Every sign change of T(alpha) (Eqs. (2)-(3)) between 1-deg samples of
+        // the alpha range holds a symmetric trim, so there are at least as many;
+        // some aircraft trim outside the range (the regression 7842...: T > 0
+        // from -30 to 60 deg, no trim to find).
         let (lo, hi) = options(default_step()).alpha_range_deg;
-        if trim_function(&m, &o, &u, lo * DEG) * trim_function(&m, &o, &u, hi * DEG) < 0.0 {
-            prop_assert!(
-                xs.iter().any(|x| x.p.abs() < 1e-12 && x.r.abs() < 1e-12 && x.beta.abs() < 1e-12),
-                "no symmetric trim among {} states", xs.len()
-            );
-        }
+        let t: Vec<f64> = (0..=(hi - lo) as usize)
+            .map(|k| trim_function(&m, &o, &u, (lo + k as f64) * DEG))
+            .collect();
+        let changes = t.windows(2).filter(|w| w[0] * w[1] < 0.0).count();
+        let trims = xs
+            .iter()
+            .filter(|x| x.p.abs() < 1e-12 && x.r.abs() < 1e-12 && x.beta.abs() < 1e-12)
+            .count();
+        prop_assert!(
+            trims >= changes,
+            "{trims} symmetric trims among {} states, but T changes sign {changes} times", xs.len()
+        );
         for x in &xs {
             prop_assert!(
                 xs.iter().any(|y| same(y, &mirror(x), 1e-9)),

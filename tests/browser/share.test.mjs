@@ -89,7 +89,7 @@ test("permalink: the state goes into the URL and a fresh page restores it", asyn
   assert.equal(await fresh.page.inputValue("#sim-schedule"), "0:da=18;5:da=24");
   assert.equal(await fresh.page.inputValue("#sim-end"), "12");
   assert.match(await fresh.page.textContent("#branch-critical"), /No jump/);
-  assert.equal(await fresh.page.evaluate(() => window.jumpcalc.app.live.keptResults), 0, "no default diagram computed ahead of a permalink's");
+  assert.equal(await fresh.page.evaluate(() => window.jumpcalc.app.live.aheadResults), 0, "no default diagram computed ahead of a permalink's");
   // A permalink pasted into the same tab (only the fragment changes) is applied too.
   await fresh.page.evaluate(() => {
     location.hash = location.hash.replace("de=-2.8", "de=-10.8");

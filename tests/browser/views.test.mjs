@@ -67,7 +67,7 @@ async function assertTookOverEarlyStart(page) {
     "the page took over the early start's compile and worker",
   );
   // ... and the worker had started the default diagram before the page asked for it
-  assert.equal(await page.evaluate(() => window.jumpcalc.app.live.keptResults), 1, "the first diagram is the one computed ahead");
+  assert.equal(await page.evaluate(() => window.jumpcalc.app.live.aheadResults), 1, "the first diagram is the one the early start asked for");
 }
 
 test("computation runs in workers; the first diagram's time after load is recorded", async () => {

@@ -5,24 +5,27 @@
 // request waits (dragging a slider computes the current value, not every one).
 // Without Worker support the jobs run on the main thread (same code, jobs.js).
 import { jc } from "./wasm.js";
-import { JOBS, makeAircraft, cancelled } from "./jobs.js";
+import { JOBS, makeAircraft, cancelled, canonical } from "./jobs.js";
 
+/** { worker, ahead }: `ahead` is what index.html's early start asked the worker (or null). */
 function createWorker() {
   // the worker index.html's early start made (once, for the first lane: the live one)
   const boot = window.jumpcalcBoot;
   if (boot && boot.worker) {
-    const w = boot.worker;
+    const worker = boot.worker;
+    const ahead = boot.ahead;
     boot.worker = null;
-    if (!boot.workerFailed) return w;
-    w.terminate();
+    boot.ahead = null;
+    if (!boot.workerFailed) return { worker, ahead };
+    worker.terminate();
   }
   const inline = document.getElementById("jumpcalc-worker-src");
   if (inline) {
     const url = URL.createObjectURL(new Blob([inline.textContent], { type: "text/javascript" }));
     // A classic worker: Chromium refuses module workers from a file:// page's blob: URLs.
-    return new Worker(url, { name: "jumpcalc" });
+    return { worker: new Worker(url, { name: "jumpcalc" }), ahead: null };
   }
-  return new Worker(new URL("./worker.js", import.meta.url), { type: "module", name: "jumpcalc" });
+  return { worker: new Worker(new URL("./worker.js", import.meta.url), { type: "module", name: "jumpcalc" }), ahead: null };
 }
 
 export class Lane {
@@ -42,7 +45,10 @@ export class Lane {
     this.worker = null;
     this.inline = null; // main-thread fallback: { a, b } wasm aircraft
     this.isReady = false; // once true, run() posts synchronously (no await before it)
-    this.keptResults = 0; // results the worker had computed before they were asked for (js/worker.js `keep`)
+    // The early start's replies not yet taken over: { sourceKey, aircraft, runKey, run }
+    // (the aircraft and run replies' promises, each null once taken).
+    this.ahead = null;
+    this.aheadResults = 0; // results the early start had asked for before the page did
     this.begun = !deferred;
     this.ready = deferred ? new Promise((resolve) => (this.startDeferred = resolve)).then(() => this.start()) : this.start();
   }
@@ -65,13 +71,21 @@ export class Lane {
 
   async startWorker() {
     try {
-      this.worker = createWorker();
+      const { worker, ahead } = createWorker();
+      this.worker = worker;
       this.worker.onmessage = (e) => this.onMessage(e.data);
       this.worker.onerror = (e) => this.failAll({ name: "WorkerError", message: e.message || "the worker failed" });
       this.module = await this.module;
-      await this.post({ type: "init", module: this.module });
+      const early = ahead ? await this.adopt(ahead.replies) : null;
+      if (early) {
+        await this.adopt(early.init);
+        const runKey = canonical([ahead.method, ahead.args]);
+        this.ahead = { sourceKey: canonical(ahead.source), aircraft: early.aircraft, runKey, run: early.sweep };
+      } else {
+        await this.post({ type: "init", module: this.module });
+      }
       for (const slot of ["a", "b"]) {
-        if (this.sources[slot]) await this.post({ type: "aircraft", slot, source: this.sources[slot] });
+        if (this.sources[slot]) await this.postAircraft(slot, this.sources[slot]);
       }
     } catch (err) {
       // No module workers here (or they failed to start): compute on the page.
@@ -85,6 +99,30 @@ export class Lane {
 
   get usesWorker() {
     return this.worker !== null;
+  }
+
+  /** A reply the early start asked for, settled like post()'s: failAll() rejects it. */
+  adopt(reply) {
+    const id = this.nextId++; // no message has this id: only failAll() or `reply` settle it
+    return new Promise((resolve, reject) => {
+      this.pending.set(id, { resolve, reject });
+      reply.then(
+        (v) => this.pending.delete(id) && resolve(v),
+        (e) => this.pending.delete(id) && reject(e),
+      );
+    });
+  }
+
+  /** Post an aircraft, or take over the early start's reply when it sent the same one. */
+  postAircraft(slot, source) {
+    const a = this.ahead;
+    if (a && a.aircraft && slot === "a" && canonical(source) === a.sourceKey) {
+      const reply = a.aircraft;
+      a.aircraft = null;
+      return this.adopt(reply);
+    }
+    this.ahead = null; // the worker's aircraft change: its early diagram is not of them
+    return this.post({ type: "aircraft", slot, source });
   }
 
   post(msg, onProgress) {
@@ -104,7 +142,6 @@ export class Lane {
     }
     this.pending.delete(m.id);
     if (m.type === "result") {
-      if (m.kept) this.keptResults++;
       p.resolve(m.value);
       return;
     }
@@ -123,6 +160,7 @@ export class Lane {
     if (!this.worker) return;
     this.worker.terminate();
     this.worker = null;
+    this.ahead = null;
     this.failAll(reason);
     this.ready = this.start();
   }
@@ -143,7 +181,7 @@ export class Lane {
     }
     await this.ready;
     this.sources[slot] = source;
-    if (this.worker) return this.post({ type: "aircraft", slot, source });
+    if (this.worker) return this.postAircraft(slot, source);
     const old = this.inline[slot];
     this.inline[slot] = source ? makeAircraft(jc, source) : null;
     if (old) old.free();
@@ -154,7 +192,17 @@ export class Lane {
   async run(method, args, opts = {}) {
     if (!this.begun) this.begin();
     if (!this.isReady) await this.ready;
-    if (this.worker) return this.post({ type: "run", method, args }, opts.onProgress);
+    if (this.worker) {
+      const a = this.ahead;
+      // the early start's diagram, once the page has confirmed its aircraft
+      if (a && a.run && !a.aircraft && canonical([method, args]) === a.runKey) {
+        const reply = a.run;
+        a.run = null;
+        this.aheadResults++;
+        return this.adopt(reply);
+      }
+      return this.post({ type: "run", method, args }, opts.onProgress);
+    }
     const job = JOBS[method];
     if (!this.inline.a) throw Object.assign(new Error("no aircraft loaded"), { name: "InvalidOption" });
     return job(this.inline.a, args, opts.onProgress || (() => {}), this.inline.b);

@@ -99,4 +99,16 @@ export function makeAircraft(jc, source) {
   }
 }
 
+/** The same text for equal plain objects, whatever their keys' order. */
+export function canonical(v) {
+  if (Array.isArray(v)) return `[${v.map(canonical).join(",")}]`;
+  if (v && typeof v === "object") {
+    return `{${Object.keys(v)
+      .sort()
+      .map((k) => `${JSON.stringify(k)}:${canonical(v[k])}`)
+      .join(",")}}`;
+  }
+  return JSON.stringify(v);
+}
+
 export { cancelled };

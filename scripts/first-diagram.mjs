@@ -25,7 +25,7 @@ for (const s of specs) {
   const m = s.match(/^([^=]+)=(served|offline):(.+)$/);
   if (!m) throw new Error(`bad variant ${s}: expected LABEL=served:DIR or LABEL=offline:FILE`);
   const srv = m[2] === "served" ? await serve(path.resolve(m[3])) : null;
-  variants.push({ label: m[1], url: srv ? srv.url : pathToFileURL(path.resolve(m[3])).href, srv, times: [] });
+  variants.push({ label: m[1], url: srv ? srv.url : pathToFileURL(path.resolve(m[3])).href, srv, times: [], painted: [] });
 }
 try {
   for (let i = 0; i < runs; i++) {
@@ -33,12 +33,15 @@ try {
       const b = await launch();
       try {
         const { page } = await openReady(b.context, v.url, () => true);
+        await page.waitForFunction(() => document.body.dataset.firstPaintedMs);
         const t = await page.evaluate(() => ({
           first: Number(document.body.dataset.firstDiagramMs),
+          painted: Number(document.body.dataset.firstPaintedMs),
           marks: performance.getEntriesByType("mark").map((m) => `${m.name.replace("jumpcalc:", "")} ${Math.round(m.startTime)}`),
         }));
         v.times.push(t.first);
-        if (marks) console.log(`${v.label} ${t.first} ms: ${t.marks.join(", ")}`);
+        v.painted.push(t.painted);
+        if (marks) console.log(`${v.label} ${t.first} ms (painted ${t.painted}): ${t.marks.join(", ")}`);
       } finally {
         await b.close();
       }
@@ -48,4 +51,7 @@ try {
   for (const v of variants) if (v.srv) await v.srv.stop();
 }
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
-for (const v of variants) console.log(`${v.label}: median ${median(v.times)} ms; runs ${v.times.join(" ")}`);
+for (const v of variants) {
+  console.log(`${v.label}: median ${median(v.times)} ms; runs ${v.times.join(" ")}`);
+  console.log(`${v.label} painted: median ${median(v.painted)} ms; runs ${v.painted.join(" ")}`);
+}

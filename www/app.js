@@ -3,7 +3,7 @@
 // time histories, maps, sensitivities, comparisons, the paper's cases), then
 // wires the panels. No framework, no HTML built from strings.
 import { init, jc, compileWasm } from "./js/wasm.js";
-import { $, setStatus, errorParts } from "./js/dom.js";
+import { $, setStatus, errorParts, afterPaint } from "./js/dom.js";
 import { Lane } from "./js/compute.js";
 import { AircraftPanel } from "./js/aircraft.js";
 import { BranchPanel } from "./js/branch.js";
@@ -76,12 +76,13 @@ class App {
     }
     this.current = { source, summary: checked.summary, label };
     // The sweep is posted first. The first time, the aircraft panel waits for
-    // the diagram (on two cores its plots would compete with the sweep), but
-    // not for long: a permalink's fine sweep must not leave the panel empty.
+    // the diagram to be painted (on two cores its plots would compete with the
+    // sweep, and drawn at once they would hold that frame back), but not for
+    // long: a permalink's fine sweep must not leave the panel empty.
     const first = opts.run !== false && this.branch.first;
     const drawn = opts.run !== false ? this.runViews() : null;
     if (first) {
-      await Promise.race([drawn, new Promise((resolve) => setTimeout(resolve, FIRST_PANEL_WAIT_MS))]);
+      await Promise.race([drawn.then(() => afterPaint()), new Promise((resolve) => setTimeout(resolve, FIRST_PANEL_WAIT_MS))]);
       if (token !== this.loadToken) {
         checked.aircraft.free();
         return false; // a newer load came while the first diagram computed
@@ -97,7 +98,7 @@ class App {
 
   /**
    * Draw the branch diagram and the time history. Until the first diagram is
-   * on screen the time history waits for it, so that on a machine with few
+   * painted the time history waits for it, so that on a machine with few
    * cores the first diagram does not share them with the simulation, nor
    * with the batch worker's start. Returns the diagram's run (it reports its own errors).
    */
@@ -107,10 +108,12 @@ class App {
       this.history.run();
       return drawn;
     }
-    return this.branch.run().finally(() => {
+    const drawn = this.branch.run(); // it reports its own errors
+    drawn.then(afterPaint, afterPaint).then(() => {
       this.batch.begin();
       this.history.run();
-    }); // run() reports its own errors
+    });
+    return drawn;
   }
 
   /** Something the workspace holds changed: refresh the permalink. */

@@ -48,15 +48,18 @@ async function exportOf(page, barId, label) {
 
 /** Log the first diagram's time after navigation with the start-up marks, and write them to target/bench/`file`. */
 async function recordFirstDiagram(page, label, file) {
+  await page.waitForFunction(() => document.body.dataset.firstPaintedMs);
   const t = await page.evaluate(() => ({
     first: Number(document.body.dataset.firstDiagramMs),
+    painted: Number(document.body.dataset.firstPaintedMs),
     dcl: Math.round(performance.getEntriesByType("navigation")[0].domContentLoadedEventEnd),
     marks: performance.getEntriesByType("mark").map((m) => `${m.name.replace("jumpcalc:", "")} ${Math.round(m.startTime)}`),
   }));
   assert.ok(t.first > 0, "the first diagram's time is recorded");
-  console.log(`${label}: first branch diagram on screen ${t.first} ms after navigation start (DOMContentLoaded ${t.dcl} ms; ${t.marks.join(", ")})`);
+  assert.ok(t.painted >= t.first, "its frame is painted after it is in the page");
+  console.log(`${label}: first branch diagram on screen ${t.first} ms after navigation start, painted ${t.painted} ms (DOMContentLoaded ${t.dcl} ms; ${t.marks.join(", ")})`);
   await mkdir(path.join(ROOT, "target", "bench"), { recursive: true });
-  await writeFile(path.join(ROOT, "target", "bench", file), JSON.stringify({ first_diagram_ms: t.first, marks: t.marks }) + "\n");
+  await writeFile(path.join(ROOT, "target", "bench", file), JSON.stringify({ first_diagram_ms: t.first, first_painted_ms: t.painted, marks: t.marks }) + "\n");
 }
 
 /** index.html's inline early start began the compile, the live worker and its default diagram before app.js ran, and the page took them over. */

@@ -203,6 +203,8 @@ export class BranchPanel {
     if (this.first) {
       this.first = false;
       document.body.dataset.firstDiagramMs = String(Math.round(performance.now()));
+      // ... and once the frame that shows it is painted (style, layout, raster)
+      requestAnimationFrame(() => setTimeout(() => (document.body.dataset.firstPaintedMs = String(Math.round(performance.now())))));
     }
     this.app.changed();
   }

@@ -99,3 +99,19 @@ export async function panelJob(ids, text, work) {
     $(ids.run).disabled = false;
   }
 }
+
+/**
+ * Resolves once the next frame has been painted (a task after its animation
+ * frame), or after `maxMs` when no frame comes (a hidden tab draws none).
+ */
+export function afterPaint(maxMs = 100) {
+  return new Promise((resolve) => {
+    const timer = setTimeout(resolve, maxMs);
+    requestAnimationFrame(() =>
+      setTimeout(() => {
+        clearTimeout(timer);
+        resolve();
+      }),
+    );
+  });
+}

@@ -70,7 +70,8 @@ try {
 
 const native = await nativeMs();
 // Everything the page loads that is wasm or JS: the module, its bindings, app.js, every
-// module of www/js (earlier tables counted app.js alone and missed www/js, ~27 kB gzipped)
+// module of www/js (earlier tables counted app.js alone and missed www/js, ~27 kB gzipped;
+// js/tape.js stands for its copy in pkg/snippets, which is what the page loads)
 // and index.html's inline early-start script.
 const jsDir = path.join(ROOT, "www", "js");
 const jsFiles = [path.join(pkg, "jumpcalc.js"), path.join(ROOT, "www", "app.js")].concat(

@@ -2,7 +2,8 @@
 """Inline the page (www/) into one HTML file that works from file:// offline.
 
 The page is a small graph of ES modules (www/app.js and www/js/*.js) plus
-the wasm-bindgen glue (www/pkg/jumpcalc.js) and the wasm. Two bundles are
+the wasm-bindgen glue (www/pkg/jumpcalc.js, with the JS snippets it imports
+from www/pkg/snippets/) and the wasm. Two bundles are
 made by concatenation, dependencies first: the page's (inline module
 script) and the worker's (www/js/worker.js; a non-executable text block that
 the page turns into a Blob-URL worker). In each, the glue's `export`
@@ -33,7 +34,26 @@ def fail(msg):
     sys.exit(f"build-offline: {msg}")
 
 
-def transform_glue(glue):
+SNIPPET_IMPORT = re.compile(r"^import \{ ([\w$, ]+) \} from '\./(snippets/[^']+\.js)';$", re.M)
+
+
+def inline_snippets(glue, pkg):
+    """Replace each `import { a, b } from './snippets/...';` of the glue by the
+    snippet's text in a function scope (its top-level names stay its own)."""
+
+    def inline(m):
+        names = [n.strip() for n in m.group(1).split(",")]
+        text = (pkg / m.group(2)).read_text()
+        text = re.sub(r"^export\s+(?=(?:async\s+)?(?:function|class|const|let)\b)", "", text, flags=re.M)
+        if re.search(r"^\s*(export|import)\b", text, flags=re.M):
+            fail(f"{m.group(2)}: an import/export this script does not handle")
+        return f"const {{ {', '.join(names)} }} = (() => {{\n{text}\nreturn {{ {', '.join(names)} }};\n}})();"
+
+    return SNIPPET_IMPORT.sub(inline, glue)
+
+
+def transform_glue(glue, pkg):
+    glue = inline_snippets(glue, pkg)
     names = []
 
     def strip(m):
@@ -104,7 +124,7 @@ def main():
     out = pathlib.Path(sys.argv[2])
     html = (www / "index.html").read_text()
     css = (www / "style.css").read_text()
-    glue = transform_glue((www / "pkg" / "jumpcalc.js").read_text())
+    glue = transform_glue((www / "pkg" / "jumpcalc.js").read_text(), www / "pkg")
     wasm = (www / "pkg" / "jumpcalc_bg.wasm").read_bytes()
 
     # The page's modules in one block so that their names cannot clash with the glue's.

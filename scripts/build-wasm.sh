@@ -30,6 +30,16 @@ if ! grep -q '^export function version' www/pkg/jumpcalc.js; then
   exit 1
 fi
 
+# The JS snippets the glue imports (#[wasm_bindgen(module = ...)]) are fetched
+# after it; index.html preloads them. Their folder's name hashes the crate's
+# name and version, so a version bump renames it.
+for snippet in $(cd www && find pkg/snippets -name '*.js' 2>/dev/null | sort); do
+  if ! grep -qF "<link rel=\"modulepreload\" href=\"$snippet\">" www/index.html; then
+    echo "build-wasm: www/index.html does not preload $snippet; add <link rel=\"modulepreload\" href=\"$snippet\">" >&2
+    exit 1
+  fi
+done
+
 # wasm-opt from npm's binaryen (package.json devDependency; Debian's binaryen breaks the
 # module). -O3, not -Oz: on the opt-level-3 module -O3 gave both the smaller gzip and
 # 4-10% faster workloads in Node (one machine's A/B runs, see README "Benchmarks").

@@ -19,6 +19,7 @@ pub mod pss;
 pub mod report;
 pub mod sim;
 mod sort;
+pub mod tape;
 #[cfg(test)]
 mod testutil;
 #[cfg(target_arch = "wasm32")]

@@ -3,7 +3,8 @@
 //!
 //! Conventions, for every exported function:
 //! - inputs are plain JS values (strings, numbers, plain objects), decoded
-//!   with serde-wasm-bindgen; outputs are plain JS objects or strings;
+//!   with serde-wasm-bindgen; outputs are plain JS objects or strings
+//!   (written as a [`crate::tape`] and built by `www/js/tape.js`);
 //! - every failure is thrown as a JS `Error` whose `name` is
 //!   [`Error::kind`] and whose `message` is the error's `Display`;
 //! - nothing here unwraps: no input can cause a panic.
@@ -84,12 +85,24 @@ fn check_array_keys(
     Ok(())
 }
 
-/// Encode a Rust value as a plain JS object (maps as objects, not `Map`).
+#[wasm_bindgen(module = "/www/js/tape.js")]
+extern "C" {
+    /// Build the JS value of a tape (`ops` and `nums` are read, not kept).
+    #[wasm_bindgen(js_name = decodeTape, catch)]
+    fn decode_tape(
+        ops: &[u32],
+        nums: &[f64],
+        text: &str,
+        spans: &[u32],
+    ) -> Result<JsValue, JsValue>;
+}
+
+/// Encode a Rust value as a plain JS value, as serde-wasm-bindgen's
+/// `json_compatible()` would (objects, not `Map`; `None` as null), but with
+/// one call into JS instead of one per field and number.
 fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsValue> {
-    let ser = serde_wasm_bindgen::Serializer::json_compatible();
-    value
-        .serialize(&ser)
-        .map_err(|e| js_error(&Error::option("result", e.to_string())))
+    let t = crate::tape::encode(value).map_err(|e| js_error(&e))?;
+    decode_tape(&t.ops, &t.nums, &t.text, &t.spans)
 }
 
 /// The crate version, e.g. "0.1.0".

@@ -1,0 +1,71 @@
+// The JS half of src/tape.rs (www/js/tape.js) on hand-written tapes, and the
+// module's results built with it.
+import { test, before } from "node:test";
+import assert from "node:assert/strict";
+
+import { decodeTape } from "../../www/js/tape.js";
+import { loadWasm } from "./support.mjs";
+
+const [NULL, TRUE, FALSE, NUMBER, STRING, ARRAY, OBJECT] = [0, 1, 2, 3, 4, 5, 6];
+const END = 0xffffffff;
+
+/** A tape of `ops`, `nums` and the strings `strs` (as src/tape.rs writes them). */
+function tape(ops, nums, strs) {
+  const spans = [];
+  let at = 0;
+  for (const s of strs) {
+    spans.push(at, s.length);
+    at += s.length;
+  }
+  return [Uint32Array.from(ops), Float64Array.from(nums), strs.join(""), Uint32Array.from(spans)];
+}
+
+let jc;
+before(async () => {
+  jc = await loadWasm();
+});
+
+test("objects in field order, arrays, strings, numbers, null and booleans", () => {
+  // strings: 0 "p_radps", 1 "ok", 2 "list", 3 "δa → α", 4 "none"
+  const t = tape(
+    [OBJECT, 0, NUMBER, 1, TRUE, 2, ARRAY, NUMBER, STRING, 3, OBJECT, END, ARRAY, END, FALSE, END, 4, NULL, END],
+    [1.5, -2],
+    ["p_radps", "ok", "list", "δa → α", "none"],
+  );
+  const v = decodeTape(...t);
+  assert.deepEqual(v, { p_radps: 1.5, ok: true, list: [-2, "δa → α", {}, [], false], none: null });
+  assert.deepEqual(Object.keys(v), ["p_radps", "ok", "list", "none"]);
+  assert.equal(Object.getPrototypeOf(v), Object.prototype, "a plain object");
+});
+
+test("NaN, infinities and -0 come through as numbers", () => {
+  const v = decodeTape(...tape([ARRAY, NUMBER, NUMBER, NUMBER, NUMBER, END], [NaN, Infinity, -Infinity, -0], []));
+  assert.ok(Number.isNaN(v[0]));
+  assert.deepEqual(v.slice(1, 3), [Infinity, -Infinity]);
+  assert.ok(Object.is(v[3], -0));
+});
+
+test("a malformed tape is an error, not a wrong value", () => {
+  assert.throws(() => decodeTape(...tape([9], [], [])), /unknown op 9/);
+  assert.throws(() => decodeTape(...tape([NULL, NULL], [], [])), /left over/);
+  assert.throws(() => decodeTape(...tape([NUMBER, NUMBER], [1, 2], [])), /left over/);
+});
+
+test("the module's results are plain values: nested objects, arrays, null, enum names", () => {
+  const a = jc.Aircraft.preset("paper-fighter");
+  try {
+    const set = a.findAll({ de_deg: 4, da_deg: 18 });
+    assert.deepEqual(Object.keys(set), ["controls", "count", "stable_count", "states", "alpha_samples"]);
+    assert.equal(set.states.length, set.count);
+    const s = set.states[0];
+    assert.equal(typeof s.p_radps, "number");
+    assert.ok(["stable", "divergent", "oscillatory"].includes(s.stability), s.stability);
+    assert.equal(typeof s.potential_attractor, "boolean");
+    assert.equal(s.eigenvalues.length, 5);
+    assert.deepEqual(Object.keys(s.eigenvalues[0]), ["re_per_s", "im_radps"]);
+    // the same call twice gives equal values (the tape is written afresh each time)
+    assert.deepEqual(a.findAll({ de_deg: 4, da_deg: 18 }), set);
+  } finally {
+    a.free();
+  }
+});

@@ -26,34 +26,51 @@ function time(reps, f, batch = 1) {
   return median(t);
 }
 
-export function runWorkloads(jc, reps = 15) {
-  const a = jc.Aircraft.preset(PAPER);
-  const out = {};
-  out.W1 = time(reps * 2, () => a.findAll({ de_deg: 4, da_deg: 18 }), 20);
+/**
+ * The workloads on aircraft `a` (a wasm Aircraft): { W1: () => ..., ... }.
+ * Shared by runWorkloads and scripts/ab-wasm.mjs.
+ */
+export function workloads(a) {
   // per the brief: the full aileron diagram for each of the paper's three elevators
   const diagram = (qr) => () => {
     for (const de of [-2.8, 4, -10.8]) {
       a.sweep({ de_deg: de, swept: "aileron", from_deg: 0, to_deg: 30, step_deg: 0.5, qr_term: qr });
     }
   };
-  out.W2 = time(reps, diagram(false));
-  out.W3 = time(reps, diagram(true));
-  out.W4 = time(reps, () => a.simulate({ de_deg: 4, schedule: "0:da=18;5:da=24", t_end_s: 30, dt_s: 0.05 }));
-  out.W5 = time(3, () => {
-    let stable = 0;
-    for (let i = 0; i < 40; i++) {
-      for (let j = 0; j < 40; j++) {
-        const r = a.findAll({ de_deg: -12 + (18 * j) / 39, da_deg: (30 * i) / 39 });
-        stable += r.stable_count;
+  return {
+    W1: () => a.findAll({ de_deg: 4, da_deg: 18 }),
+    W2: diagram(false),
+    W3: diagram(true),
+    W4: () => a.simulate({ de_deg: 4, schedule: "0:da=18;5:da=24", t_end_s: 30, dt_s: 0.05 }),
+    W5: () => {
+      let stable = 0;
+      for (let i = 0; i < 40; i++) {
+        for (let j = 0; j < 40; j++) {
+          const r = a.findAll({ de_deg: -12 + (18 * j) / 39, da_deg: (30 * i) / 39 });
+          stable += r.stable_count;
+        }
       }
-    }
-    return stable;
-  });
-  // W6 (issue "beyond the paper"): the page's default da-de map, grid counts plus the
-  // fold and Hopf boundaries continued exactly.
-  out.W6 = time(3, () =>
-    a.envelope({ pair: "da_de", c1: { from_deg: 0, to_deg: 30, step_deg: 1 }, c2: { from_deg: -12, to_deg: 6, step_deg: 1 } }),
-  );
+      return stable;
+    },
+    // W6 (issue "beyond the paper"): the page's default da-de map, grid counts plus the
+    // fold and Hopf boundaries continued exactly.
+    W6: () => a.envelope({ pair: "da_de", c1: { from_deg: 0, to_deg: 30, step_deg: 1 }, c2: { from_deg: -12, to_deg: 6, step_deg: 1 } }),
+  };
+}
+
+/** Calls per timed sample (sub-ms workloads need several: see time()). */
+export const BATCH = { W1: 20 };
+
+export function runWorkloads(jc, reps = 15) {
+  const a = jc.Aircraft.preset(PAPER);
+  const w = workloads(a);
+  const out = {};
+  out.W1 = time(reps * 2, w.W1, BATCH.W1);
+  out.W2 = time(reps, w.W2);
+  out.W3 = time(reps, w.W3);
+  out.W4 = time(reps, w.W4);
+  out.W5 = time(3, w.W5);
+  out.W6 = time(3, w.W6);
   a.free();
   return out;
 }

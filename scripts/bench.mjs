@@ -4,11 +4,12 @@
 // memory, the shipped wasm + JS size raw and gzipped, and the page's live
 // redraw (one elevator-slider step to the frame that paints the new branch
 // diagram, tests/bench/live-redraw.mjs). Run via scripts/bench.sh.
-import { readFile, readdir, mkdir, writeFile } from "node:fs/promises";
+import { readFile, readdir, mkdir, writeFile, access } from "node:fs/promises";
 import { gzipSync } from "node:zlib";
 import path from "node:path";
 import { ROOT, serve, launch } from "../tests/browser/harness.mjs";
-import { runWorkloads } from "../tests/bench/workloads.mjs";
+import { runWorkloads, workloads } from "../tests/bench/workloads.mjs";
+import { nativeServer, interleaved } from "../tests/bench/interleaved.mjs";
 import { measureLiveRedraw } from "../tests/bench/live-redraw.mjs";
 
 const ids = ["W1", "W2", "W3", "W4", "W5", "W6"];
@@ -54,6 +55,13 @@ const { context, close } = await launch();
 let chrome = {};
 let chromeMem = null;
 let live = null;
+let alternating = null;
+// examples/bench_server, built by scripts/bench.sh (cargo build --release --example bench_server)
+const serverExe = path.join(ROOT, "target", "release", "examples", "bench_server");
+const haveServer = await access(serverExe).then(
+  () => true,
+  () => false,
+);
 try {
   const page = await context.newPage();
   await page.goto(server.url + "tests/bench/bench.html");
@@ -61,6 +69,17 @@ try {
   const r = await page.evaluate(() => window.benchResult);
   chrome = r.ms;
   chromeMem = r.memory_bytes;
+  if (haveServer) {
+    const native = nativeServer(serverExe);
+    try {
+      const w = workloads(jc.Aircraft.preset("paper-fighter"));
+      alternating = await interleaved({ ask: native.ask, w, page, ids });
+    } finally {
+      native.close();
+    }
+  } else {
+    console.log(`(no ${serverExe}: the alternating rounds are skipped; ./scripts/bench.sh builds it)`);
+  }
   await page.close();
   live = await measureLiveRedraw(context, server.url + "www/");
 } finally {
@@ -91,6 +110,9 @@ const summary = {
   workloads: rows,
   peak_wasm_memory_bytes: { node: nodeMem, chromium: chromeMem },
   live_redraw: live,
+  // the same workloads timed natively, in Node and in Chromium one after the other,
+  // five rounds (tests/bench/interleaved.mjs): ratios taken per round
+  alternating,
   shipped_bytes: { raw: shipped.length, gzip: gzipSync(shipped, { level: 9 }).length, js_files: jsFiles.length, inline_scripts: inlineJs.length },
   wasm_bytes: { raw: wasmBytes.length, gzip: gzipSync(wasmBytes, { level: 9 }).length },
 };
@@ -103,6 +125,15 @@ for (const r of rows) {
   console.log(
     `${r.id.padEnd(8)} ${f(r.native_ms).padStart(11)} ${f(r.node_wasm_ms).padStart(14)} ${f(r.chromium_wasm_ms).padStart(18)} ${r.chromium_over_native == null ? "-" : r.chromium_over_native.toFixed(2).padStart(17)}`,
   );
+}
+if (alternating) {
+  console.log("alternating rounds (native, Node, Chromium one after the other; medians of 5 rounds, ratios per round):");
+  console.log("workload   native ms   node-wasm ms   chromium-wasm ms   node/native   chromium/native");
+  for (const r of alternating) {
+    console.log(
+      `${r.id.padEnd(8)} ${f(r.native_ms).padStart(11)} ${f(r.node_wasm_ms).padStart(14)} ${f(r.chromium_wasm_ms).padStart(18)} ${r.node_over_native.toFixed(2).padStart(13)} ${r.chromium_over_native.toFixed(2).padStart(17)}`,
+    );
+  }
 }
 console.log(`peak wasm memory: node ${nodeMem} B, chromium ${chromeMem} B`);
 console.log(

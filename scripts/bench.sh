@@ -6,5 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo bench --bench pss --bench sim -- --warm-up-time 1 --measurement-time 3
+# the native side of the alternating rounds (tests/bench/interleaved.mjs)
+cargo build --release --example bench_server
 ./scripts/build-wasm.sh
 node scripts/bench.mjs

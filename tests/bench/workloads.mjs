@@ -61,6 +61,21 @@ export function workloads(a) {
 /** Calls per timed sample (sub-ms workloads need several: see time()). */
 export const BATCH = { W1: 20 };
 
+/**
+ * Median ms per call of `f` over about `ms` of calls (at least 3 samples of
+ * `batch` calls), for the interleaved rounds (tests/bench/interleaved.mjs).
+ */
+export function timeFor(f, ms, batch = 1) {
+  const t = [];
+  const t0 = performance.now();
+  while (t.length < 3 || performance.now() - t0 < ms) {
+    const s = performance.now();
+    for (let k = 0; k < batch; k++) f();
+    t.push((performance.now() - s) / batch);
+  }
+  return median(t);
+}
+
 export function runWorkloads(jc, reps = 15) {
   const a = jc.Aircraft.preset(PAPER);
   const w = workloads(a);

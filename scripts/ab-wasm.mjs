@@ -39,9 +39,9 @@ for (const id of ids.length ? ids : ["W1", "W2", "W4"]) {
     for (let k = 0; k < batch; k++) f();
     return (performance.now() - t0) / batch;
   };
-  // warm-up: both tiered up (see tests/bench/workloads.mjs)
+  // warm-up, about 2 s each: both tiered up (see time() in tests/bench/workloads.mjs)
   const w0 = performance.now();
-  for (let k = 0; k < 3 || performance.now() - w0 < 1500; k++) {
+  for (let k = 0; k < 3 || performance.now() - w0 < 4000; k++) {
     time(wa[id]);
     time(wb[id]);
   }

@@ -13,10 +13,12 @@ function median(xs) {
 // 0.1 ms without cross-origin isolation), too coarse for sub-ms workloads.
 function time(reps, f, batch = 1) {
   // Warm-up: V8 compiles hot wasm functions with TurboFan in the background
-  // during the first calls (criterion natively warms up for 3 s); at least
-  // three calls and half a second, so the medians are of optimised code.
+  // during the first calls (criterion natively warms up too); at least three
+  // calls and 2 s, so the medians are of optimised code: W1 in Node took
+  // 0.25 ms a call in the first second of some processes and 0.145 from the
+  // third on (half a second was the warm-up before).
   const t0 = performance.now();
-  for (let k = 0; k < 3 || performance.now() - t0 < 500; k++) f();
+  for (let k = 0; k < 3 || performance.now() - t0 < 2000; k++) f();
   const t = [];
   for (let i = 0; i < reps; i++) {
     const t0 = performance.now();

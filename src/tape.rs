@@ -91,8 +91,9 @@ struct Encoder {
     statics: HashMap<(usize, usize), u32, BuildHasherDefault<AddressHasher>>,
 }
 
-/// The hash of a (address, length) key: one multiply (a name is looked up
-/// for every field written, and SipHash was most of the encoder's time).
+/// The hash of a (address, length) key: a rotate, xor and multiply per word
+/// (a name is looked up for every field written; with std's SipHash the
+/// lookups were about half of the encoder's time in a W1 profile).
 #[derive(Default)]
 struct AddressHasher(u64);
 
@@ -167,7 +168,7 @@ struct Compound<'a> {
 }
 
 impl Compound<'_> {
-    fn end(self) -> Res {
+    fn close(self) -> Res {
         for _ in 0..self.ends {
             self.enc.tape.ops.push(END);
         }
@@ -342,49 +343,28 @@ impl<'a> ser::Serializer for &'a mut Encoder {
     }
 }
 
-impl ser::SerializeSeq for Compound<'_> {
-    type Ok = ();
-    type Error = TapeError;
-    fn serialize_element<T: ?Sized + Serialize>(&mut self, value: &T) -> Res {
-        value.serialize(&mut *self.enc)
-    }
-    fn end(self) -> Res {
-        Compound::end(self)
-    }
+/// The element-by-element compounds: each element is a value.
+macro_rules! elements {
+    ($($trait:ident :: $method:ident),*) => {$(
+        impl ser::$trait for Compound<'_> {
+            type Ok = ();
+            type Error = TapeError;
+            fn $method<T: ?Sized + Serialize>(&mut self, value: &T) -> Res {
+                value.serialize(&mut *self.enc)
+            }
+            fn end(self) -> Res {
+                self.close()
+            }
+        }
+    )*};
 }
 
-impl ser::SerializeTuple for Compound<'_> {
-    type Ok = ();
-    type Error = TapeError;
-    fn serialize_element<T: ?Sized + Serialize>(&mut self, value: &T) -> Res {
-        value.serialize(&mut *self.enc)
-    }
-    fn end(self) -> Res {
-        Compound::end(self)
-    }
-}
-
-impl ser::SerializeTupleStruct for Compound<'_> {
-    type Ok = ();
-    type Error = TapeError;
-    fn serialize_field<T: ?Sized + Serialize>(&mut self, value: &T) -> Res {
-        value.serialize(&mut *self.enc)
-    }
-    fn end(self) -> Res {
-        Compound::end(self)
-    }
-}
-
-impl ser::SerializeTupleVariant for Compound<'_> {
-    type Ok = ();
-    type Error = TapeError;
-    fn serialize_field<T: ?Sized + Serialize>(&mut self, value: &T) -> Res {
-        value.serialize(&mut *self.enc)
-    }
-    fn end(self) -> Res {
-        Compound::end(self)
-    }
-}
+elements!(
+    SerializeSeq::serialize_element,
+    SerializeTuple::serialize_element,
+    SerializeTupleStruct::serialize_field,
+    SerializeTupleVariant::serialize_field
+);
 
 impl ser::SerializeMap for Compound<'_> {
     type Ok = ();
@@ -398,33 +378,29 @@ impl ser::SerializeMap for Compound<'_> {
         value.serialize(&mut *self.enc)
     }
     fn end(self) -> Res {
-        Compound::end(self)
+        self.close()
     }
 }
 
-impl ser::SerializeStruct for Compound<'_> {
-    type Ok = ();
-    type Error = TapeError;
-    fn serialize_field<T: ?Sized + Serialize>(&mut self, key: &'static str, value: &T) -> Res {
-        let k = self.enc.static_string(key);
-        self.enc.tape.ops.push(k);
-        value.serialize(&mut *self.enc)
-    }
-    fn end(self) -> Res {
-        Compound::end(self)
-    }
+/// The field-by-field compounds: a key, then its value.
+macro_rules! fields {
+    ($($trait:ident),*) => {$(
+        impl ser::$trait for Compound<'_> {
+            type Ok = ();
+            type Error = TapeError;
+            fn serialize_field<T: ?Sized + Serialize>(&mut self, key: &'static str, value: &T) -> Res {
+                let k = self.enc.static_string(key);
+                self.enc.tape.ops.push(k);
+                value.serialize(&mut *self.enc)
+            }
+            fn end(self) -> Res {
+                self.close()
+            }
+        }
+    )*};
 }
 
-impl ser::SerializeStructVariant for Compound<'_> {
-    type Ok = ();
-    type Error = TapeError;
-    fn serialize_field<T: ?Sized + Serialize>(&mut self, key: &'static str, value: &T) -> Res {
-        ser::SerializeStruct::serialize_field(self, key, value)
-    }
-    fn end(self) -> Res {
-        Compound::end(self)
-    }
-}
+fields!(SerializeStruct, SerializeStructVariant);
 
 /// A map key: a string (or char, or a string-like enum variant) -> its index.
 struct KeyEncoder<'a>(&'a mut Encoder);
@@ -433,16 +409,27 @@ fn key_error() -> TapeError {
     TapeError("Map key is not a string and cannot be an object key".into())
 }
 
+/// Methods of KeyEncoder that refuse their value (it cannot be an object key).
+macro_rules! not_a_key {
+    ($($method:ident($($arg:ty),*) -> $ok:ty;)*) => {$(
+        fn $method(self, $(_: $arg),*) -> Result<$ok, TapeError> {
+            Err(key_error())
+        }
+    )*};
+}
+
+type Never = ser::Impossible<u32, TapeError>;
+
 impl ser::Serializer for KeyEncoder<'_> {
     type Ok = u32;
     type Error = TapeError;
-    type SerializeSeq = ser::Impossible<u32, TapeError>;
-    type SerializeTuple = ser::Impossible<u32, TapeError>;
-    type SerializeTupleStruct = ser::Impossible<u32, TapeError>;
-    type SerializeTupleVariant = ser::Impossible<u32, TapeError>;
-    type SerializeMap = ser::Impossible<u32, TapeError>;
-    type SerializeStruct = ser::Impossible<u32, TapeError>;
-    type SerializeStructVariant = ser::Impossible<u32, TapeError>;
+    type SerializeSeq = Never;
+    type SerializeTuple = Never;
+    type SerializeTupleStruct = Never;
+    type SerializeTupleVariant = Never;
+    type SerializeMap = Never;
+    type SerializeStruct = Never;
+    type SerializeStructVariant = Never;
 
     fn serialize_str(self, v: &str) -> Result<u32, TapeError> {
         Ok(self.0.push_string(v))
@@ -465,52 +452,7 @@ impl ser::Serializer for KeyEncoder<'_> {
     ) -> Result<u32, TapeError> {
         v.serialize(self)
     }
-    fn serialize_bool(self, _: bool) -> Result<u32, TapeError> {
-        Err(key_error())
-    }
-    fn serialize_i8(self, _: i8) -> Result<u32, TapeError> {
-        Err(key_error())
-    }
-    fn serialize_i16(self, _: i16) -> Result<u32, TapeError> {
-        Err(key_error())
-    }
-    fn serialize_i32(self, _: i32) -> Result<u32, TapeError> {
-        Err(key_error())
-    }
-    fn serialize_i64(self, _: i64) -> Result<u32, TapeError> {
-        Err(key_error())
-    }
-    fn serialize_u8(self, _: u8) -> Result<u32, TapeError> {
-        Err(key_error())
-    }
-    fn serialize_u16(self, _: u16) -> Result<u32, TapeError> {
-        Err(key_error())
-    }
-    fn serialize_u32(self, _: u32) -> Result<u32, TapeError> {
-        Err(key_error())
-    }
-    fn serialize_u64(self, _: u64) -> Result<u32, TapeError> {
-        Err(key_error())
-    }
-    fn serialize_f32(self, _: f32) -> Result<u32, TapeError> {
-        Err(key_error())
-    }
-    fn serialize_f64(self, _: f64) -> Result<u32, TapeError> {
-        Err(key_error())
-    }
-    fn serialize_bytes(self, _: &[u8]) -> Result<u32, TapeError> {
-        Err(key_error())
-    }
-    fn serialize_none(self) -> Result<u32, TapeError> {
-        Err(key_error())
-    }
     fn serialize_some<T: ?Sized + Serialize>(self, _: &T) -> Result<u32, TapeError> {
-        Err(key_error())
-    }
-    fn serialize_unit(self) -> Result<u32, TapeError> {
-        Err(key_error())
-    }
-    fn serialize_unit_struct(self, _: &'static str) -> Result<u32, TapeError> {
         Err(key_error())
     }
     fn serialize_newtype_variant<T: ?Sized + Serialize>(
@@ -522,46 +464,29 @@ impl ser::Serializer for KeyEncoder<'_> {
     ) -> Result<u32, TapeError> {
         Err(key_error())
     }
-    fn serialize_seq(self, _: Option<usize>) -> Result<Self::SerializeSeq, TapeError> {
-        Err(key_error())
-    }
-    fn serialize_tuple(self, _: usize) -> Result<Self::SerializeTuple, TapeError> {
-        Err(key_error())
-    }
-    fn serialize_tuple_struct(
-        self,
-        _: &'static str,
-        _: usize,
-    ) -> Result<Self::SerializeTupleStruct, TapeError> {
-        Err(key_error())
-    }
-    fn serialize_tuple_variant(
-        self,
-        _: &'static str,
-        _: u32,
-        _: &'static str,
-        _: usize,
-    ) -> Result<Self::SerializeTupleVariant, TapeError> {
-        Err(key_error())
-    }
-    fn serialize_map(self, _: Option<usize>) -> Result<Self::SerializeMap, TapeError> {
-        Err(key_error())
-    }
-    fn serialize_struct(
-        self,
-        _: &'static str,
-        _: usize,
-    ) -> Result<Self::SerializeStruct, TapeError> {
-        Err(key_error())
-    }
-    fn serialize_struct_variant(
-        self,
-        _: &'static str,
-        _: u32,
-        _: &'static str,
-        _: usize,
-    ) -> Result<Self::SerializeStructVariant, TapeError> {
-        Err(key_error())
+    not_a_key! {
+        serialize_bool(bool) -> u32;
+        serialize_i8(i8) -> u32;
+        serialize_i16(i16) -> u32;
+        serialize_i32(i32) -> u32;
+        serialize_i64(i64) -> u32;
+        serialize_u8(u8) -> u32;
+        serialize_u16(u16) -> u32;
+        serialize_u32(u32) -> u32;
+        serialize_u64(u64) -> u32;
+        serialize_f32(f32) -> u32;
+        serialize_f64(f64) -> u32;
+        serialize_bytes(&[u8]) -> u32;
+        serialize_none() -> u32;
+        serialize_unit() -> u32;
+        serialize_unit_struct(&'static str) -> u32;
+        serialize_seq(Option<usize>) -> Never;
+        serialize_tuple(usize) -> Never;
+        serialize_tuple_struct(&'static str, usize) -> Never;
+        serialize_tuple_variant(&'static str, u32, &'static str, usize) -> Never;
+        serialize_map(Option<usize>) -> Never;
+        serialize_struct(&'static str, usize) -> Never;
+        serialize_struct_variant(&'static str, u32, &'static str, usize) -> Never;
     }
 }
 

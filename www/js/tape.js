@@ -19,7 +19,7 @@ const END = 0xffffffff;
  */
 export function decodeTape(ops, nums, text, spans) {
   const strs = new Array(spans.length >> 1);
-  for (let i = 0; i < strs.length; i++) strs[i] = text.substr(spans[2 * i], spans[2 * i + 1]);
+  for (let i = 0; i < strs.length; i++) strs[i] = text.slice(spans[2 * i], spans[2 * i] + spans[2 * i + 1]);
   let o = 0;
   let n = 0;
   const value = () => {

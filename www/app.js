@@ -109,7 +109,8 @@ class App {
       return drawn;
     }
     const drawn = this.branch.run(); // it reports its own errors
-    drawn.then(afterPaint, afterPaint).then(() => {
+    const painted = () => afterPaint();
+    drawn.then(painted, painted).then(() => {
       this.batch.begin();
       this.history.run();
     });

@@ -14,9 +14,9 @@ function median(xs) {
 function time(reps, f, batch = 1) {
   // Warm-up: V8 compiles hot wasm functions with TurboFan in the background
   // during the first calls (criterion natively warms up too); at least three
-  // calls and 2 s, so the medians are of optimised code: W1 in Node took
-  // 0.25 ms a call in the first second of some processes and 0.145 from the
-  // third on (half a second was the warm-up before).
+  // calls and 2 s, so the medians are of optimised code: W1 in Node took up
+  // to 0.25 ms a call in the first two seconds of some processes and
+  // 0.140-0.157 from the third on (half a second was the warm-up before).
   const t0 = performance.now();
   for (let k = 0; k < 3 || performance.now() - t0 < 2000; k++) f();
   const t = [];
@@ -30,7 +30,8 @@ function time(reps, f, batch = 1) {
 
 /**
  * The workloads on aircraft `a` (a wasm Aircraft): { W1: () => ..., ... }.
- * Shared by runWorkloads and scripts/ab-wasm.mjs.
+ * Shared by runWorkloads, the alternating rounds (interleaved.mjs, bench.html)
+ * and scripts/ab-wasm.mjs.
  */
 export function workloads(a) {
   // per the brief: the full aileron diagram for each of the paper's three elevators

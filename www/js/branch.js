@@ -1,7 +1,7 @@
 // The branch-diagram panel: p, alpha and beta of every PSS against the swept
 // control (the paper's Figs. 3-5), the critical inputs, a readout of the
 // state and eigenvalues under the pointer, and the simulated trajectory.
-import { $, el, setStatus, errorParts, fmt, shorten, num } from "./dom.js";
+import { $, el, setStatus, errorParts, fmt, shorten, num, afterPaint } from "./dom.js";
 import { PlotView } from "./plots.js";
 import { plotExports, sweepCsv, criticalCsv, json } from "./exports.js";
 
@@ -204,7 +204,7 @@ export class BranchPanel {
       this.first = false;
       document.body.dataset.firstDiagramMs = String(Math.round(performance.now()));
       // ... and once the frame that shows it is painted (style, layout, raster)
-      requestAnimationFrame(() => setTimeout(() => (document.body.dataset.firstPaintedMs = String(Math.round(performance.now())))));
+      afterPaint().then(() => (document.body.dataset.firstPaintedMs = String(Math.round(performance.now()))));
     }
     this.app.changed();
   }

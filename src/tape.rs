@@ -151,6 +151,13 @@ impl Encoder {
         let k = self.static_string(variant);
         self.tape.ops.extend([op::OBJECT, k]);
     }
+
+    /// `{ variant: [` or `{ variant: {` (`container` ARRAY or OBJECT), closed by two END.
+    fn variant_of(&mut self, variant: &'static str, container: u32) -> Compound<'_> {
+        self.open_variant(variant);
+        self.tape.ops.push(container);
+        Compound { enc: self, ends: 2 }
+    }
 }
 
 /// 2^53 - 1, JS's Number.MAX_SAFE_INTEGER.
@@ -176,6 +183,15 @@ impl Compound<'_> {
     }
 }
 
+/// Serializer methods of the types whose every value is an f64.
+macro_rules! exact_numbers {
+    ($($method:ident($ty:ty);)*) => {$(
+        fn $method(self, v: $ty) -> Res {
+            self.serialize_f64(v.into())
+        }
+    )*};
+}
+
 impl<'a> ser::Serializer for &'a mut Encoder {
     type Ok = ();
     type Error = TapeError;
@@ -191,29 +207,20 @@ impl<'a> ser::Serializer for &'a mut Encoder {
         self.tape.ops.push(if v { op::TRUE } else { op::FALSE });
         Ok(())
     }
-    fn serialize_i8(self, v: i8) -> Res {
-        self.serialize_f64(v.into())
-    }
-    fn serialize_i16(self, v: i16) -> Res {
-        self.serialize_f64(v.into())
-    }
-    fn serialize_i32(self, v: i32) -> Res {
-        self.serialize_f64(v.into())
+    exact_numbers! {
+        serialize_i8(i8);
+        serialize_i16(i16);
+        serialize_i32(i32);
+        serialize_u8(u8);
+        serialize_u16(u16);
+        serialize_u32(u32);
+        serialize_f32(f32);
     }
     fn serialize_i64(self, v: i64) -> Res {
         if v.unsigned_abs() > MAX_SAFE {
             return Err(out_of_range(v));
         }
         self.serialize_f64(v as f64)
-    }
-    fn serialize_u8(self, v: u8) -> Res {
-        self.serialize_f64(v.into())
-    }
-    fn serialize_u16(self, v: u16) -> Res {
-        self.serialize_f64(v.into())
-    }
-    fn serialize_u32(self, v: u32) -> Res {
-        self.serialize_f64(v.into())
     }
     fn serialize_u64(self, v: u64) -> Res {
         if v > MAX_SAFE {
@@ -232,9 +239,6 @@ impl<'a> ser::Serializer for &'a mut Encoder {
             Ok(v) => self.serialize_u64(v),
             Err(_) => Err(out_of_range(v)),
         }
-    }
-    fn serialize_f32(self, v: f32) -> Res {
-        self.serialize_f64(v.into())
     }
     fn serialize_f64(self, v: f64) -> Res {
         self.number(v);
@@ -319,9 +323,7 @@ impl<'a> ser::Serializer for &'a mut Encoder {
         variant: &'static str,
         _len: usize,
     ) -> Result<Compound<'a>, TapeError> {
-        self.open_variant(variant);
-        self.tape.ops.push(op::ARRAY);
-        Ok(Compound { enc: self, ends: 2 })
+        Ok(self.variant_of(variant, op::ARRAY))
     }
     fn serialize_map(self, _len: Option<usize>) -> Result<Compound<'a>, TapeError> {
         self.tape.ops.push(op::OBJECT);
@@ -337,9 +339,7 @@ impl<'a> ser::Serializer for &'a mut Encoder {
         variant: &'static str,
         _len: usize,
     ) -> Result<Compound<'a>, TapeError> {
-        self.open_variant(variant);
-        self.tape.ops.push(op::OBJECT);
-        Ok(Compound { enc: self, ends: 2 })
+        Ok(self.variant_of(variant, op::OBJECT))
     }
 }
 

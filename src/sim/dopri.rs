@@ -362,8 +362,22 @@ impl<const N: usize> Dopri5<N> {
             }
             self.attempts += 1;
             let (t, y, k1) = (self.t, self.y, self.k1);
+            // y + h sum_j a_j k_j, each sum in the order of `coef` from -0.0 (as
+            // Iterator::sum, bit for bit), stage by stage over the whole state:
+            // one pass per k, which the compiler unrolls for each call's
+            // fixed list (a sum per component was a call of its own in wasm).
             let stage = |coef: &[(f64, &[f64; N])]| -> [f64; N] {
-                std::array::from_fn(|i| y[i] + h * coef.iter().map(|(a, k)| a * k[i]).sum::<f64>())
+                let mut acc = [-0.0; N];
+                for (a, k) in coef {
+                    for (s, kj) in acc.iter_mut().zip(k.iter()) {
+                        *s += a * kj;
+                    }
+                }
+                let mut out = y;
+                for (o, s) in out.iter_mut().zip(acc) {
+                    *o += h * s;
+                }
+                out
             };
             let k2 = f(t + C2 * h, &stage(&[(A21, &k1)]));
             let k3 = f(t + C3 * h, &stage(&[(A31, &k1), (A32, &k2)]));

@@ -38,6 +38,14 @@ test("objects in field order, arrays, strings, numbers, null and booleans", () =
   assert.equal(Object.getPrototypeOf(v), Object.prototype, "a plain object");
 });
 
+test("a key named __proto__ is an own property, the prototype stays Object.prototype", () => {
+  const v = decodeTape(...tape([OBJECT, 0, NUMBER, 1, STRING, 2, END], [7], ["__proto__", "b", "x"]));
+  assert.equal(Object.getPrototypeOf(v), Object.prototype);
+  assert.deepEqual(Object.keys(v), ["__proto__", "b"]);
+  assert.equal(Object.getOwnPropertyDescriptor(v, "__proto__").value, 7);
+  assert.equal(v.b, "x");
+});
+
 test("NaN, infinities and -0 come through as numbers", () => {
   const v = decodeTape(...tape([ARRAY, NUMBER, NUMBER, NUMBER, NUMBER, END], [NaN, Infinity, -Infinity, -0], []));
   assert.ok(Number.isNaN(v[0]));

@@ -29,7 +29,12 @@ export function decodeTape(ops, nums, text, spans) {
         return nums[n++];
       case OBJECT: {
         const obj = {};
-        for (let k = ops[o++]; k !== END; k = ops[o++]) obj[strs[k]] = value();
+        for (let k = ops[o++]; k !== END; k = ops[o++]) {
+          const key = strs[k];
+          // a map key "__proto__" (from a file) is data: an own property, not the prototype
+          if (key === "__proto__") Object.defineProperty(obj, key, { value: value(), enumerable: true, writable: true, configurable: true });
+          else obj[key] = value();
+        }
         return obj;
       }
       case ARRAY: {

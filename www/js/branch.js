@@ -2,7 +2,7 @@
 // control (the paper's Figs. 3-5), the critical inputs, a readout of the
 // state and eigenvalues under the pointer, and the simulated trajectory.
 import { $, el, setStatus, errorParts, fmt, shorten, num, afterPaint } from "./dom.js";
-import { PlotView } from "./plots.js";
+import { PlotView, warmPlots } from "./plots.js";
 import { plotExports, sweepCsv, criticalCsv, json } from "./exports.js";
 
 const STYLE_OF = { stable: "solid", oscillatory: "dashed", divergent: "dotted" };
@@ -174,6 +174,7 @@ export class BranchPanel {
     const args = this.sweepArgs();
     setStatus("branch-status", "busy", ["Computing the branch diagram\u2026"]);
     $("sw-cancel").disabled = false;
+    if (this.first) warmPlots(); // while the worker computes (plots.js)
     const t0 = performance.now();
     let report;
     try {

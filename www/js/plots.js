@@ -3,6 +3,31 @@
 import { jc } from "./wasm.js";
 import { el, download, slug } from "./dom.js";
 
+/**
+ * Draw a small plot with every line style, a legend and a label, and drop it:
+ * V8 compiles each wasm function at its first call, and the first diagram's
+ * plots were the first calls of the plotting code on the main thread. Called
+ * while the worker computes the first sweep, it takes that compile off the
+ * first diagram's path (no DOM: empty axes placed in the page cost layout
+ * and paint that competed with the sweep). Never throws.
+ */
+export function warmPlots() {
+  try {
+    const line = (style, colour, xy) => ({ name: style, points: new Float64Array(xy), style, colour, label: String(colour) });
+    jc.plot({
+      title: "warm-up",
+      x_label: "x (deg)",
+      y_label: "y (rad/s)",
+      width: 160,
+      height: 120,
+      series: [line("solid", 0, [0, 0, 1, 1]), line("dashed", 1, [0, 1, 1, 0]), line("dotted", 2, [0, 0.5, 1, 0.5])],
+      ref_lines: [{ y: 0 }],
+    });
+  } catch {
+    // the real plots report their own errors
+  }
+}
+
 export class PlotView {
   /**
    * @param {HTMLElement} container where the picture goes

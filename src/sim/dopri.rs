@@ -363,9 +363,9 @@ impl<const N: usize> Dopri5<N> {
             self.attempts += 1;
             let (t, y, k1) = (self.t, self.y, self.k1);
             // y + h sum_j a_j k_j, each sum in the order of `coef` from -0.0 (as
-            // Iterator::sum, bit for bit), stage by stage over the whole state:
-            // one pass per k, which the compiler unrolls for each call's
-            // fixed list (a sum per component was a call of its own in wasm).
+            // Iterator::sum, bit for bit), one pass over the state per k: the
+            // per-component sum through array::from_fn stayed a call of its
+            // own in the wasm build.
             let stage = |coef: &[(f64, &[f64; N])]| -> [f64; N] {
                 let mut acc = [-0.0; N];
                 for (a, k) in coef {

@@ -6,7 +6,7 @@
 // each run's jumpcalc:* start-up marks). Needs the README set-up and a built www/.
 import path from "node:path";
 import { pathToFileURL } from "node:url";
-import { launch, serve, openReady, WWW } from "../tests/browser/harness.mjs";
+import { launch, serve, openReady, waitForValue, WWW } from "../tests/browser/harness.mjs";
 
 const args = process.argv.slice(2);
 let runs = 7;
@@ -33,7 +33,7 @@ try {
       const b = await launch();
       try {
         const { page } = await openReady(b.context, v.url, () => true);
-        await page.waitForFunction(() => document.body.dataset.firstPaintedMs);
+        await waitForValue(page, "document.body.dataset.firstPaintedMs");
         const t = await page.evaluate(() => ({
           first: Number(document.body.dataset.firstDiagramMs),
           painted: Number(document.body.dataset.firstPaintedMs),

@@ -106,10 +106,32 @@ export async function openPage(context, url, allowed) {
   return { page, problems };
 }
 
-/** Wait until the app has started (or failed to). */
-export async function waitReady(page) {
-  await page.waitForFunction(() => document.body.dataset.ready, null, { timeout: 20000 });
-  return page.evaluate(() => document.body.dataset.ready);
+/**
+ * Poll `expression` in the page's main world until it is truthy; resolves to
+ * its value. It polls through a CDP session with Runtime.evaluate, not with
+ * page.waitForFunction or page.evaluate: those first inject Playwright's
+ * scripts into the page, and while the app starts that took 30-60 ms of its
+ * main thread, inside the first-diagram time the tests measure.
+ */
+export async function waitForValue(page, expression, timeoutMs = 20000) {
+  const cdp = await page.context().newCDPSession(page);
+  const until = Date.now() + timeoutMs;
+  try {
+    for (;;) {
+      const r = await cdp.send("Runtime.evaluate", { expression, returnByValue: true }).catch(() => null); // (a context being replaced)
+      if (r && r.exceptionDetails) throw new Error(`${expression}: ${r.exceptionDetails.exception?.description ?? r.exceptionDetails.text}`);
+      if (r && r.result.value) return r.result.value;
+      if (Date.now() > until) throw new Error(`timed out after ${timeoutMs} ms waiting for ${expression}`);
+      await new Promise((resolve) => setTimeout(resolve, 20));
+    }
+  } finally {
+    await cdp.detach().catch(() => {});
+  }
+}
+
+/** Wait until the app has started (or failed to); resolves to `data-ready`. */
+export function waitReady(page) {
+  return waitForValue(page, "document.body && document.body.dataset.ready");
 }
 
 export async function screenshot(page, name) {
@@ -151,6 +173,6 @@ export function assertClean(problems, { failed = true } = {}) {
 export async function openReady(context, url, allowed) {
   const { page, problems } = await openPage(context, url, allowed);
   assert.equal(await waitReady(page), "1");
-  await page.waitForFunction(() => document.body.dataset.sweep && document.body.dataset.sim, null, { timeout: 60000 });
+  await waitForValue(page, "document.body.dataset.sweep && document.body.dataset.sim", 60000);
   return { page, problems };
 }

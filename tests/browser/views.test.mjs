@@ -7,7 +7,7 @@ import assert from "node:assert/strict";
 import { readFile, mkdir, writeFile } from "node:fs/promises";
 import path from "node:path";
 import { pathToFileURL } from "node:url";
-import { ROOT, WWW, serve, launch, openReady, screenshot, plotSvgText, sameOrigin, assertClean } from "./harness.mjs";
+import { ROOT, WWW, serve, launch, openReady, waitForValue, screenshot, plotSvgText, sameOrigin, assertClean } from "./harness.mjs";
 
 let server;
 let browser;
@@ -48,7 +48,7 @@ async function exportOf(page, barId, label) {
 
 /** Log the first diagram's time after navigation with the start-up marks, and write them to target/bench/`file`. */
 async function recordFirstDiagram(page, label, file) {
-  await page.waitForFunction(() => document.body.dataset.firstPaintedMs);
+  await waitForValue(page, "document.body.dataset.firstPaintedMs");
   const t = await page.evaluate(() => ({
     first: Number(document.body.dataset.firstDiagramMs),
     painted: Number(document.body.dataset.firstPaintedMs),

@@ -210,69 +210,7 @@ fn curve_points(
                     continue;
                 }
             }
-            // Every change between the two points, in order: with long steps two
-            // can fall between points (a Hopf and a real crossing 0.02 deg apart).
-            let (mut ya, mut ca, mut from) = (*yp, *cp, bpp.stability);
-            for _ in 0..6 {
-                if ca == c {
-                    break;
-                }
-                let chord = scale(y) - scale(&ya);
-                let len = chord.norm();
-                let c0 = ca;
-                let near = &bpp.eigenvalues[..];
-                let Some(ym) = pb.bisect_along(&ya, &(chord / len), len, &mut |ym| {
-                    counts(pb, so, ym, near).map(|cm| cm != c0)
-                }) else {
-                    break;
-                };
-                let cm = counts(pb, so, &ym, near);
-                // No change inside (the bisection's fallback point): the counts
-                // jump at the end point itself, a point on a table breakpoint
-                // where the Jacobian is discontinuous. The change is there.
-                let at_end = cm == Some(c0);
-                let (ym, cm) = if at_end { (*y, Some(c)) } else { (ym, cm) };
-                let (rep, mut bpm) = report_of(pb, so, &ym, near);
-                let kind = if cm.map(|cm| cm.0 != c0.0).unwrap_or(c.0 != c0.0) {
-                    StabilityChangeKind::RealEigenvalue
-                } else {
-                    StabilityChangeKind::Hopf
-                };
-                let freq = (kind == StabilityChangeKind::Hopf).then(|| {
-                    bpm.eigenvalues
-                        .iter()
-                        .filter(|z| z.1.abs() > 1e-9)
-                        .min_by(|a, b| a.0.abs().total_cmp(&b.0.abs()))
-                        .map(|z| z.1.abs())
-                        .unwrap_or(f64::NAN)
-                });
-                // the last change ends in the end point's class (the point just
-                // past a crossing has an eigenvalue at zero, to rounding)
-                let last = cm.map_or(true, |cm| cm == c);
-                if last {
-                    bpm.stability = bp.stability;
-                }
-                changes.push(StabilityChange {
-                    curve: num,
-                    control_deg: ym[5] / DEG,
-                    kind,
-                    from,
-                    to: bpm.stability,
-                    frequency_radps: freq,
-                    state: rep,
-                });
-                from = bpm.stability;
-                if !at_end {
-                    pts.push(bpm); // (at the end point: that point follows)
-                }
-                let rest = (scale(y) - scale(&ym)).norm();
-                match (last, cm) {
-                    (false, Some(cm)) if rest > 1e-9 => {
-                        (ya, ca) = (ym, cm);
-                    }
-                    _ => break,
-                }
-            }
+            changes_between(pb, so, (yp, *cp, bpp), (y, c, &bp), num, changes, &mut pts);
         }
         prev = Some((*y, *t, c, bp.clone(), depth));
         pts.push(bp);
@@ -292,6 +230,84 @@ fn curve_points(
         }
     }
     out
+}
+
+/// Every stability change of curve `num` between the previous point and this
+/// one (each as state, unstable counts, report), in order, located by
+/// bisection along the curve: each goes into `changes`, its point into `pts`.
+#[inline(never)]
+fn changes_between(
+    pb: &Problem,
+    so: &SweepOptions,
+    (yp, cp, bpp): (&Y6, (usize, usize), &BranchPoint),
+    (y, c, bp): (&Y6, (usize, usize), &BranchPoint),
+    num: usize,
+    changes: &mut Vec<StabilityChange>,
+    pts: &mut Vec<BranchPoint>,
+) {
+    // Every change between the two points, in order: with long steps two
+    // can fall between points (a Hopf and a real crossing 0.02 deg apart).
+    let (mut ya, mut ca, mut from) = (*yp, cp, bpp.stability);
+    for _ in 0..6 {
+        if ca == c {
+            break;
+        }
+        let chord = scale(y) - scale(&ya);
+        let len = chord.norm();
+        let c0 = ca;
+        let near = &bpp.eigenvalues[..];
+        let Some(ym) = pb.bisect_along(&ya, &(chord / len), len, &mut |ym| {
+            counts(pb, so, ym, near).map(|cm| cm != c0)
+        }) else {
+            break;
+        };
+        let cm = counts(pb, so, &ym, near);
+        // No change inside (the bisection's fallback point): the counts
+        // jump at the end point itself, a point on a table breakpoint
+        // where the Jacobian is discontinuous. The change is there.
+        let at_end = cm == Some(c0);
+        let (ym, cm) = if at_end { (*y, Some(c)) } else { (ym, cm) };
+        let (rep, mut bpm) = report_of(pb, so, &ym, near);
+        let kind = if cm.map(|cm| cm.0 != c0.0).unwrap_or(c.0 != c0.0) {
+            StabilityChangeKind::RealEigenvalue
+        } else {
+            StabilityChangeKind::Hopf
+        };
+        let freq = (kind == StabilityChangeKind::Hopf).then(|| {
+            bpm.eigenvalues
+                .iter()
+                .filter(|z| z.1.abs() > 1e-9)
+                .min_by(|a, b| a.0.abs().total_cmp(&b.0.abs()))
+                .map(|z| z.1.abs())
+                .unwrap_or(f64::NAN)
+        });
+        // the last change ends in the end point's class (the point just
+        // past a crossing has an eigenvalue at zero, to rounding)
+        let last = cm.map_or(true, |cm| cm == c);
+        if last {
+            bpm.stability = bp.stability;
+        }
+        changes.push(StabilityChange {
+            curve: num,
+            control_deg: ym[5] / DEG,
+            kind,
+            from,
+            to: bpm.stability,
+            frequency_radps: freq,
+            state: rep,
+        });
+        from = bpm.stability;
+        if !at_end {
+            pts.push(bpm); // (at the end point: that point follows)
+        }
+        let rest = (scale(y) - scale(&ym)).norm();
+        match (last, cm) {
+            (false, Some(cm)) if rest > 1e-9 => {
+                (ya, ca) = (ym, cm);
+            }
+            _ => break,
+        }
+    }
 }
 
 /// Eigenvalue real parts (1/s) within this much per scaled unit of curve
@@ -318,16 +334,10 @@ fn may_hide_change(ea: &[(f64, f64)], eb: &[(f64, f64)], len: f64) -> bool {
     })
 }
 
+/// The paths cut into segments at their folds (each fold ends one segment and
+/// starts the next), with the folds located on the curve.
 #[inline(never)]
-pub(super) fn analyse(
-    pb: &Problem,
-    scan: &pss::AlphaScan,
-    so: &SweepOptions,
-    paths: Vec<(Path, bool)>,
-    basic_seed: Option<Vector6<f64>>,
-    (lo, hi): (f64, f64),
-) -> Result<(Vec<Branch>, Critical)> {
-    let mut crit = Critical::default();
+fn segments(pb: &Problem, paths: Vec<(Path, bool)>) -> (Vec<Seg>, Vec<(Y6, FoldKind)>) {
     let mut fold_pts: Vec<(Vector6<f64>, FoldKind)> = Vec::new();
     let kinks = pb.kinks();
     let mut segs: Vec<Seg> = Vec::new();
@@ -418,6 +428,20 @@ pub(super) fn analyse(
         }
         segs.push(cur);
     }
+    (segs, fold_pts)
+}
+
+#[inline(never)]
+pub(super) fn analyse(
+    pb: &Problem,
+    scan: &pss::AlphaScan,
+    so: &SweepOptions,
+    paths: Vec<(Path, bool)>,
+    basic_seed: Option<Vector6<f64>>,
+    (lo, hi): (f64, f64),
+) -> Result<(Vec<Branch>, Critical)> {
+    let mut crit = Critical::default();
+    let (mut segs, fold_pts) = segments(pb, paths);
     // clip to the swept range
     for s in segs.iter_mut() {
         let keep: Vec<usize> = (0..s.pts.len())
@@ -598,6 +622,7 @@ fn distance(so: &SweepOptions, a: &State5, b: &State5) -> f64 {
     (dp * dp + da * da + db * db).sqrt()
 }
 
+#[inline(never)]
 fn closest(
     pb: &Problem,
     so: &SweepOptions,

@@ -699,6 +699,7 @@ pub fn make_pss_near(
 
 /// With mirror symmetry, make every pair exactly symmetric (and add a
 /// partner Newton found only one side of).
+#[inline(never)]
 fn symmetrise(found: &mut Vec<(State5, f64)>) {
     let mut extra = Vec::new();
     let on_mirror = |x: &State5| x.p.abs() < 1e-12 && x.beta.abs() < 1e-12 && x.r.abs() < 1e-12;
@@ -738,6 +739,7 @@ fn same_state(a: &State5, b: &State5) -> bool {
 }
 
 /// Real roots of (10) in [-p_lim, p_lim] at which (11)/(12) is small, best first.
+#[inline(never)]
 fn common_root_guesses(e: &Elimination, p_lim: f64) -> Vec<f64> {
     let roots = e.a.real_roots_in(-p_lim, p_lim);
     let mut scored: Vec<(f64, f64)> = roots
@@ -1182,6 +1184,7 @@ pub(crate) fn residuals_at(
 
 /// When the PSS Jacobian at `x` is nearly singular (a fold is close), the unit
 /// direction of its smallest singular value.
+#[inline(never)]
 fn near_fold_direction(
     src: &CoeffSource,
     mopts: &ModelOptions,
@@ -1210,6 +1213,7 @@ fn near_fold_direction(
 
 /// Newton on the deflated system M(x) F(x) = 0, M = 1/|x - avoid|^2 + 1, which
 /// has the roots of F except `avoid`: finds a second PSS next to a known one.
+#[inline(never)]
 fn newton_deflated(
     src: &CoeffSource,
     mopts: &ModelOptions,

@@ -1,20 +1,24 @@
 // Time to the first branch diagram in fresh headless browsers, alternating
 // between page variants so that a drifting machine load hits them alike.
-// usage: node scripts/first-diagram.mjs [--runs N] [--marks] [LABEL=served:WWW_DIR | LABEL=offline:HTML_FILE ...]
+// usage: node scripts/first-diagram.mjs [--runs N] [--marks] [--no-settle] [LABEL=served:WWW_DIR | LABEL=offline:HTML_FILE ...]
 // Without variants: this tree's served page (www/) and offline file (www/dist/jumpcalc.html).
 // Prints each variant's median and runs (ms after navigation start; with --marks,
-// each run's jumpcalc:* start-up marks). Needs the README set-up and a built www/.
+// each run's jumpcalc:* start-up marks). Each browser settles (harness.mjs settle())
+// before the timed load, as in the browser tests; --no-settle loads right after launch.
+// Needs the README set-up and a built www/.
 import path from "node:path";
 import { pathToFileURL } from "node:url";
-import { launch, serve, openReady, waitForValue, WWW } from "../tests/browser/harness.mjs";
+import { launch, settle, serve, openReady, waitForValue, WWW } from "../tests/browser/harness.mjs";
 
 const args = process.argv.slice(2);
 let runs = 7;
 let marks = false;
+let settled = true;
 const specs = [];
 for (let i = 0; i < args.length; i++) {
   if (args[i] === "--runs") runs = Number(args[++i]);
   else if (args[i] === "--marks") marks = true;
+  else if (args[i] === "--no-settle") settled = false;
   else specs.push(args[i]);
 }
 if (!(runs >= 1)) throw new Error("--runs needs a positive number");
@@ -32,6 +36,7 @@ try {
     for (const v of variants) {
       const b = await launch();
       try {
+        if (settled) await settle(b.context);
         const { page } = await openReady(b.context, v.url, () => true);
         await waitForValue(page, "document.body.dataset.firstPaintedMs");
         const t = await page.evaluate(() => ({

@@ -81,6 +81,23 @@ export async function launch() {
   };
 }
 
+/** How long `settle` lets a just-launched browser run before a timed page load. */
+export const SETTLE_MS = 1500;
+
+/**
+ * Let a just-launched browser finish its own start (its other processes and
+ * services start after launch() returns) before a timed navigation, so that
+ * the time is a page load in a running browser with an empty profile. Loads
+ * right after launch shared the 2 cores with that start: same build, 12
+ * alternating loads, first diagram median 460 ms right after launch and 318
+ * ms after 1.5 s on about:blank (3 s: no further change).
+ */
+export async function settle(context, ms = SETTLE_MS) {
+  const page = context.pages()[0] ?? (await context.newPage());
+  await page.goto("about:blank");
+  await new Promise((resolve) => setTimeout(resolve, ms));
+}
+
 /**
  * Open `url` in a new page that records console errors, page errors, CSP
  * violations and every request. `allowed(url)` decides which requests are fine.

@@ -7,7 +7,7 @@ import assert from "node:assert/strict";
 import { readFile, mkdir, writeFile } from "node:fs/promises";
 import path from "node:path";
 import { pathToFileURL } from "node:url";
-import { ROOT, WWW, serve, launch, openReady, waitForValue, screenshot, plotSvgText, sameOrigin, assertClean } from "./harness.mjs";
+import { ROOT, WWW, serve, launch, settle, SETTLE_MS, openReady, waitForValue, screenshot, plotSvgText, sameOrigin, assertClean } from "./harness.mjs";
 
 let server;
 let browser;
@@ -17,6 +17,7 @@ let allowed;
 before(async () => {
   server = await serve();
   browser = await launch();
+  await settle(browser.context); // the first test times a page load
   origin = server.url.replace(/\/$/, "");
   allowed = sameOrigin(origin);
 });
@@ -57,9 +58,9 @@ async function recordFirstDiagram(page, label, file) {
   }));
   assert.ok(t.first > 0, "the first diagram's time is recorded");
   assert.ok(t.painted >= t.first, "its frame is painted after it is in the page");
-  console.log(`${label}: first branch diagram on screen ${t.first} ms after navigation start, painted ${t.painted} ms (DOMContentLoaded ${t.dcl} ms; ${t.marks.join(", ")})`);
+  console.log(`${label}: first branch diagram on screen ${t.first} ms after navigation start, painted ${t.painted} ms (fresh profile, browser settled ${SETTLE_MS} ms; DOMContentLoaded ${t.dcl} ms; ${t.marks.join(", ")})`);
   await mkdir(path.join(ROOT, "target", "bench"), { recursive: true });
-  await writeFile(path.join(ROOT, "target", "bench", file), JSON.stringify({ first_diagram_ms: t.first, first_painted_ms: t.painted, marks: t.marks }) + "\n");
+  await writeFile(path.join(ROOT, "target", "bench", file), JSON.stringify({ first_diagram_ms: t.first, first_painted_ms: t.painted, settle_ms: SETTLE_MS, marks: t.marks }) + "\n");
 }
 
 /** index.html's inline early start began the compile, the live worker and its default diagram before app.js ran, and the page took them over. */
@@ -87,6 +88,7 @@ test("the offline single file's first diagram time in a fresh browser is recorde
   // process, so a page opened after others would start warm.
   const own = await launch();
   try {
+    await settle(own.context);
     const url = pathToFileURL(path.join(WWW, "dist", "jumpcalc.html")).href;
     const { page, problems } = await openReady(own.context, url, (u) => u === url || u.startsWith("data:") || u.startsWith("blob:"));
     await assertTookOverEarlyStart(page);

@@ -127,18 +127,25 @@ export async function openPage(context, url, allowed) {
  * Poll `expression` in the page's main world until it is truthy; resolves to
  * its value. It polls through a CDP session with Runtime.evaluate, not with
  * page.waitForFunction or page.evaluate: those first inject Playwright's
- * scripts into the page, and while the app starts that took 30-60 ms of its
- * main thread, inside the first-diagram time the tests measure.
+ * scripts into the page, which in a trace of a cold load was a 43 ms task on
+ * the main thread while the first sweep ran, inside the first-diagram time
+ * the tests measure.
  */
 export async function waitForValue(page, expression, timeoutMs = 20000) {
   const cdp = await page.context().newCDPSession(page);
   const until = Date.now() + timeoutMs;
+  let lastError = null; // e.g. while a navigation replaces the context
   try {
     for (;;) {
-      const r = await cdp.send("Runtime.evaluate", { expression, returnByValue: true }).catch(() => null); // (a context being replaced)
+      const r = await cdp.send("Runtime.evaluate", { expression, returnByValue: true }).catch((err) => {
+        lastError = err;
+        return null;
+      });
       if (r && r.exceptionDetails) throw new Error(`${expression}: ${r.exceptionDetails.exception?.description ?? r.exceptionDetails.text}`);
       if (r && r.result.value) return r.result.value;
-      if (Date.now() > until) throw new Error(`timed out after ${timeoutMs} ms waiting for ${expression}`);
+      if (Date.now() > until) {
+        throw new Error(`timed out after ${timeoutMs} ms waiting for ${expression}${lastError ? ` (last CDP error: ${lastError.message})` : ""}`);
+      }
       await new Promise((resolve) => setTimeout(resolve, 20));
     }
   } finally {

@@ -11,6 +11,7 @@ pub mod branch;
 pub mod cases;
 pub mod envelope;
 pub mod error;
+pub mod import;
 pub mod linalg;
 pub mod model;
 pub mod plot;

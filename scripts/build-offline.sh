@@ -4,6 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [[ "${SKIP_WASM_BUILD:-}" != 1 ]]; then
+  ./scripts/setup.sh
   ./scripts/build-wasm.sh
 fi
 python3 scripts/build-offline.py www www/dist/jumpcalc.html

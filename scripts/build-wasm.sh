@@ -1,18 +1,18 @@
 #!/usr/bin/env bash
 # Build the browser module: www/pkg/{jumpcalc.js, jumpcalc_bg.wasm}.
-# Needs the wasm32 target and the pinned wasm-bindgen CLI (see README "Quick start").
+# Needs the wasm32 target and the pinned wasm-bindgen CLI (scripts/setup.sh installs both).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 want=$(awk '/^name = "wasm-bindgen"$/{getline; gsub(/version = |"/, ""); print; exit}' Cargo.lock)
 have=$(wasm-bindgen --version 2>/dev/null | awk '{print $2}' || true)
 if [[ -z "$have" ]]; then
-  echo "build-wasm: wasm-bindgen CLI not found; install it with:" >&2
+  echo "build-wasm: wasm-bindgen CLI not found; run ./scripts/setup.sh (it installs the pinned one), or:" >&2
   echo "  cargo install --locked --path tools/wasm-bindgen-cli" >&2
   exit 1
 fi
 if [[ "$have" != "$want" ]]; then
-  echo "build-wasm: wasm-bindgen CLI is $have but Cargo.lock has $want; reinstall with:" >&2
+  echo "build-wasm: wasm-bindgen CLI is $have but Cargo.lock has $want; run ./scripts/setup.sh, or:" >&2
   echo "  cargo install --locked --force --path tools/wasm-bindgen-cli" >&2
   exit 1
 fi

@@ -929,7 +929,7 @@ fn table_mechanics() {
     }
 }
 
-/// 2. The derived per-degree lateral derivatives agree with the file computed
+/// Check 2: the derived per-degree lateral derivatives agree with the file computed
 /// independently in the shared data folder (rounded to 6 decimals there).
 #[test]
 fn derived_lateral_derivatives_cross_check() {
@@ -1076,7 +1076,7 @@ fn preset_matches_derivation() {
     );
 }
 
-/// 5. The committed preset uses only field names of the jumpcalc-aircraft/1
+/// Check 5: the committed preset uses only field names of the jumpcalc-aircraft/1
 /// contract (shared spec aircraft-format.md, form 1, plus the optional CX).
 #[test]
 fn preset_uses_format_field_names() {

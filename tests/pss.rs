@@ -336,7 +336,8 @@ fn brute_force_full_sweep() {
 /// finds what Newton from every point of a 1 deg x 0.2 rad/s grid finds.
 #[test]
 fn brute_force_prescreen_loses_nothing() {
-    for (name, de, da, dr) in [("paper-fighter", -10.8, 5.0, 0.0)] {
+    {
+        let (name, de, da, dr) = ("paper-fighter", -10.8, 5.0, 0.0);
         let a = preset(name);
         let o = qr_opts(true);
         let u = Controls::from_deg(de, da, dr);

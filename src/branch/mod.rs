@@ -215,7 +215,7 @@ pub fn sweep(
         so.pss.alpha_range_deg.0 * DEG,
         so.pss.alpha_range_deg.1 * DEG,
     );
-    let h_max = (so.step_deg.min(1.0)).max(0.05) * 2.0;
+    let h_max = so.step_deg.clamp(0.05, 1.0) * 2.0;
     let bounds = |lam_range: (f64, f64)| Bounds {
         lambda: lam_range,
         alpha,

@@ -253,8 +253,9 @@ pub fn jacobian_at(
         // alpha' vanishes at a PSS (alpha' = 0) but is kept for general states.
         let g = opts.pss_gravity(model);
         let alpha_dot = q - p * b + c.z0 + c.z_de * de + g;
-        for j in 0..5 {
-            a[1][j] += c.m_ad * a[2][j];
+        let alpha_row = a[2];
+        for (qj, aj) in a[1].iter_mut().zip(alpha_row) {
+            *qj += c.m_ad * aj;
         }
         a[1][2] += d.m_ad * alpha_dot;
     }

@@ -570,8 +570,8 @@ mod tests {
                 },
                 &u,
             );
-            for i in 0..3 {
-                assert!(f[i].abs() < 1e-12, "eq {i}: {}", f[i]);
+            for (i, fi) in f.iter().take(3).enumerate() {
+                assert!(fi.abs() < 1e-12, "eq {i}: {fi}");
             }
             // (4) x D and (5) x D equal the polynomials
             let dv = e.d.eval(p);

@@ -250,6 +250,27 @@ fn det<const M: usize>(m: &mut [[f64; M]; M], n: usize) -> f64 {
 }
 
 /// Plain Sylvester resultant (for tests).
+impl Pair {
+    /// [`norm_factors`] of this pair.
+    pub fn norm_factors(&self) -> (f64, f64) {
+        norm_factors(&self.a, &self.b, self.a0_free, self.b0_free)
+    }
+
+    /// [`deflated_resultant_scaled`] of this pair, with the factors `(ka, kb)`
+    /// of a reference pair (a sweep scales every setting alike).
+    pub fn resultant_scaled(&self, (ka, kb): (f64, f64)) -> f64 {
+        deflated_resultant_scaled(
+            &self.a,
+            &self.b,
+            self.a0_free,
+            self.b0_free,
+            (self.t, self.t_scale),
+            ka,
+            kb,
+        )
+    }
+}
+
 #[cfg(test)]
 pub fn resultant(a: &Poly, b: &Poly) -> f64 {
     let (m, n) = (a.deg(), b.deg());
@@ -438,26 +459,5 @@ mod tests {
         let b = Poly::new(&b_hi);
         let r = deflated_resultant(&a, &b, af, bf);
         assert!(r.abs() > 1e-6, "{r}");
-    }
-}
-
-impl Pair {
-    /// [`norm_factors`] of this pair.
-    pub fn norm_factors(&self) -> (f64, f64) {
-        norm_factors(&self.a, &self.b, self.a0_free, self.b0_free)
-    }
-
-    /// [`deflated_resultant_scaled`] of this pair, with the factors `(ka, kb)`
-    /// of a reference pair (a sweep scales every setting alike).
-    pub fn resultant_scaled(&self, (ka, kb): (f64, f64)) -> f64 {
-        deflated_resultant_scaled(
-            &self.a,
-            &self.b,
-            self.a0_free,
-            self.b0_free,
-            (self.t, self.t_scale),
-            ka,
-            kb,
-        )
     }
 }

@@ -1204,7 +1204,7 @@ fn near_fold_direction(
     let sv = &svd.singular_values;
     let (imin, smin) = sv.iter().enumerate().min_by(|a, b| a.1.total_cmp(b.1))?;
     let smax = sv.iter().copied().fold(0.0, f64::max);
-    if !(smax > 0.0) || *smin > 1e-3 * smax {
+    if smax.is_nan() || smax <= 0.0 || *smin > 1e-3 * smax {
         return None;
     }
     let vt = svd.v_t?;

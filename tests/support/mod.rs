@@ -326,12 +326,13 @@ pub fn brute_force(m: &Model, o: &ModelOptions, u: &Controls, bo: &BruteOptions)
         for i in 0..alphas.len() {
             for j in 0..ps.len() {
                 let (mut s4, mut s5) = ([false; 2], [false; 2]);
-                for ii in i.saturating_sub(1)..(i + 2).min(alphas.len()) {
-                    for jj in j.saturating_sub(1)..(j + 2).min(ps.len()) {
-                        if let Some((a, b)) = f[ii][jj] {
-                            s4[(a >= 0.0) as usize] = true;
-                            s5[(b >= 0.0) as usize] = true;
-                        }
+                for row in &f[i.saturating_sub(1)..(i + 2).min(alphas.len())] {
+                    for &(a, b) in row[j.saturating_sub(1)..(j + 2).min(ps.len())]
+                        .iter()
+                        .flatten()
+                    {
+                        s4[(a >= 0.0) as usize] = true;
+                        s5[(b >= 0.0) as usize] = true;
                     }
                 }
                 if s4[0] && s4[1] && s5[0] && s5[1] {

@@ -64,6 +64,17 @@ pub enum Error {
         limit: usize,
         requested: usize,
     },
+    /// An XML model file (DAVE-ML or JSBSim) that is not well-formed, uses an element or
+    /// attribute the reader does not support, or whose model is inconsistent.
+    Xml {
+        /// "DAVE-ML" | "JSBSim"
+        file_kind: &'static str,
+        /// The element (or `element@attribute`) at fault; "" when not known.
+        element: String,
+        /// 1-based line of the file (0 when not known).
+        line: usize,
+        message: String,
+    },
 }
 
 impl Error {
@@ -79,6 +90,7 @@ impl Error {
             Error::InvalidOption { .. } => "InvalidOption",
             Error::NoConvergence { .. } => "NoConvergence",
             Error::LimitExceeded { .. } => "LimitExceeded",
+            Error::Xml { .. } => "XmlError",
         }
     }
 
@@ -179,6 +191,21 @@ impl fmt::Display for Error {
                 limit,
                 requested,
             } => write!(f, "{what}: {requested} requested, the limit is {limit}"),
+            Error::Xml {
+                file_kind,
+                element,
+                line,
+                message,
+            } => {
+                write!(f, "{file_kind} file")?;
+                if *line > 0 {
+                    write!(f, ", line {line}")?;
+                }
+                if !element.is_empty() {
+                    write!(f, ", <{element}>")?;
+                }
+                write!(f, ": {message}")
+            }
         }
     }
 }
@@ -201,6 +228,22 @@ mod tests {
         let s = e.to_string();
         assert!(
             s.contains("model.alpha_deg") && s.contains("row 3") && s.contains("= 5"),
+            "{s}"
+        );
+    }
+
+    #[test]
+    fn xml_error_names_kind_element_and_line() {
+        let e = Error::Xml {
+            file_kind: "DAVE-ML",
+            element: "variableDef".into(),
+            line: 12,
+            message: "cycle".into(),
+        };
+        assert_eq!(e.kind(), "XmlError");
+        let s = e.to_string();
+        assert!(
+            s.contains("DAVE-ML") && s.contains("line 12") && s.contains("<variableDef>"),
             "{s}"
         );
     }

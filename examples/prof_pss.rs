@@ -1,3 +1,8 @@
+//! Per-call timings of the PSS kernels (coefficient lookup, the elimination
+//! of (q, r, beta) by eqs. (6)-(12), the deflated resultant) on the paper fighter, for
+//! finding which kernel a solver change moves:
+//!   cargo run --release --example prof_pss
+//! Wall-clock numbers of one machine; compare builds back to back.
 use jumpcalc::model::{Controls, ModelOptions};
 use jumpcalc::pss::elimination::eliminate;
 use jumpcalc::pss::resultant::deflated_resultant;

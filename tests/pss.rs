@@ -93,7 +93,7 @@ fn is_known(name: &str, de: f64, da: f64, dr: f64, qr: bool, x: &State5) -> bool
 }
 
 /// Compare brute force and solver at one setting; failures go into `t`.
-#[allow(clippy::too_many_arguments)]
+#[allow(clippy::too_many_arguments)] // a test helper: each argument is one column of the report
 fn check_setting(
     t: &mut Tally,
     name: &str,

@@ -30,7 +30,7 @@ fn to_json<T: serde::Serialize>(v: &T) -> Result<String> {
 
 /// --de/--da/--dr: each either a number or FROM:TO:STEP. Returns the fixed
 /// values (de, da, dr) and the ranges by index.
-#[allow(clippy::type_complexity)]
+#[allow(clippy::type_complexity)] // one private return tuple; a named type would be used once
 fn controls_and_ranges(args: &Args) -> Result<([f64; 3], Vec<(usize, (f64, f64, f64))>)> {
     let mut fixed = [0.0f64; 3];
     let mut ranges = Vec::new();

@@ -89,7 +89,7 @@ pub fn pack7(x: &State5, c1: f64, c2: f64) -> Vector7 {
 /// What closes the extended system (6 equations, 7 unknowns).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Hold {
-    /// y[k] fixed: 5 = c1, 6 = c2.
+    /// `y[k]` fixed: 5 = c1, 6 = c2.
     Control(usize),
     /// Pseudo-arclength: t . (z - z_guess) = 0, t a unit tangent in scaled coordinates.
     Arclength(Vector7),
@@ -390,7 +390,7 @@ impl<'a> Sys<'a> {
         self.breakpoints.iter().any(|b| (alpha - b).abs() < 1e-9)
     }
 
-    /// A fold point near `guess` with y[fixed] = guess[fixed]: the smooth fold
+    /// A fold point near `guess` with `y[fixed] = guess[fixed]`: the smooth fold
     /// and the corner folds at breakpoints within `corner_window` (rad) of
     /// the guess's alpha are tried; the valid solution nearest the guess wins.
     pub fn solve_fold(&self, guess: &Vector7, hold: &Hold, corner_window: f64) -> Option<Solved> {
@@ -427,7 +427,7 @@ impl<'a> Sys<'a> {
         })
     }
 
-    /// A Hopf point near `guess` with y[fixed] held.
+    /// A Hopf point near `guess` with `y[fixed]` held.
     pub fn solve_hopf(&self, guess: &Vector7, hold: &Hold) -> Option<Solved> {
         let s = self.newton(guess, hold, Mode::Hopf, None)?;
         let (re, im) = self.critical_pair(&s.y)?;

@@ -5,7 +5,7 @@
 //!
 //! plotters draws the background, map cells, grid and axes; the curves,
 //! reference lines and legend are written by this module (one element per
-//! curve, with an SVG dash pattern, see [`shape`]), and so is the text (title,
+//! curve, with an SVG dash pattern, see `shape.rs`), and so is the text (title,
 //! axis labels, ticks, legend, curve labels) as SVG `<text>` elements, because
 //! on wasm32 plotters measures every text through the DOM with an inline
 //! `style` attribute: that traps in Node and Web Workers and is blocked by

@@ -5,7 +5,7 @@
 /// Maximum degree handled without allocation (the sextic (12) times a quadratic fits).
 pub const MAX_DEG: usize = 10;
 
-/// Polynomial c[0] + c[1] x + ... + c[deg] x^deg with a fixed-capacity buffer.
+/// Polynomial `c[0] + c[1] x + ... + c[deg] x^deg` with a fixed-capacity buffer.
 #[derive(Clone, Copy, PartialEq)]
 pub struct Poly {
     c: [f64; MAX_DEG + 1],

@@ -58,7 +58,7 @@ pub fn deflated_resultant_with_t(
 /// R~ of (ka A, kb B) with fixed scale factors `ka`, `kb` instead of the
 /// polynomials' own norms, and with the trim factor (t, t_scale): where T is
 /// not small, the Bezout determinant divided by T (for two quartics Res =
-/// det(Bez); for the quartic and the sextic see [`bezout_4_6`]). With the
+/// det(Bez); for the quartic and the sextic see `bezout_4_6`). With the
 /// factors fixed this is a polynomial in any quantity the coefficients are
 /// polynomial in (the controls: degree 8 for two quartics, 14 for the
 /// quartic and the sextic), which a sweep uses to interpolate it in the control.

@@ -287,7 +287,7 @@ impl<const N: usize> Dopri5<N> {
     }
 
     /// Hairer's `hinit`: an explicit-Euler based first step.
-    #[allow(clippy::needless_range_loop)]
+    #[allow(clippy::needless_range_loop)] // index loops as in Hairer's Fortran, over several arrays at once
     fn initial_step<F>(&mut self, f: &mut F) -> f64
     where
         F: FnMut(f64, &[f64; N]) -> [f64; N],

@@ -254,7 +254,7 @@ impl Follower<'_> {
 /// Compare a run with the PSS predictions (see the module documentation).
 /// `po` is the PSS search used for the final controls (normally the
 /// aircraft's alpha range).
-#[allow(clippy::needless_range_loop)]
+#[allow(clippy::needless_range_loop)] // i indexes the state, its tolerance and the PSS together
 pub fn verify(
     ac: &Aircraft,
     po: &PssOptions,

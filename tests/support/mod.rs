@@ -8,7 +8,7 @@
 //! on all five equations (1)-(5) from there, and keeps the converged points.
 //! It can miss roots (Newton basins), but it cannot invent them: every state
 //! it returns satisfies the five equations to `residual_tol`.
-#![allow(dead_code)]
+#![allow(dead_code)] // each test binary that includes this module uses a different part of it
 
 use jumpcalc::model::equations::{jacobian, pss_residual, JacobianKind};
 use jumpcalc::model::{Coeffs, Controls, Kinematics, Model, ModelOptions, State5, DEG};

@@ -1,10 +1,14 @@
 #!/usr/bin/env bash
-# THE test command: native tests, wasm build, Node tests of the wasm API,
-# offline single-file build, headless-Chromium tests (served and file://).
-# Prints each runner's summary lines and per-stage timings; full logs are in
-# target/test-logs/. Exits non-zero if anything failed.
+# THE test command: set-up (scripts/setup.sh --test, nothing when all is
+# there), the lint gates (fastest first, so a formatting slip fails in
+# seconds), native tests, wasm build, Node tests of the wasm API, offline
+# single-file build and static-hosting folder, headless-Chromium tests (served,
+# file:// and inside an iframe). Prints each runner's summary lines and
+# per-stage timings; full logs are in target/test-logs/. Exits non-zero if
+# anything failed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+./scripts/setup.sh --test
 
 logs=target/test-logs
 mkdir -p "$logs"
@@ -33,10 +37,17 @@ run() {
 }
 
 node_summary='^# (tests|pass|fail|cancelled|skipped) |^not ok '
+# Lint gates. A failing gate is reported like a failing test; the tests still
+# run, so one push shows everything that is wrong.
+run fmt '^Diff in' cargo fmt --all -- --check || true
+run clippy '^(warning|error)' cargo clippy --all-targets --locked -- -D warnings || true
+run clippy-wasm '^(warning|error)' cargo clippy --lib --locked --target wasm32-unknown-unknown -- -D warnings || true
+run doc '^(warning|error)' env RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --locked || true
 run cargo-test '^ +(Running|Doc-tests) |^test result:|^failures:|^    [a-z_:]+$|panicked at' cargo test --no-fail-fast || true
 if run build-wasm 'build-wasm:' ./scripts/build-wasm.sh; then
   run node-tests "$node_summary" node --test tests/node/ || true
   if run build-offline 'build-offline:' env SKIP_WASM_BUILD=1 ./scripts/build-offline.sh; then
+    run build-site 'build-site:' env SKIP_WASM_BUILD=1 ./scripts/build-site.sh || true
     run browser-tests "$node_summary" node --test tests/browser/ || true
   else
     failed+=("browser-tests (not run)")
@@ -47,7 +58,7 @@ fi
 
 echo
 echo "=== stage timings (s):"
-for k in cargo-test build-wasm node-tests build-offline browser-tests; do
+for k in fmt clippy clippy-wasm doc cargo-test build-wasm node-tests build-offline build-site browser-tests; do
   [[ -n "${took[$k]:-}" ]] && printf '  %-14s %4d\n' "$k" "${took[$k]}"
 done
 if [[ ${#failed[@]} -gt 0 ]]; then

@@ -16,8 +16,10 @@
 //! separate pieces (use `NaN` to break a branch), empty or degenerate data
 //! get a unit range, and sizes and counts are bounded.
 
+mod legend;
 mod shape;
 
+pub use legend::LegendPlace;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -25,10 +27,12 @@ use shape::{Dash, Shape};
 
 use crate::Error;
 
-/// The Okabe-Ito colour-blind-safe palette, in the order series use it
-/// (blue, vermillion, bluish green, orange, reddish purple, sky blue, black,
-/// yellow).
-pub const PALETTE: [(u8, u8, u8); 8] = [
+/// Colour-blind-safe colours in the order series use them: the Okabe-Ito
+/// palette (blue, vermillion, bluish green, orange, reddish purple, sky blue,
+/// black, yellow), then Paul Tol's "muted" colours that are not too close to
+/// those (indigo, rose, green, wine, olive, teal, sand, purple), so that a
+/// diagram of a dozen curves does not repeat a colour.
+pub const PALETTE: [(u8, u8, u8); 16] = [
     (0x00, 0x72, 0xB2),
     (0xD5, 0x5E, 0x00),
     (0x00, 0x9E, 0x73),
@@ -37,6 +41,14 @@ pub const PALETTE: [(u8, u8, u8); 8] = [
     (0x56, 0xB4, 0xE9),
     (0x00, 0x00, 0x00),
     (0xF0, 0xE4, 0x42),
+    (0x33, 0x22, 0x88),
+    (0xCC, 0x66, 0x77),
+    (0x11, 0x77, 0x33),
+    (0x88, 0x22, 0x55),
+    (0x99, 0x99, 0x33),
+    (0x44, 0xAA, 0x99),
+    (0xDD, 0xCC, 0x77),
+    (0xAA, 0x44, 0x99),
 ];
 
 /// Smallest and largest accepted plot side, pixels.
@@ -166,6 +178,9 @@ pub struct PlotSpec {
     /// Legend entries of the cell shades.
     #[serde(default)]
     pub shade_names: Vec<ShadeName>,
+    /// Where the legend goes (default: below the plot area, off the data).
+    #[serde(default)]
+    pub legend: LegendPlace,
 }
 
 fn default_width() -> u32 {
@@ -190,6 +205,7 @@ impl PlotSpec {
             y_range: None,
             cells: Vec::new(),
             shade_names: Vec::new(),
+            legend: LegendPlace::default(),
         }
     }
 
@@ -610,12 +626,25 @@ fn draw(
         )
     });
     let (w, h) = (spec.width as i32, spec.height as i32);
-    let title_h = if spec.title.is_empty() { 12 } else { 34 };
+    let title = legend::title_lines(&spec.title, 16, w - 16);
+    let title_h = match title.len() {
+        0 => 12,
+        1 if spec.title.is_empty() => 12,
+        1 => 34,
+        _ => 52,
+    };
+    let entries = legend_entries(spec);
+    let below = if spec.legend == LegendPlace::Below {
+        legend::rows(&entries, w)
+    } else {
+        Vec::new()
+    };
+    let below_h = legend::below_height(&below);
     let chart = ChartBuilder::on(root)
         .margin_top(title_h)
         .margin_right(18)
         .margin_left(6)
-        .margin_bottom(6)
+        .margin_bottom(6 + below_h as u32)
         .x_label_area_size(42)
         .y_label_area_size(64)
         .build_cartesian_2d(x_range.0..x_range.1, y_range.0..y_range.1)
@@ -701,13 +730,15 @@ fn draw(
 
     // Title and axis labels.
     if !spec.title.is_empty() {
-        let mut t = TextItem::new(w / 2, 22, &fit(&spec.title, 16, w - 16), 16, "middle");
-        t.bold = true;
-        texts.push(t);
+        for (k, line) in title.iter().enumerate() {
+            let mut t = TextItem::new(w / 2, 22 + 18 * k as i32, line, 16, "middle");
+            t.bold = true;
+            texts.push(t);
+        }
     }
     texts.push(TextItem::new(
         (px.start + px.end) / 2,
-        h - 10,
+        h - 10 - below_h,
         &spec.x_label,
         14,
         "middle",
@@ -737,14 +768,7 @@ fn draw(
     }
 
     // Series.
-    let mut legend: Vec<(&str, Option<LineStyle>, RGBColor)> = spec
-        .shade_names
-        .iter()
-        .map(|n| {
-            let (r, g, b) = SHADES[n.shade % MAX_SHADES];
-            (n.name.as_str(), None, RGBColor(r, g, b))
-        })
-        .collect();
+    let mut labels = legend::LabelPlacer::new((px.start, py.start, px.end, py.end));
     for (i, s) in spec.series.iter().enumerate() {
         let colour = series_colour(i, s.colour);
         let visible: Vec<Vec<(f64, f64)>> = pieces(&s.points)
@@ -767,15 +791,12 @@ fn draw(
                 LineStyle::Dotted => Shape::line(path, colour, 3, Dash::Dotted { every: 6 }),
             });
         }
-        if !s.name.is_empty() {
-            legend.push((s.name.as_str(), Some(s.style), colour));
-        }
         if let Some(label) = &s.label {
-            // At the middle point of the longest visible piece.
+            // Along the longest visible piece, where no other label is.
             if let Some(piece) = visible.iter().max_by_key(|p| p.len()) {
-                if let Some(&(x, y)) = piece.get(piece.len() / 2) {
-                    let (bx, by) = at(x, y);
-                    let mut t = TextItem::new(bx + 4, by - 5, label, 13, "start");
+                let pix: Vec<(i32, i32)> = piece.iter().map(|&(x, y)| at(x, y)).collect();
+                if let Some((bx, by)) = labels.place(label, 13, &legend::label_candidates(&pix)) {
+                    let mut t = TextItem::new(bx, by, label, 13, "start");
                     t.colour = colour;
                     t.bold = true;
                     t.halo = true;
@@ -785,81 +806,70 @@ fn draw(
         }
     }
 
-    // Legend inside the plot area, in the corner with the fewest points under it.
-    if !legend.is_empty() {
-        let row = 18;
-        let text_w = legend
-            .iter()
-            .map(|(n, _, _)| text_width(n, 12))
-            .max()
-            .unwrap_or(0);
-        let box_w = (text_w + 44).min(px.end - px.start - 16).max(40);
-        let box_h = 8 + row * legend.len() as i32;
-        let corners = [
-            (px.end - 8 - box_w, py.start + 8),
-            (px.start + 8, py.start + 8),
-            (px.end - 8 - box_w, py.end - 8 - box_h),
-            (px.start + 8, py.end - 8 - box_h),
-        ];
-        // Pixel samples along every drawn curve (every ~6 px of each segment).
-        let mut samples: Vec<(i32, i32)> = Vec::new();
-        for sr in &spec.series {
-            for piece in pieces(&sr.points) {
-                for piece in clip_piece(&piece, x_range, y_range) {
-                    let px_pts: Vec<(i32, i32)> = piece.iter().map(|&(x, y)| at(x, y)).collect();
-                    samples.extend(px_pts.first().copied());
-                    for w in px_pts.windows(2) {
-                        let (dx, dy) = ((w[1].0 - w[0].0) as f64, (w[1].1 - w[0].1) as f64);
-                        let n = ((dx.hypot(dy) / 6.0).ceil() as usize).clamp(1, 400);
-                        for k in 1..=n {
-                            let t = k as f64 / n as f64;
-                            samples.push((
-                                w[0].0 + (dx * t).round() as i32,
-                                w[0].1 + (dy * t).round() as i32,
-                            ));
-                        }
+    if !below.is_empty() {
+        legend::draw_below(
+            &entries,
+            &below,
+            px.start,
+            h - below_h,
+            w,
+            &mut shapes,
+            &mut texts,
+        );
+    } else if !entries.is_empty() {
+        let samples = curve_samples(spec, x_range, y_range, &at);
+        let area = (px.start, py.start, px.end, py.end);
+        legend::draw_inside(&entries, area, &samples, &mut shapes, &mut texts);
+    }
+    Ok((Drawn { shapes, texts }, frame))
+}
+
+/// The legend's entries: the shades of the cells, then the named series.
+fn legend_entries(spec: &PlotSpec) -> Vec<legend::Entry<'_>> {
+    let mut out: Vec<legend::Entry<'_>> = spec
+        .shade_names
+        .iter()
+        .map(|n| {
+            let (r, g, b) = SHADES[n.shade % MAX_SHADES];
+            (n.name.as_str(), None, RGBColor(r, g, b))
+        })
+        .collect();
+    for (i, s) in spec.series.iter().enumerate() {
+        if !s.name.is_empty() {
+            out.push((s.name.as_str(), Some(s.style), series_colour(i, s.colour)));
+        }
+    }
+    out
+}
+
+/// Pixel samples along every drawn curve (every ~6 px of each segment).
+fn curve_samples(
+    spec: &PlotSpec,
+    x_range: (f64, f64),
+    y_range: (f64, f64),
+    at: &dyn Fn(f64, f64) -> (i32, i32),
+) -> Vec<(i32, i32)> {
+    let mut samples: Vec<(i32, i32)> = Vec::new();
+    for sr in &spec.series {
+        for piece in pieces(&sr.points) {
+            for piece in clip_piece(&piece, x_range, y_range) {
+                let px_pts: Vec<(i32, i32)> = piece.iter().map(|&(x, y)| at(x, y)).collect();
+                samples.extend(px_pts.first().copied());
+                for w in px_pts.windows(2) {
+                    let (dx, dy) = ((w[1].0 - w[0].0) as f64, (w[1].1 - w[0].1) as f64);
+                    let n = ((dx.hypot(dy) / 6.0).ceil() as usize).clamp(1, 400);
+                    for k in 1..=n {
+                        let t = k as f64 / n as f64;
+                        samples.push((
+                            w[0].0 + (dx * t).round() as i32,
+                            w[0].1 + (dy * t).round() as i32,
+                        ));
                     }
                 }
             }
         }
-        let covered = |&(cx, cy): &(i32, i32)| {
-            samples
-                .iter()
-                .filter(|&&(bx, by)| bx >= cx && bx <= cx + box_w && by >= cy && by <= cy + box_h)
-                .count()
-        };
-        let (x0, y0) = corners
-            .iter()
-            .copied()
-            .min_by_key(|c| covered(c))
-            .unwrap_or(corners[0]);
-        let (x1, y1) = (x0 + box_w, y0 + box_h);
-        shapes.push(Shape::Rect {
-            a: (x0, y0),
-            b: (x1, y1),
-            fill: Some((WHITE, 0.9)),
-            stroke: Some(RGBColor(0xBB, 0xBB, 0xBB)),
-        });
-        for (k, (name, kind, colour)) in legend.into_iter().enumerate() {
-            let y = y0 + 4 + row / 2 + row * k as i32;
-            let seg = [(x0 + 8, y), (x0 + 32, y)];
-            shapes.push(match kind {
-                None => Shape::Rect {
-                    a: (x0 + 12, y - 6),
-                    b: (x0 + 28, y + 6),
-                    fill: Some((colour, 1.0)),
-                    stroke: None,
-                },
-                Some(LineStyle::Solid) => Shape::line(seg, colour, 2, Dash::Solid),
-                Some(LineStyle::Dashed) => {
-                    Shape::line(seg, colour, 2, Dash::Dashed { on: 6, off: 4 })
-                }
-                Some(LineStyle::Dotted) => Shape::line(seg, colour, 3, Dash::Dotted { every: 6 }),
-            });
-            texts.push(TextItem::new(x0 + 38, y + 4, name, 12, "start"));
-        }
     }
-    Ok((Drawn { shapes, texts }, frame))
+    samples
 }
 
 #[cfg(test)]
@@ -942,6 +952,7 @@ mod tests {
     fn long_titles_are_shortened_and_legend_avoids_data() {
         let mut s = PlotSpec::new(&"very long title ".repeat(20), "x", "y");
         s.width = 300;
+        s.legend = LegendPlace::Inside;
         s.series.push(Series {
             name: "upper right data".into(),
             points: (0..=40).map(|i| (10.0 + i as f64 * 0.25, 10.0)).collect(),

@@ -152,12 +152,12 @@ const BAD: &[(&str, &str, &str)] = &[
         "`aircraft.name`: unknown preset `f-22` (known: paper-fighter, f16)",
     ),
     (
-        "aircraft_missing_kind",
+        "source_missing_kind",
         "MissingField",
         "missing field `aircraft.kind`",
     ),
     (
-        "aircraft_bad_kind",
+        "source_bad_kind",
         "InvalidValue",
         "`aircraft.kind`: `url` is not one of: preset, inline, csv, packed",
     ),

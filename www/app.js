@@ -90,7 +90,7 @@ class App {
     }
     this.aircraft.show(checked.aircraft, checked.summary);
     checked.aircraft.free();
-    setStatus("status", "ok", [`Loaded ${this.fullLabel()}.`]);
+    if (!this.aircraft.warnMissing(checked.summary, this.fullLabel())) setStatus("status", "ok", [`Loaded ${this.fullLabel()}.`]);
     document.body.dataset.aircraft = checked.summary.name;
     this.changed();
     return true;

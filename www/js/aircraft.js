@@ -1,7 +1,8 @@
 // The aircraft panel: presets, JSON and CSV files (open or drop), the CSV
 // metadata form, the summary and the derivative plots (the paper's Figs. 1-2).
 // A file that fails to load changes nothing: the previous aircraft stays.
-import { $, el, setStatus, errorParts, shorten } from "./dom.js";
+import { $, el, setStatus, errorParts, shorten, download } from "./dom.js";
+import { SAMPLE_CSV, SAMPLE_NAME, SAMPLE_META } from "./sample.js";
 import { jc } from "./wasm.js";
 import { makeAircraft } from "./jobs.js";
 import { PlotView } from "./plots.js";
@@ -18,6 +19,30 @@ const GROUPS = {
 };
 const UNITS = { lateral: "1/s^2", roll: "1/s^2 and 1/s", yaw: "1/s^2 and 1/s", pitch: "1/s^2 and 1/s", force: "1/s" };
 
+/**
+ * Coefficients the analysis cannot do without: trim needs CZ (or CL), Cm and
+ * Cmde, the PSS roll and yaw balance Clb, Clp, Cnb, Cnr and the aileron's
+ * Clda. A file without one loads with it as zero; the page says so at once.
+ */
+const NEEDED = ["CZ", "Cm", "Cmde", "Cmq", "Clb", "Clp", "Cnb", "Cnr", "Clda", "pitch.m0", "pitch.de", "pitch.q", "roll.beta", "roll.p", "roll.da", "yaw.beta", "yaw.r"];
+
+/** The needed coefficients a summary's notes say were taken as zero. */
+export function missingNeeded(summary) {
+  const out = [];
+  for (const n of summary.notes || []) {
+    const m = /^taken as zero \(not given\): (.*)$/.exec(n);
+    if (m) for (const name of m[1].split(/,\s*/)) if (NEEDED.includes(name)) out.push(name);
+  }
+  return out;
+}
+
+/**
+ * Geometry for checking a table as soon as it is chosen, before the form is
+ * filled: any physically valid values do (the checks of the table's own
+ * columns and rows do not depend on them).
+ */
+const CHECK_META = { S_ft2: 530, b_ft: 38.67, cbar_ft: 16.04, weight_lb: 38894, Ix_slugft2: 24960, Iy_slugft2: 122186, Iz_slugft2: 139800, V_fps: 870, qbar_psf: 175 };
+
 const CSV_FIELDS = ["S_ft2", "b_ft", "cbar_ft", "weight_lb", "Ix_slugft2", "Iy_slugft2", "Iz_slugft2", "Ixz_slugft2", "V_fps", "qbar_psf"];
 
 export class AircraftPanel {
@@ -26,7 +51,7 @@ export class AircraftPanel {
     this.pendingCsv = null;
     this.derivs = null;
     this.view = new PlotView($("derivs-plot"), { name: "derivatives" });
-    plotExports($("derivs-exports"), () => `${this.app.label()}-derivatives`, [["plot", this.view]], [
+    plotExports($("derivs-exports"), () => [this.app.label(), "derivatives", $("derivs-group").value], [["plot", this.view]], [
       { label: "CSV", make: () => this.derivs && { suffix: ".csv", text: this.derivativesCsv(), type: "text/csv" } },
     ]);
     $("derivs-group").addEventListener("change", () => this.drawDerivatives());
@@ -51,6 +76,11 @@ export class AircraftPanel {
     $("csv-cancel").addEventListener("click", () => {
       this.pendingCsv = null;
       $("csv-form").hidden = true;
+    });
+    for (const id of ["sample-csv", "help-sample-csv"]) $(id).addEventListener("click", () => download(SAMPLE_NAME, SAMPLE_CSV, "text/csv"));
+    $("sample-csv-load").addEventListener("click", () => {
+      if (!this.showCsvForm(SAMPLE_CSV, SAMPLE_NAME)) return;
+      for (const [k, v] of Object.entries(SAMPLE_META)) $(`csv-${k}`).value = String(v);
     });
   }
 
@@ -82,13 +112,40 @@ export class AircraftPanel {
     if (await this.app.load({ text, file_name: file.name }, label)) $("preset").value = "";
   }
 
+  /**
+   * Check the table at once (issue 25: errors came only after the form was
+   * filled), then show the form for its geometry. Returns whether it showed.
+   */
   showCsvForm(text, name) {
+    let checked;
+    try {
+      checked = AircraftPanel.validate({ csv: text, meta: { name, angle_unit: $("csv-angle_unit").value, ...CHECK_META } });
+    } catch (err) {
+      this.pendingCsv = null;
+      $("csv-form").hidden = true;
+      this.error(`${name} cannot be imported`, err);
+      return false;
+    }
+    checked.aircraft.free();
     this.pendingCsv = { text, name };
     $("csv-file-name").textContent = name;
-    if (!$("csv-name").value) $("csv-name").value = name.replace(/\.csv$/i, "");
+    // the form's name is this file's, never the previous one's
+    $("csv-name").value = name.replace(/\.csv$/i, "");
     $("csv-form").hidden = false;
+    const missing = missingNeeded(checked.summary);
+    const check = $("csv-check");
+    check.hidden = false;
+    if (missing.length) {
+      setStatus(check, "warn", [
+        { cls: "err-name", text: "Missing coefficients" },
+        ` ${missing.join(", ")} ${missing.length === 1 ? "is" : "are"} not in the table and would be taken as zero; the trim and the branch diagram need ${missing.length === 1 ? "it" : "them"}.`,
+      ]);
+    } else {
+      setStatus(check, "ok", ["The table reads: its columns and rows are fine."]);
+    }
     setStatus("status", "info", [`${name} is a coefficient table: give its geometry, mass, inertia and flight condition below, then Import.`]);
     $("csv-name").focus();
+    return true;
   }
 
   csvMeta() {
@@ -138,6 +195,18 @@ export class AircraftPanel {
       aircraft.free();
       throw err;
     }
+  }
+
+  /** After a load: a missing needed coefficient is a visible warning, not a note in a closed list. */
+  warnMissing(summary, label) {
+    const missing = missingNeeded(summary);
+    if (!missing.length) return false;
+    setStatus("status", "warn", [
+      `Loaded ${label}, but `,
+      { cls: "err-name", text: "missing coefficients" },
+      `: ${missing.join(", ")} ${missing.length === 1 ? "is" : "are"} not given and taken as zero; the trim and the branch diagram need ${missing.length === 1 ? "it" : "them"}.`,
+    ]);
+    return true;
   }
 
   show(aircraft, summary) {

@@ -1,15 +1,20 @@
 // The branch-diagram panel: p, alpha and beta of every PSS against the swept
 // control (the paper's Figs. 3-5), the critical inputs, a readout of the
 // state and eigenvalues under the pointer, and the simulated trajectory.
-import { $, el, setStatus, errorParts, fmt, shorten, num, afterPaint } from "./dom.js";
+import { $, el, setStatus, errorParts, fmt, shorten, num, numTag, afterPaint } from "./dom.js";
 import { PlotView, warmPlots } from "./plots.js";
 import { plotExports, sweepCsv, criticalCsv, json } from "./exports.js";
 
 const STYLE_OF = { stable: "solid", oscillatory: "dashed", divergent: "dotted" };
 const LEGEND_OF = { stable: "stable", oscillatory: "oscillatory (unstable)", divergent: "divergent (unstable)" };
 export const CONTROL_NAME = { da: "aileron", de: "elevator", dr: "rudder" };
-/** Curve colours: the palette without reddish purple (4), kept for the simulated trajectory. */
-const CURVE_COLOURS = [0, 1, 2, 3, 5];
+/**
+ * Curve colours: 12 of the plot palette's 16 (src/plot/mod.rs PALETTE), so a
+ * dozen curves never repeat one; not reddish purple (4, the simulated
+ * trajectory), black (6, the legend's line styles), yellow (7, too light) or
+ * indigo (8, curves B of the comparison).
+ */
+export const CURVE_COLOURS = [0, 1, 2, 3, 5, 9, 10, 11, 12, 13, 14, 15];
 const TRAJECTORY_COLOUR = 4;
 const VARS = [
   { key: "p_radps", plot: "branch-plot", label: "roll rate p (rad/s)", name: "p", height: 420, width: 900 },
@@ -47,7 +52,7 @@ export function branchSeries(report, key, opts = {}) {
         points: new Float64Array(r.xy), // x, y pairs: the module reads them in one copy
         style: opts.style ?? STYLE_OF[r.stability] ?? "solid",
         colour: opts.colour ?? CURVE_COLOURS[ci % CURVE_COLOURS.length],
-        label: r === longest ? `${opts.prefix ?? ""}${curve.number}` : null,
+        label: r === longest ? `${opts.prefix ?? ""}${curve.number}${opts.paperCurves && opts.paperCurves[curve.number] ? ` (paper's ${opts.paperCurves[curve.number]})` : ""}` : null,
       });
     }
   });
@@ -57,6 +62,24 @@ export function branchSeries(report, key, opts = {}) {
     }
   }
   return series;
+}
+
+const SWEPT_SHORT = { aileron: "da", elevator: "de", rudder: "dr" };
+
+/**
+ * The settings of a sweep (binding arguments) for file names, e.g.
+ * "da0-30_de4" or "de-10-5_dam2_dr1_qr" (issue 25: names say the setting).
+ */
+export function sweepTag(a) {
+  if (!a) return "";
+  const c = SWEPT_SHORT[a.swept] ?? a.swept;
+  const parts = [`${c}${numTag(a.from_deg)}-${numTag(a.to_deg)}`];
+  if (c !== "de") parts.push(`de${numTag(a.de_deg)}`);
+  if (c !== "da" && a.da_deg) parts.push(`da${numTag(a.da_deg)}`);
+  if (c !== "dr" && a.dr_deg) parts.push(`dr${numTag(a.dr_deg)}`);
+  if (a.qr_term) parts.push("qr");
+  if (a.gravity) parts.push(`g-${a.gravity}`);
+  return parts.join("_");
 }
 
 function eigenText(ev) {
@@ -72,13 +95,14 @@ export class BranchPanel {
     this.args = null;
     this.trajectory = null;
     this.pinned = null;
+    this.paperCurves = null; // { tag, map }: the active case's curve numbers in the paper (cases.js)
     this.first = true;
     this.views = VARS.map(
       (v) => new PlotView($(v.plot), { name: `branch-${v.name}`, onPointer: (e) => this.pointer(v, e) }),
     );
     plotExports(
       $("branch-exports"),
-      () => `${this.app.label()}-branch`,
+      () => [this.app.label(), "branch", sweepTag(this.args)],
       VARS.map((v, i) => [v.name, this.views[i]]),
       [
         { label: "curves CSV", make: () => this.report && { suffix: "-curves.csv", text: sweepCsv(this.report), type: "text/csv" } },
@@ -91,6 +115,9 @@ export class BranchPanel {
     const live = () => this.run();
     const de = $("sw-de");
     const slider = $("sw-de-slider");
+    // the slider's range is the box's (it stopped at 10 while the box took 30)
+    slider.min = de.min;
+    slider.max = de.max;
     slider.addEventListener("input", () => {
       de.value = slider.value;
       live();
@@ -108,6 +135,11 @@ export class BranchPanel {
       this.run();
     });
     $("sw-cancel").addEventListener("click", () => this.app.live.cancel());
+    // In an embed the form is folded behind this button (style.css), plot first.
+    $("sw-settings-toggle").addEventListener("click", () => {
+      const open = $("sweep-form").classList.toggle("open");
+      $("sw-settings-toggle").setAttribute("aria-expanded", String(open));
+    });
   }
 
   /** A fixed aileron input only when another control is swept. */
@@ -169,8 +201,35 @@ export class BranchPanel {
     return args;
   }
 
+  /**
+   * Inputs of the sweep form outside their box's range (issue 25: an
+   * elevator of 40 deg was taken silently): [{ input, label, min, max }].
+   */
+  outOfRange() {
+    const bad = [];
+    for (const input of $("sweep-form").querySelectorAll("input[type=number]")) {
+      if (input.closest("[hidden]")) continue;
+      const v = input.valueAsNumber;
+      const min = input.min === "" ? -Infinity : Number(input.min);
+      const max = input.max === "" ? Infinity : Number(input.max);
+      const wrong = input.validity.badInput || (Number.isFinite(v) && (v < min || v > max));
+      input.setAttribute("aria-invalid", wrong ? "true" : "false");
+      if (wrong) bad.push({ input, label: input.parentElement.textContent.trim(), value: input.value, min, max });
+    }
+    return bad;
+  }
+
   async run() {
     if (!this.app.hasAircraft()) return;
+    const bad = this.outOfRange();
+    if (bad.length) {
+      const shown = this.args ? " The diagram still shows the last accepted settings." : "";
+      setStatus("branch-status", "error", [
+        { cls: "err-name", text: "OutOfRange" },
+        ` ${bad.map((b) => `${b.label} = ${b.value || "(not a number)"} is outside ${b.min} to ${b.max}`).join("; ")}: not computed.${shown}`,
+      ]);
+      return;
+    }
     const args = this.sweepArgs();
     setStatus("branch-status", "busy", ["Computing the branch diagram\u2026"]);
     $("sw-cancel").disabled = false;
@@ -195,6 +254,7 @@ export class BranchPanel {
     this.args = args;
     this.pinned = null;
     this.draw();
+    this.app.history.refreshPrediction(); // a run that finished first (a case) said "compute ..."
     const ms = performance.now() - t0;
     const n = report.curves.length;
     setStatus("branch-status", "ok", [
@@ -227,6 +287,26 @@ export class BranchPanel {
     if (this.report) this.draw();
   }
 
+  /**
+   * Whether trajectory `t` belongs on the current diagram (issue 25: the
+   * time history's run at another elevator read as an extra branch): not in
+   * an embed, and only when the run held every control but the swept one at
+   * the diagram's value, with the same qr term. Returns null or why not.
+   */
+  foreignTrajectory(t) {
+    const a = this.args;
+    const c = this.report.swept_control;
+    if (this.app.workspace && this.app.workspace.embed) return "embed";
+    if (!t || !t.held || t.qr_term !== a.qr_term) return "settings";
+    for (const k of ["da", "de", "dr"]) {
+      if (k === c) continue;
+      const want = a[`${k}_deg`] ?? 0;
+      const [lo, hi] = t.held[k];
+      if (Math.abs(lo - want) > 1e-9 || Math.abs(hi - want) > 1e-9) return `${k}`;
+    }
+    return null;
+  }
+
   draw() {
     const r = this.report;
     const a = this.args;
@@ -234,10 +314,11 @@ export class BranchPanel {
     const fixed = c === "de" ? `\u03b4a = ${a.da_deg} deg` : `\u03b4e = ${a.de_deg} deg${c === "dr" && a.da_deg ? `, \u03b4a = ${a.da_deg} deg` : ""}`;
     const extra = `${a.dr_deg && c !== "dr" ? `, \u03b4r = ${a.dr_deg} deg` : ""}${a.qr_term ? ", qr term kept" : ""}`;
     VARS.forEach((v, i) => {
-      const series = branchSeries(r, v.key);
+      const pc = this.paperCurves && this.paperCurves.tag === sweepTag(a) ? this.paperCurves.map : null;
+      const series = branchSeries(r, v.key, { paperCurves: pc });
       const t = this.trajectory;
-      if (t && t.control === c) {
-        series.push({ name: "simulated trajectory", points: t.points(v.key), style: "solid", colour: TRAJECTORY_COLOUR });
+      if (t && t.control === c && !this.foreignTrajectory(t)) {
+        series.push({ name: `time history (${t.what})`, points: t.points(v.key), style: "solid", colour: TRAJECTORY_COLOUR });
       }
       this.views[i].render({
         title: i === 0 ? `${shorten(this.app.label(), 50)}: ${fixed}${extra}` : `${v.name} against ${CONTROL_NAME[c]}`,
@@ -250,6 +331,14 @@ export class BranchPanel {
       });
     });
     this.renderCritical();
+    const t = this.trajectory;
+    const why = t && t.control === c ? this.foreignTrajectory(t) : null;
+    const note = $("branch-trajectory-note");
+    note.hidden = !why || why === "embed";
+    if (!note.hidden) {
+      note.textContent = `The time history (${t.what}) is not drawn here: it was run at other settings than this diagram's${why.length === 2 ? ` (\u03b4${why.slice(1)} differs)` : ""}.`;
+    }
+    document.body.dataset.trajectoryShown = t && t.control === c && !why ? "1" : "0";
   }
 
   /** Nearest branch point (in pixels of view i) to the pointer, or null. */

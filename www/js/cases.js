@@ -2,9 +2,37 @@
 // diagram and the time history to the case, evaluates the paper's statements
 // on the active aircraft (in the batch worker) and shows them beside the
 // computed results with a verdict.
-import { $, el, setStatus, panelJob, download, slug } from "./dom.js";
+import { $, el, setStatus, panelJob, download, fileName } from "./dom.js";
 import { jc } from "./wasm.js";
 import { exportButtons, json } from "./exports.js";
+import { sweepTag } from "./branch.js";
+
+/** The one curve number other than the basic curve 1 that `text` names, or null. */
+function otherCurve(text) {
+  const ns = [...String(text).matchAll(/curve (\d+)/g)].map((m) => Number(m[1])).filter((n) => n !== 1);
+  return new Set(ns).size === 1 ? ns[0] : null;
+}
+
+/**
+ * The paper's curve numbers beside the tool's (issue 25: the paper's
+ * "curve 4" is the tool's curve 9): { toolCurve: paperCurve } from the
+ * statements where both the paper and the computed result name one curve.
+ */
+export function paperCurveMap(report) {
+  const map = {};
+  for (const s of report.statements) {
+    const paper = otherCurve(s.paper);
+    const here = otherCurve(s.computed);
+    if (paper != null && here != null) map[here] = paper;
+  }
+  return map;
+}
+
+function curveNote(s) {
+  const paper = otherCurve(s.paper);
+  const here = otherCurve(s.computed);
+  return paper != null && here != null && paper !== here ? ` [curve ${here} here is the paper's curve ${paper}]` : "";
+}
 
 const MARK = { agrees: "\u2713 agrees", close: "\u2248 close", disagrees: "\u2717 disagrees" };
 
@@ -46,8 +74,18 @@ export class CasesPanel {
       alpha_min_deg: c.sweep.alpha_range_deg[0],
       alpha_max_deg: c.sweep.alpha_range_deg[1],
     });
+    this.active = id;
+    for (const other of this.cases) {
+      const b = $(`case-${other.id}`);
+      b.classList.toggle("active", other.id === id);
+      b.setAttribute("aria-pressed", other.id === id ? "true" : "false");
+    }
+    document.body.dataset.activeCase = id;
+    this.app.branch.paperCurves = null; // until the verdicts say which curve is the paper's
     this.app.branch.run();
-    if (c.scenarios.length) this.scenario(c, c.scenarios[0]);
+    if (c.scenarios.length) this.scenario(c, c.scenarios[0], { scroll: false });
+    // bring what the click produces into view: the diagram it sets
+    $("branch-panel").scrollIntoView({ block: "start" });
     const report = await panelJob(
       { status: "cases-status", run: `case-${id}`, cancel: "cases-cancel" },
       { busy: `Checking the paper's statements for ${c.title}\u2026`, failed: "Case evaluation failed" },
@@ -56,6 +94,11 @@ export class CasesPanel {
     if (!report) return;
     this.report = report[0];
     this.render(c, this.report);
+    const map = paperCurveMap(this.report);
+    if (Object.keys(map).length) {
+      this.app.branch.paperCurves = { tag: sweepTag(this.app.branch.sweepArgs()), map };
+      if (this.app.branch.report) this.app.branch.draw();
+    }
     document.body.dataset.case = id;
     this.app.changed();
   }
@@ -66,9 +109,10 @@ export class CasesPanel {
     if (c) this.open(c.id);
   }
 
-  scenario(c, s) {
+  scenario(c, s, { scroll = true } = {}) {
     this.app.history.applySettings({ de_deg: c.de_deg, schedule: s.schedule, t_end_s: s.t_end_s, gravity: s.gravity, qr_term: false, verify: true });
     this.app.history.run();
+    if (scroll) $("history-panel").scrollIntoView({ block: "start" });
   }
 
   render(c, r) {
@@ -85,7 +129,7 @@ export class CasesPanel {
         el("td", { textContent: s.id }),
         el("td", { textContent: s.figure }),
         el("td", { className: "quote", textContent: s.paper }),
-        el("td", { textContent: s.computed, title: s.detail || "" }),
+        el("td", { textContent: s.computed + curveNote(s), title: s.detail || "" }),
         el("td", { className: `verdict ${s.verdict}`, textContent: MARK[s.verdict] ?? s.verdict }),
       ),
     );
@@ -99,7 +143,7 @@ export class CasesPanel {
       ),
     );
     const bar = el("div", { className: "exports" });
-    exportButtons(bar, [{ label: "verdicts JSON", run: () => download(`${slug(r.aircraft)}-${c.id}.json`, json(r), "application/json") }]);
+    exportButtons(bar, [{ label: "verdicts JSON", run: () => download(fileName([r.aircraft, "case", c.id, "verdicts"], ".json"), json(r), "application/json") }]);
     $("cases-result").replaceChildren(
       el("p", { className: "hint", textContent: "The default aircraft is a reconstruction of the paper's fighter: \u201cagrees\u201d means the reconstruction reproduces the statement within the stated tolerance (hover a computed result for the detail)." }),
       table,

@@ -1,11 +1,14 @@
 // Compare the active aircraft (A) with a variant or another aircraft (B) on
 // the same axes, and list the change of every critical input (issue 8).
-import { $, el, setStatus, fmt, shorten, panelJob } from "./dom.js";
+import { $, el, setStatus, fmt, numTag, shorten, panelJob } from "./dom.js";
 import { jc } from "./wasm.js";
 import { PlotView } from "./plots.js";
-import { branchSeries, CONTROL_NAME } from "./branch.js";
+import { branchSeries, sweepTag, CONTROL_NAME } from "./branch.js";
 import { plotExports, comparisonCsv, json } from "./exports.js";
 import { paramLabel } from "./params.js";
+
+/** B's curves: indigo, a colour the A curves never use (branch.js CURVE_COLOURS). */
+const B_COLOUR = 8;
 
 export class ComparePanel {
   constructor(app) {
@@ -13,7 +16,7 @@ export class ComparePanel {
     this.result = null;
     this.args = null;
     this.view = new PlotView($("cmp-plot"), { name: "compare" });
-    plotExports($("cmp-exports"), () => `${this.app.label()}-compare`, [["diagram", this.view]], [
+    plotExports($("cmp-exports"), () => [this.app.label(), "compare", sweepTag(this.args), this.bTag()], [["diagram", this.view]], [
       { label: "changes CSV", make: () => this.result && { suffix: ".csv", text: comparisonCsv(this.result.comparison), type: "text/csv" } },
       { label: "JSON", make: () => this.result && { suffix: ".json", text: json({ settings: this.args, result: this.result }), type: "application/json" } },
     ]);
@@ -28,6 +31,13 @@ export class ComparePanel {
     });
     $("cmp-cancel").addEventListener("click", () => this.app.batch.cancel());
     this.kind();
+  }
+
+  /** What B is, for file names and the legend: "yaw.beta-x1.2" or the preset's name. */
+  bTag() {
+    const b = this.args && this.args.b;
+    if (!b) return "";
+    return b.scaled ? `${b.scaled.parameter}-x${numTag(b.scaled.factor)}` : b.preset;
   }
 
   kind() {
@@ -76,11 +86,16 @@ export class ComparePanel {
 
   draw() {
     const { a, b, comparison: c, name_a: na, name_b: nb } = this.result;
+    // A in colours, B in indigo; both keep their stability's line style
+    // (solid stable, dashed oscillatory, dotted divergent), so B's stability shows.
+    const bs = this.args.b && this.args.b.scaled;
+    const what = bs ? `${paramLabel(bs.parameter)} \u00d7 ${bs.factor}` : "";
     const series = [
       ...branchSeries(a, "p_radps", { noLegend: true, prefix: "A" }),
-      ...branchSeries(b, "p_radps", { noLegend: true, style: "dashed", colour: 6, prefix: "B" }),
-      { name: `A: ${shorten(na, 50)}`, points: [], style: "solid", colour: 0 },
-      { name: `B: ${shorten(nb, 50)}`, points: [], style: "dashed", colour: 6 },
+      ...branchSeries(b, "p_radps", { noLegend: true, colour: B_COLOUR, prefix: "B" }),
+      { name: `A: ${shorten(na, 40)}`, points: [], style: "solid", colour: 0 },
+      { name: `B: ${shorten(nb, 40)}${what ? `, ${what}` : ""}`, points: [], style: "solid", colour: B_COLOUR },
+      ...branchSeries({ curves: [...a.curves, ...b.curves] }, "p_radps").filter((s) => s.name),
     ];
     const sc = a.swept_control;
     this.view.render({

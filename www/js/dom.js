@@ -61,15 +61,32 @@ export function download(name, data, type = "text/plain") {
   setTimeout(() => URL.revokeObjectURL(url), 10_000);
 }
 
-/** A file-name-safe version of a label. */
-export function slug(text) {
+/** A file-name-safe version of a label, at most `max` characters. */
+export function slug(text, max = 60) {
   return (
     String(text)
       .toLowerCase()
       .replace(/[^a-z0-9.+-]+/g, "-")
       .replace(/^-+|-+$/g, "")
-      .slice(0, 60) || "jumpcalc"
+      .slice(0, max)
+      .replace(/-+$/, "") || "jumpcalc"
   );
+}
+
+/**
+ * A download's name that says aircraft, plot and setting (issue 25): each
+ * part is shortened on its own (the aircraft to 40 characters), so a long
+ * aircraft name never cuts off what follows. `parts`: [aircraft, ...rest].
+ */
+export function fileName(parts, ext) {
+  const [aircraft, ...rest] = parts.filter((p) => p != null && p !== "");
+  const names = [slug(aircraft ?? "jumpcalc", 40), ...rest.map((p) => slug(p, 60))];
+  return `${names.join("_")}${ext}`;
+}
+
+/** A number for a file name: "-4" -> "m4" (the minus would read as a separator). */
+export function numTag(v) {
+  return typeof v === "number" && Number.isFinite(v) ? String(Number(v.toFixed(4))).replace("-", "m") : "x";
 }
 
 /** A number input's value, or `fallback` when it is empty or not a number. */

@@ -1,7 +1,7 @@
 // The critical-control map panel (issue 8): where the basic solution exists
 // over two controls, the PSS counts per cell, and the fold (jump) and Hopf
 // boundaries continued exactly. Runs on the batch worker with progress.
-import { $, setStatus, fmt, num, panelJob } from "./dom.js";
+import { $, setStatus, fmt, num, numTag, panelJob } from "./dom.js";
 import { PlotView } from "./plots.js";
 import { plotExports, mapCsv, mapCurvesCsv, json } from "./exports.js";
 
@@ -26,13 +26,21 @@ function classify(c) {
   return c.stable_count > 0 ? SHADE.jump : SHADE.nothing;
 }
 
+/** A map's settings for file names, e.g. "da_de_0-30_m12-6_dr0". */
+function mapTag(a) {
+  if (!a) return "";
+  const r = (c) => (c ? `${numTag(c.from_deg)}-${numTag(c.to_deg)}` : "");
+  const fixed = Object.keys(a).find((k) => /^d[aer]_deg$/.test(k));
+  return [a.pair, r(a.c1), r(a.c2), fixed ? `${fixed.slice(0, 2)}${numTag(a[fixed])}` : "", a.qr_term ? "qr" : ""].filter(Boolean).join("_");
+}
+
 export class MapPanel {
   constructor(app) {
     this.app = app;
     this.env = null;
     this.args = null;
     this.view = new PlotView($("map-plot"), { name: "map", onPointer: (e) => this.pointer(e) });
-    plotExports($("map-exports"), () => `${this.app.label()}-map`, [["map", this.view]], [
+    plotExports($("map-exports"), () => [this.app.label(), "map", mapTag(this.args)], [["map", this.view]], [
       { label: "grid CSV", make: () => this.env && { suffix: "-grid.csv", text: mapCsv(this.env), type: "text/csv" } },
       { label: "boundary CSV", make: () => this.env && { suffix: "-boundary.csv", text: mapCurvesCsv(this.env), type: "text/csv" } },
       { label: "JSON", make: () => this.env && { suffix: ".json", text: json({ settings: this.args, result: this.env }), type: "application/json" } },

@@ -1,5 +1,5 @@
 // Export buttons and the CSV writers of every result the page shows.
-import { el, download, slug } from "./dom.js";
+import { el, download, fileName } from "./dom.js";
 
 /** Fill `container` with buttons: items [{ label, title, run }]. */
 export function exportButtons(container, items) {
@@ -17,15 +17,39 @@ export function exportButtons(container, items) {
   );
 }
 
-/** The export buttons of a set of plots plus data files. */
+/**
+ * The export buttons of a set of plots plus data files. `base()` gives the
+ * name's parts: [aircraft, panel, setting] (the setting may be empty); each
+ * plot adds its own name and each data file its suffix, e.g.
+ * `paper-fighter_branch_p_de4-da0-30.svg`, `..._branch_de4-da0-30-curves.csv`.
+ */
 export function plotExports(container, base, plots, data) {
   const items = [];
+  const parts = () => {
+    const b = base();
+    return Array.isArray(b) ? b : [b];
+  };
   for (const [label, view] of plots) {
-    items.push({ label: `${label} SVG`, run: () => view.exportSvg(`${base()}-${label}`) });
-    items.push({ label: `${label} PNG`, run: () => view.exportPng(`${base()}-${label}`) });
+    const name = (ext) => {
+      const [aircraft, panel, ...setting] = parts();
+      return fileName([aircraft, panel, label, ...setting], ext);
+    };
+    items.push({ label: `${label} SVG`, run: () => view.exportSvg(name(".svg")) });
+    items.push({ label: `${label} PNG`, run: () => view.exportPng(name(".png")) });
   }
   for (const d of data) {
-    items.push({ label: d.label, run: () => { const f = d.make(); if (f) download(`${slug(base())}${f.suffix}`, f.text, f.type); } });
+    items.push({
+      label: d.label,
+      run: () => {
+        const f = d.make();
+        if (!f) return;
+        const p = parts();
+        // the suffix ("-curves.csv", ".json") goes after the setting
+        const dot = f.suffix.lastIndexOf(".");
+        const what = f.suffix.slice(0, dot).replace(/^-/, "");
+        download(fileName([...p, what], f.suffix.slice(dot)), f.text, f.type);
+      },
+    });
   }
   exportButtons(container, items);
 }

@@ -2,7 +2,7 @@
 // integrated with the full equations (A1)-(A7) in the worker; the predicted
 // PSS levels at the final controls overlaid; optionally the prediction-
 // versus-simulation verdict; the trajectory handed to the branch diagram.
-import { $, el, setStatus, errorParts, fmt, num } from "./dom.js";
+import { $, el, setStatus, errorParts, fmt, num, numTag } from "./dom.js";
 import { PlotView } from "./plots.js";
 import { plotExports, historyCsv, json } from "./exports.js";
 
@@ -24,6 +24,12 @@ function pairs(xs, ys, max = Infinity) {
   return new Float64Array(out); // x, y pairs: the plot binding reads them in one copy
 }
 
+/** A run's settings for file names, e.g. "de4_1-da-25_t20". */
+function historyTag(a) {
+  if (!a) return "";
+  return [`de${numTag(a.de_deg)}`, a.schedule, `t${numTag(a.t_end_s)}`, a.qr_term ? "qr" : "", a.gravity ? `g-${a.gravity}` : ""].filter(Boolean).join("_");
+}
+
 export class HistoryPanel {
   constructor(app) {
     this.app = app;
@@ -33,11 +39,12 @@ export class HistoryPanel {
       p: new PlotView($("history-plot"), { name: "history-p" }),
       angles: new PlotView($("history-plot-2"), { name: "history-angles" }),
       more: new PlotView($("history-plot-3"), { name: "history-more" }),
+      attitude: new PlotView($("history-plot-4"), { name: "history-attitude" }),
     };
     plotExports(
       $("history-exports"),
-      () => `${this.app.label()}-history`,
-      [["p", this.views.p], ["angles", this.views.angles], ["rates", this.views.more]],
+      () => [this.app.label(), "history", historyTag(this.args)],
+      [["p", this.views.p], ["angles", this.views.angles], ["rates", this.views.more], ["attitude", this.views.attitude]],
       [
         { label: "CSV", make: () => this.run_ && { suffix: ".csv", text: historyCsv(this.run_), type: "text/csv" } },
         { label: "JSON", make: () => this.run_ && { suffix: ".json", text: json({ settings: this.args, result: this.run_ }), type: "application/json" } },
@@ -151,21 +158,37 @@ export class HistoryPanel {
       ],
       ref_lines: stable.slice(0, 4).map((x) => ({ y: x.alpha_deg, label: `stable PSS \u03b1 = ${fmt(x.alpha_deg, 1)}` })),
     });
+    // The attitude has a plot of its own: phi/100 on the rates' axis flattened them.
     this.views.more.render({
-      title: `Pitch and yaw rates, attitude, load factor: ${what}`,
+      title: `Pitch and yaw rates, load factor: ${what}`,
       x_label: "time (s)",
-      y_label: "q, r (rad/s); \u03c6, \u03b8 (deg/100); n_z (g)",
+      y_label: "q, r (rad/s); n_z (g)",
       width: 900,
       height: 320,
       series: [
         { name: "q (rad/s)", points: col("q_radps"), style: "solid", colour: 3 },
         { name: "r (rad/s)", points: col("r_radps"), style: "dashed", colour: 4 },
-        { name: "phi / 100 (deg)", points: pairs(smp.t_s, smp.phi_deg.map((v) => v / 100)), style: "dotted", colour: 5 },
-        { name: "theta / 100 (deg)", points: pairs(smp.t_s, smp.theta_deg.map((v) => v / 100)), style: "dotted", colour: 0 },
-        { name: "n_z (g)", points: col("nz_g"), style: "solid", colour: 6 },
+        { name: "n_z (g)", points: col("nz_g"), style: "dotted", colour: 6 },
       ],
       ref_lines: [{ y: 0 }],
     });
+    this.views.attitude.render({
+      title: `Attitude: ${what}`,
+      x_label: "time (s)",
+      y_label: "angle (deg)",
+      width: 900,
+      height: 320,
+      series: [
+        { name: "bank \u03c6 (deg)", points: col("phi_deg"), style: "solid", colour: 5 },
+        { name: "pitch \u03b8 (deg)", points: col("theta_deg"), style: "dashed", colour: 0 },
+      ],
+      ref_lines: [{ y: 0 }],
+    });
+  }
+
+  /** Redraw the verification's prediction (the diagram it refers to has changed). */
+  refreshPrediction() {
+    if (this.run_ && this.run_.verification) this.renderVerification(this.run_.verification);
   }
 
   renderVerification(v) {
@@ -206,8 +229,23 @@ export class HistoryPanel {
     }
     const smp = this.run_.samples;
     const control = this.app.branch.report ? this.app.branch.report.swept_control : "da";
+    const range = (k) => {
+      const col = smp[`${k}_deg`];
+      let lo = Infinity;
+      let hi = -Infinity;
+      for (const v of col) {
+        lo = Math.min(lo, v);
+        hi = Math.max(hi, v);
+      }
+      return col.length ? [lo, hi] : [NaN, NaN];
+    };
     this.app.branch.setTrajectory({
       control,
+      // the controls' ranges over the run: the diagram draws it only where
+      // every control but its swept one was held at the diagram's value
+      held: { da: range("da"), de: range("de"), dr: range("dr") },
+      qr_term: this.args.qr_term,
+      what: `\u03b4e = ${this.args.de_deg} deg, ${this.args.schedule}`,
       points: (key) => pairs(smp[`${control}_deg`], smp[key], MAX_OVERLAY_POINTS),
     });
   }

@@ -41,11 +41,35 @@ export class PlotView {
     this.frame = null;
     this.spec = null;
     this.picture = null; // the <svg> element on the page
-    this.marker = el("div", { className: "marker", hidden: true });
+    this.marker = null; // a <circle> inside it (mark)
+  }
+
+  /**
+   * The size to draw `spec` at: on a screen narrower than the plot it is
+   * drawn at the container's width (so that its text stays about 12-16 px,
+   * not scaled down to 5 px on a phone), and in an embed no higher than the
+   * window leaves (the diagram must fit an 800x600 iframe).
+   */
+  fitted(spec) {
+    const avail = Math.floor(this.container.clientWidth || spec.width);
+    let { width, height } = spec;
+    if (avail >= 200 && avail < width) {
+      height = Math.round(height * Math.max(0.75, avail / width));
+      width = avail;
+    }
+    if (document.body.classList.contains("embed") && this.container.dataset.fitHeight !== undefined) {
+      const room = Math.floor(window.innerHeight - 120);
+      if (room >= 200 && room < height) {
+        width = Math.min(width, Math.round(width * Math.max(0.8, room / height)));
+        height = room;
+      }
+    }
+    return width === spec.width && height === spec.height ? spec : { ...spec, width, height };
   }
 
   /** Draw `spec` (a PlotSpec). On failure the panel says why; returns false. */
   render(spec) {
+    spec = this.fitted(spec);
     let drawn;
     try {
       drawn = jc.plot(spec);
@@ -82,8 +106,20 @@ export class PlotView {
       pic.addEventListener("click", (e) => send(e, true));
       pic.addEventListener("pointerleave", () => this.onPointer(null));
     }
-    const wrap = el("div", { className: "plot-wrap" }, pic, this.marker);
-    this.marker.hidden = true;
+    // The marker lives in the SVG's own coordinates, so it sits on the point
+    // whatever the picture's size on the page (issue 25: it was placed in
+    // percent of the wrapper, which is wider than the picture).
+    const ns = "http://www.w3.org/2000/svg";
+    this.marker = document.createElementNS(ns, "circle");
+    this.marker.setAttribute("class", "marker");
+    this.marker.setAttribute("r", "6");
+    this.marker.setAttribute("fill", "rgba(255,255,255,0.4)");
+    this.marker.setAttribute("stroke", "#000");
+    this.marker.setAttribute("stroke-width", "2");
+    this.marker.setAttribute("pointer-events", "none");
+    this.marker.setAttribute("visibility", "hidden");
+    pic.append(this.marker);
+    const wrap = el("div", { className: "plot-wrap" }, pic);
     this.container.replaceChildren(wrap);
     return true;
   }
@@ -115,25 +151,31 @@ export class PlotView {
 
   /** Put the marker on a data point (null hides it). */
   mark(x, y) {
-    if (x == null || !this.frame || !this.picture) {
-      this.marker.hidden = true;
+    if (!this.marker) return;
+    if (x == null || !this.frame || !this.picture || !Number.isFinite(x) || !Number.isFinite(y)) {
+      this.marker.setAttribute("visibility", "hidden");
+      this.marker.dataset.x = "";
       return;
     }
     const { px, py } = this.toPixels(x, y);
-    this.marker.hidden = false;
-    this.marker.style.left = `${(100 * px) / this.frame.width}%`;
-    this.marker.style.top = `${(100 * py) / this.frame.height}%`;
+    this.marker.setAttribute("cx", px.toFixed(2));
+    this.marker.setAttribute("cy", py.toFixed(2));
+    this.marker.setAttribute("visibility", "visible");
+    // the data point, for the tests (marker within 2 px of it)
+    this.marker.dataset.x = String(x);
+    this.marker.dataset.y = String(y);
   }
 
-  exportSvg(base) {
-    if (this.svg) download(`${slug(base || this.name)}.svg`, this.svg, "image/svg+xml");
+  /** `name`: the file's whole name (exports.js plotExports). */
+  exportSvg(name) {
+    if (this.svg) download(name || `${slug(this.name)}.svg`, this.svg, "image/svg+xml");
   }
 
   /** Rasterise at twice the size (sharp on print and high-DPI screens). */
-  async exportPng(base) {
+  async exportPng(name) {
     if (!this.svg) return;
     const blob = await svgToPng(this.svg, this.frame.width * 2, this.frame.height * 2);
-    download(`${slug(base || this.name)}.png`, blob);
+    download(name || `${slug(this.name)}.png`, blob);
   }
 }
 

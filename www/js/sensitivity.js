@@ -2,6 +2,7 @@
 import { $, el, setStatus, fmt, panelJob } from "./dom.js";
 import { PlotView } from "./plots.js";
 import { plotExports, sensitivityCsv, json } from "./exports.js";
+import { sweepTag } from "./branch.js";
 import { paramLabel } from "./params.js";
 
 const SHOWN = 12;
@@ -12,7 +13,7 @@ export class SensitivityPanel {
     this.result = null;
     this.args = null;
     this.view = new PlotView($("sens-plot"), { name: "sensitivity" });
-    plotExports($("sens-exports"), () => `${this.app.label()}-sensitivity`, [["chart", this.view]], [
+    plotExports($("sens-exports"), () => [this.app.label(), "sensitivity", sweepTag(this.args)], [["chart", this.view]], [
       { label: "CSV", make: () => this.result && { suffix: ".csv", text: sensitivityCsv(this.result), type: "text/csv" } },
       { label: "JSON", make: () => this.result && { suffix: ".json", text: json({ settings: this.args, result: this.result }), type: "application/json" } },
     ]);

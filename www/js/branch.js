@@ -318,7 +318,7 @@ export class BranchPanel {
       const series = branchSeries(r, v.key, { paperCurves: pc });
       const t = this.trajectory;
       if (t && t.control === c && !this.foreignTrajectory(t)) {
-        series.push({ name: `time history (${t.what})`, points: t.points(v.key), style: "solid", colour: TRAJECTORY_COLOUR });
+        series.push({ name: `simulated trajectory (${t.what})`, points: t.points(v.key), style: "solid", colour: TRAJECTORY_COLOUR });
       }
       this.views[i].render({
         title: i === 0 ? `${shorten(this.app.label(), 50)}: ${fixed}${extra}` : `${v.name} against ${CONTROL_NAME[c]}`,

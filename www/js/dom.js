@@ -66,10 +66,10 @@ export function slug(text, max = 60) {
   return (
     String(text)
       .toLowerCase()
-      .replace(/[^a-z0-9.+-]+/g, "-")
-      .replace(/^-+|-+$/g, "")
+      .replace(/[^a-z0-9._+-]+/g, "-")
+      .replace(/^[-_]+|[-_]+$/g, "")
       .slice(0, max)
-      .replace(/-+$/, "") || "jumpcalc"
+      .replace(/[-_]+$/, "") || "jumpcalc"
   );
 }
 

@@ -14,6 +14,9 @@ import { ComparePanel } from "./js/compare.js";
 import { CasesPanel } from "./js/cases.js";
 import { Workspace } from "./js/state.js";
 
+/** The header's "The paper" link: a search of NASA's technical reports server for the paper's title. */
+const PAPER_URL = "https://ntrs.nasa.gov/search?q=Prediction%20of%20Jump%20Phenomena%20in%20Aircraft%20Maneuvers";
+
 /** At start-up the aircraft panel waits at most this long for the first diagram. */
 const FIRST_PANEL_WAIT_MS = 400;
 
@@ -165,6 +168,8 @@ async function main() {
     return;
   }
   $("version").textContent = `v${jc.version()}`;
+  // A link, not a resource: set here, since the offline build allows no external URL in its markup.
+  $("paper-link").href = PAPER_URL;
   const app = new App(module, lanes);
   app.aircraft.enable();
   wireDrop(app);

@@ -360,10 +360,17 @@ test("CSV import without traps: checked on choice, the sample loads, a missing C
   await page.close();
 });
 
-test("every file named *aircraft*.json in the repository loads", async () => {
-  const files = execFileSync("git", ["ls-files"], { cwd: ROOT, encoding: "utf8" })
-    .split("\n")
-    .filter((f) => /aircraft[^/]*\.json$/i.test(path.basename(f)) || /(^|\/)[^/]*aircraft[^/]*\.json$/i.test(f));
+test("every file named *aircraft*.json in the repository loads (and the aircraft fixtures and presets)", async () => {
+  const tracked = execFileSync("git", ["ls-files"], { cwd: ROOT, encoding: "utf8" }).split("\n");
+  const named = tracked.filter((f) => /aircraft[^/]*\.json$/i.test(path.basename(f)));
+  // none since data/paper_fighter/aircraft.json became paper_facts.json; the
+  // files that are aircraft files load too (the CSV meta file is not one)
+  const files = [
+    ...named,
+    ...tracked.filter((f) => /^tests\/fixtures\/aircraft\/[^/]+\.json$/.test(f) && !f.endsWith(".meta.json")),
+    ...tracked.filter((f) => /^presets\/[^/]+\.json$/.test(f)),
+  ];
+  assert.ok(files.length >= 5, files.join(" "));
   const { page, problems } = await openAt(server.url);
   for (const f of files) {
     await page.setInputFiles("#file", { name: path.basename(f), mimeType: "application/json", buffer: await readFile(path.join(ROOT, f)) });

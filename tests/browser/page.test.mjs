@@ -292,8 +292,7 @@ test("390x844 phone: no wider than the screen, readable plot text, the diagram o
 
 test("800x600 iframe embed of the branch panel: plot first, settings folded, nothing cut off", async () => {
   const { page, problems } = await openAt(server.url);
-  await page.waitForFunction(() => location.hash.length > 1);
-  const hash = new URL(page.url()).hash;
+  const hash = `#${await page.evaluate(() => window.jumpcalc.app.workspace.urlState())}`;
   await page.close();
   const host = await browser.context.newPage();
   await host.setViewportSize({ width: 840, height: 640 });

@@ -234,7 +234,7 @@ export class AircraftPanel {
     const group = $("derivs-group").value;
     const styles = ["solid", "dashed", "dotted", "solid"];
     this.view.render({
-      title: `${shorten(this.app.label(), 50)}: ${$("derivs-group").selectedOptions[0].textContent}`,
+      title: `${shorten(this.app.label(), 120)}: ${$("derivs-group").selectedOptions[0].textContent}`,
       x_label: "angle of attack (deg)",
       y_label: `dimensional derivative (${UNITS[group]})`,
       width: 900,

@@ -321,7 +321,7 @@ export class BranchPanel {
         series.push({ name: `simulated trajectory (${t.what})`, points: t.points(v.key), style: "solid", colour: TRAJECTORY_COLOUR });
       }
       this.views[i].render({
-        title: i === 0 ? `${shorten(this.app.label(), 50)}: ${fixed}${extra}` : `${v.name} against ${CONTROL_NAME[c]}`,
+        title: i === 0 ? `${shorten(this.app.label(), 120)}: ${fixed}${extra}` : `${v.name} against ${CONTROL_NAME[c]}`,
         x_label: `${CONTROL_NAME[c] ?? c} deflection \u03b4${c.slice(1)} (deg)`,
         y_label: v.label,
         width: v.width,

@@ -216,9 +216,22 @@ test("a paper case shows its own prediction, is marked active, scrolls to its di
   assert.equal(await page.getAttribute(`#case-${id}`, "aria-pressed"), "true");
   const top = await page.evaluate(() => document.getElementById("branch-plot").getBoundingClientRect().toJSON());
   assert.ok(top.top >= 0 && top.top < 900, `the case's diagram is in view: ${JSON.stringify(top)}`);
-  const result = await page.textContent("#cases-result");
-  if (/curve 4/.test(await page.evaluate(() => window.jumpcalc.app.cases.report.statements.map((s) => s.paper).join(" ")))) {
-    assert.match(result, /curve \d+ here is the paper's curve 4|curve 4/, "the paper's curve numbers beside the tool's");
+
+  // the case at the default diagram's elevator names the paper's curve 4 (the jump's destination)
+  const neg = await page.evaluate(() => window.jumpcalc.api.paperCaseList().find((c) => c.de_deg === 4).id);
+  await page.evaluate(() => delete document.body.dataset.case);
+  await page.click(`#case-${neg}`);
+  await page.waitForFunction(() => document.body.dataset.case !== undefined, null, { timeout: 120000 });
+  await page.waitForFunction(() => window.jumpcalc.app.branch.paperCurves !== null, null, { timeout: 30000 });
+  const map = await page.evaluate(() => window.jumpcalc.app.branch.paperCurves.map);
+  const here = Object.keys(map).find((k) => map[k] === 4);
+  assert.ok(here, `the paper's curve 4 found among this diagram's curves: ${JSON.stringify(map)}`);
+  assert.equal(await page.getAttribute(`#case-${neg}`, "aria-pressed"), "true");
+  assert.equal(await page.getAttribute(`#case-${id}`, "aria-pressed"), "false");
+  if (here !== "4") {
+    assert.match(await page.textContent("#cases-result"), new RegExp(`curve ${here} here is the paper's curve 4`));
+    const labels = await page.evaluate(() => [...document.querySelectorAll("#branch-plot svg text")].map((t) => t.textContent));
+    assert.ok(labels.includes(`${here} (paper's 4)`), labels.join(" | "));
   }
   assertClean(problems);
   await page.close();
@@ -401,6 +414,46 @@ test("orientation: help links, a dark scheme that follows the system, a clean pr
   }));
   assert.deepEqual(print, { form: "none", toolbar: "none", plot: true, critical: "block" });
   await page.emulateMedia({ media: "screen" });
+  assertClean(problems);
+  await page.close();
+});
+
+test("readable plots: legend off the data, a dozen curve colours, A and B told apart with B's stability, the attitude on its own plot", async () => {
+  const { page, problems } = await openAt(server.url);
+  // the legend is below the plot area (it covered data)
+  const legend = await page.evaluate(() => {
+    const v = window.jumpcalc.app.branch.views[0];
+    const t = [...v.picture.querySelectorAll("text")].find((x) => x.textContent === "stable");
+    return { y: Number(t.getAttribute("y")), bottom: v.frame.bottom };
+  });
+  assert.ok(legend.y > legend.bottom + 20, `legend below the plot area: ${JSON.stringify(legend)}`);
+  // curve labels do not overlap
+  const boxes = await page.evaluate(() =>
+    [...document.querySelectorAll("#branch-plot svg text")].filter((t) => /^\d+( \(paper's \d+\))?$/.test(t.textContent)).map((t) => { const b = t.getBBox(); return { x: b.x, y: b.y, width: b.width, height: b.height }; }),
+  );
+  assert.ok(boxes.length >= 5, `${boxes.length} curve labels`);
+  for (let i = 0; i < boxes.length; i++) {
+    for (let j = i + 1; j < boxes.length; j++) {
+      const [a, b] = [boxes[i], boxes[j]];
+      const apart = a.x + a.width <= b.x || b.x + b.width <= a.x || a.y + a.height <= b.y || b.y + b.height <= a.y;
+      assert.ok(apart, `labels ${i} and ${j} overlap: ${JSON.stringify(a)} ${JSON.stringify(b)}`);
+    }
+  }
+  // curve colours: a dozen distinct ones
+  const colours = await page.evaluate(async () => (await import("./js/branch.js")).CURVE_COLOURS);
+  assert.ok(new Set(colours).size >= 12, `${colours.length} colours`);
+  // the comparison: B's name says what B is; its curves keep their stability's line style
+  await page.click("#cmp-run");
+  await waitState(page, "cmp-status", "ok", 120000);
+  const cmp = await page.evaluate(() => window.jumpcalc.svgOf("cmp-plot"));
+  assert.match(cmp, /B: Young-Schy-Johnson[^<]*\u00d7 1\.2/);
+  const bLines = [...cmp.matchAll(/<polyline fill="none" stroke="#332288"[^>]*>/g)].map((m) => m[0]);
+  assert.ok(bLines.some((l) => !/dasharray/.test(l)) && bLines.some((l) => /dasharray/.test(l)), "B has stable (solid) and unstable (dashed or dotted) pieces");
+  // the attitude has its own plot (phi/100 flattened the rates)
+  await page.locator("#history-more summary").click();
+  const att = await page.evaluate(() => window.jumpcalc.svgOf("history-plot-4"));
+  assert.match(att, /bank \u03c6 \(deg\)/);
+  assert.doesNotMatch(await page.evaluate(() => window.jumpcalc.svgOf("history-plot-3")), /phi \/ 100/);
   assertClean(problems);
   await page.close();
 });

@@ -9,7 +9,7 @@ import assert from "node:assert/strict";
 import { readFile, mkdir } from "node:fs/promises";
 import { execFileSync } from "node:child_process";
 import path from "node:path";
-import { ROOT, SCREENSHOTS, serve, launch, waitReady, waitForValue, sameOrigin, assertClean } from "./harness.mjs";
+import { ROOT, SCREENSHOTS, serve, launch, waitForValue, sameOrigin, assertClean } from "./harness.mjs";
 
 let server;
 let browser;
@@ -41,7 +41,8 @@ async function openAt(url, w = 1400, h = 900, { colorScheme } = {}) {
   });
   page.on("requestfailed", (r) => problems.failed.push(`${r.url()}: ${r.failure() && r.failure().errorText}`));
   await page.goto(url);
-  assert.equal(await waitReady(page), "1");
+  // generous: 2 cores shared with other work (a loaded machine took over 20 s)
+  assert.equal(await waitForValue(page, "document.body && document.body.dataset.ready", 90000), "1");
   await waitForValue(page, "document.body.dataset.sweep && document.body.dataset.sim", 60000);
   return { page, problems };
 }

@@ -5,7 +5,9 @@
 # .ci/run call it; it is safe to run again.
 #
 #   scripts/setup.sh          the build: wasm32 target, pinned wasm-bindgen CLI, npm packages
-#   scripts/setup.sh --test   the build and the tests: also Chromium (Debian's package)
+#   scripts/setup.sh --test   the build and the tests: also Chromium (Debian's package) and
+#                             JSBSim 1.3.3 from PyPI in target/jsbsim-venv (the peer engine
+#                             tests/jsbsim.rs checks the JSBSim reader against)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="$HOME/.cargo/bin:$PATH"
@@ -73,5 +75,13 @@ if [[ $want_test == 1 && ! -x /usr/bin/chromium ]]; then
   else
     die "the browser tests need /usr/bin/chromium; install it once with: sudo apt-get install -y chromium"
   fi
+fi
+# 5. JSBSim itself, pinned, for the peer-engine tests; its aircraft files are read where pip
+#    installs them and are never copied into the repository.
+venv=${JUMPCALC_JSBSIM_VENV:-target/jsbsim-venv}
+if [[ $want_test == 1 ]] && ! "$venv/bin/python" -c "import jsbsim, sys; sys.exit(jsbsim.__version__ != '1.3.3')" 2>/dev/null; then
+  say "installing JSBSim 1.3.3 from PyPI into $venv for the peer-engine tests (about 20-60 s)"
+  python3 -m venv "$venv" || die "python3 -m venv failed: install the venv module once with: apt-get install -y python3-venv"
+  "$venv/bin/pip" install --quiet --disable-pip-version-check "jsbsim==1.3.3"
 fi
 say "ready"

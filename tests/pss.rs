@@ -6,222 +6,36 @@
 //! the effect of the qr term.
 //!
 //! Run: `cargo test --test pss -- --nocapture` (debug, ~35 s on 2 busy
-//! cores; the counts are printed). The slow sweeps are `#[ignore]`d:
-//! `cargo test --release --test pss -- --ignored --nocapture`.
+//! cores; the counts are printed). The dense sweeps (the full sweep of the
+//! presets, a dense aileron sweep, the degenerate cases) are in
+//! `tests/dense_completeness.rs`, run in release.
 //!
-//! Results with the solver of commit ae5ba30 (presets as of af51b90):
-//! full sweep 126 settings (F-16 3 de x 5 da x 2 dr x {qr off, qr on, file
-//! defaults}, paper fighter 3 de x 6 da x {qr off, on}): 571 brute-force PSS,
-//! 567 matched, 4 missed by the solver (KNOWN_MISSES), 0 solver-only. Dense
-//! aileron sweep (726 settings): 3331 brute-force PSS, 15 missed, among them
-//! the BASIC solution of the paper fighter at de = +4 for da = 0.25 ... 1.5
-//! and of the F-16 at de = -0.565 for da = 0.25, 0.5. Cause: two zeros of
-//! the deflated resultant inside one alpha sample interval (see
-//! `solver_misses_*`). With the solver of 136019e: full sweep 6 misses
-//! (the two above plus a close pair of the F-16 at de = 1, dr = 5), dense
-//! sweep 47 misses, and one state of a split mirror pair at da = 1e-4
-//! (`tiny_aileron_splits_mirror_pairs`, now ignored).
+//! History: the solver of commit ae5ba30 missed 4 of 571 brute-force PSS in
+//! the full sweep and 15 of 3331 in the dense aileron sweep, among them the
+//! BASIC solution of the paper fighter at de = +4 for da = 0.25 ... 1.5 and
+//! of the F-16 at de = -0.565 for da = 0.25, 0.5 (two zeros of the deflated
+//! resultant inside one alpha sample interval; the `solver_misses_*` tests
+//! below keep those settings). The solver of 136019e missed 6 and 47, and
+//! one state of a split mirror pair at da = 1e-4
+//! (`tiny_aileron_splits_mirror_pairs`). Both dense sweeps have found no miss
+//! since (0 of 536 and 0 of 3133 on the presets as of 7867136), and the list
+//! of known misses that let them pass is gone. A symmetric aircraft at
+//! de = 0 (PSS at alpha exactly 0, where the quartic (10) vanishes for every
+//! p) gave an empty set until the common-root guesses also took the roots of
+//! (11)/(12): `tests/dense_completeness.rs`.
 
 mod support;
+#[path = "support/tally.rs"]
+mod tally;
 
 use jumpcalc::model::{
     AlphaDerivs, BetaDerivs, Controls, Curve, Extrapolation, Interpolation, Kinematics, Model,
     ModelOptions, PitchDerivs, RollDerivs, State5, Table, YawDerivs, DEG,
 };
-use jumpcalc::pss::{find_all, PssOptions, PssSet, Stability};
+use jumpcalc::pss::{find_all, PssOptions, Stability};
 use nalgebra::{Matrix4, Vector4};
 use support::*;
-
-/// Match tolerance between brute force and solver (rad, rad/s).
-const MATCH_TOL: f64 = 1e-6;
-/// Every solver PSS must satisfy the five equations to this (max |residual|, raw units).
-const SOLVER_RES_TOL: f64 = 1e-9;
-
-fn solve(m: &Model, o: &ModelOptions, u: &Controls, range: (f64, f64)) -> PssSet {
-    let po = PssOptions {
-        alpha_range_deg: range,
-        ..Default::default()
-    };
-    find_all(m, o, u, &po).expect("find_all")
-}
-
-fn qr_opts(qr: bool) -> ModelOptions {
-    ModelOptions {
-        qr_term: qr,
-        ..Default::default()
-    }
-}
-
-/// Outcome of one brute-force vs solver comparison.
-#[derive(Default)]
-struct Tally {
-    settings: usize,
-    brute: usize,
-    solver: usize,
-    matched: usize,
-    solver_only: usize,
-    edge: usize,
-    known: usize,
-    prescreen_lost: usize,
-    failures: Vec<String>,
-}
-
-/// Solver misses found by this file (see the `#[ignore]`d `solver_misses_*`
-/// tests): (aircraft, de, da, dr, qr, alpha deg, p). The sweep reports them as
-/// KNOWN instead of failing; remove an entry when the solver is fixed.
-const KNOWN_MISSES: &[(&str, f64, f64, f64, bool, f64, f64)] = &[
-    ("paper-fighter", 4.0, 0.5, 0.0, false, -5.100683, 0.039192),
-    ("paper-fighter", 4.0, 0.5, 0.0, true, -5.100677, 0.039011),
-    ("f16", -0.565, 5.0, 0.0, false, 29.375483, -0.028456),
-    // same, with the F-16 file's defaults (theta0 = 3.43 deg)
-    ("f16", -0.565, 5.0, 0.0, false, 29.372277, -0.027949),
-    // since 136019e (see solver_misses_close_pair_f16_de1_dr5)
-    ("f16", 1.0, 0.0, 5.0, false, 29.544883, -0.633153),
-    ("f16", 1.0, 0.0, 5.0, false, 29.547855, -0.633126),
-];
-
-fn is_known(name: &str, de: f64, da: f64, dr: f64, qr: bool, x: &State5) -> bool {
-    KNOWN_MISSES.iter().any(|k| {
-        k.0 == name
-            && k.1 == de
-            && k.2 == da
-            && k.3 == dr
-            && k.4 == qr
-            && (x.alpha / DEG - k.5).abs() < 1e-4
-            && (x.p - k.6).abs() < 1e-4
-    })
-}
-
-/// Compare brute force and solver at one setting; failures go into `t`.
-#[allow(clippy::too_many_arguments)]
-fn check_setting(
-    t: &mut Tally,
-    name: &str,
-    m: &Model,
-    o: &ModelOptions,
-    range: (f64, f64),
-    de: f64,
-    da: f64,
-    dr: f64,
-    bo: &BruteOptions,
-    exhaustive: bool,
-) {
-    let u = Controls::from_deg(de, da, dr);
-    let tag = format!("{name} de={de} da={da} dr={dr} qr={}", o.qr_term);
-    let set = solve(m, o, &u, range);
-    let solver: Vec<State5> = set.states.iter().map(|s| s.state).collect();
-    for s in &set.states {
-        let r = max_abs_residual(m, o, &u, &s.state);
-        if !(r < SOLVER_RES_TOL && s.residual < SOLVER_RES_TOL) {
-            t.failures.push(format!(
-                "{tag}: solver PSS fails the equations: |res| = {r:e}, reported {:e}: {}",
-                s.residual,
-                fmt_state(&s.state)
-            ));
-        }
-    }
-    let mut brute = brute_force(m, o, &u, bo);
-    if exhaustive {
-        // union with Newton from every point of a 1 deg x 0.2 rad/s grid
-        let full = BruteOptions {
-            prescreen: false,
-            ..BruteOptions::new(bo.alpha_range_deg)
-        };
-        let extra = brute_force(m, o, &u, &full);
-        let lost = compare(&extra, &brute, MATCH_TOL, bo).missing.len();
-        if lost > 0 {
-            println!("  {tag}: the prescreen lost {lost} PSS that exhaustive Newton found");
-            t.prescreen_lost += lost;
-        }
-        brute.extend(extra);
-        brute = dedup(brute, 1e-8);
-    }
-    let c = compare(&brute, &solver, MATCH_TOL, bo);
-    t.settings += 1;
-    t.brute += brute.len();
-    t.solver += solver.len();
-    t.matched += c.matched;
-    t.solver_only += c.solver_only.len();
-    t.edge += c.edge.len();
-    for x in &c.missing {
-        let near = solver
-            .iter()
-            .min_by(|a, b| dist(a, x).total_cmp(&dist(b, x)))
-            .map(|s| {
-                format!(
-                    "nearest solver PSS ({:e} away): {}",
-                    dist(s, x),
-                    fmt_state(s)
-                )
-            })
-            .unwrap_or_else(|| "solver set empty".into());
-        let msg = format!(
-            "{tag}: brute-force PSS missing from the solver: {} (|res| {:e}); {near}",
-            fmt_state(x),
-            max_abs_residual(m, o, &u, x)
-        );
-        if is_known(name, de, da, dr, o.qr_term, x) {
-            t.known += 1;
-            println!("KNOWN {msg}");
-        } else {
-            t.failures.push(msg);
-        }
-    }
-    for x in &c.solver_only {
-        println!(
-            "  {tag}: solver-only PSS (residual {:e}): {}",
-            max_abs_residual(m, o, &u, x),
-            fmt_state(x)
-        );
-    }
-    for x in &c.edge {
-        println!(
-            "  {tag}: brute PSS on the range edge, not in the solver set: {}",
-            fmt_state(x)
-        );
-    }
-    println!(
-        "{tag}: solver {} brute {} matched {} missing {} solver-only {}",
-        solver.len(),
-        brute.len(),
-        c.matched,
-        c.missing.len(),
-        c.solver_only.len()
-    );
-}
-
-fn report(label: &str, t: &Tally) {
-    println!(
-        "{label}: {} settings, {} solver PSS, {} brute-force PSS, {} matched, {} solver-only \
-         (residual-verified), {} on range edges, {} known misses, {} lost by the brute-force \
-         prescreen (exhaustive runs only), {} failures",
-        t.settings,
-        t.solver,
-        t.brute,
-        t.matched,
-        t.solver_only,
-        t.edge,
-        t.known,
-        t.prescreen_lost,
-        t.failures.len()
-    );
-    assert!(t.failures.is_empty(), "{label}:\n{}", t.failures.join("\n"));
-}
-
-/// Brute-force grid: alpha step 0.5 deg, p step 0.1 rad/s, |p| <= 10.
-fn brute_opts(range: (f64, f64)) -> BruteOptions {
-    BruteOptions {
-        alpha_step_deg: 0.5,
-        p_step: 0.1,
-        ..BruteOptions::new(range)
-    }
-}
-
-const F16_DE: [f64; 3] = [-2.0, -0.565, 1.0];
-const F16_DA: [f64; 5] = [0.0, 1.0, 5.0, 10.0, 20.0];
-const F16_DR: [f64; 2] = [0.0, 5.0];
-const PF_DE: [f64; 3] = [-2.8, 4.0, -10.8];
-const PF_DA: [f64; 6] = [0.0, 0.5, 5.0, 15.0, 20.0, 30.0];
+use tally::*;
 
 /// Always-on subset of the sweep (about 20 s in debug).
 #[test]
@@ -275,61 +89,6 @@ fn brute_force_agrees_with_solver_representative_controls() {
         );
     }
     report("representative sweep", &t);
-}
-
-/// The whole sweep: F-16 3 x 5 x 2 controls, paper fighter 3 x 6, each with
-/// qr off and on (96 settings), plus the F-16 file's own analysis defaults
-/// (theta0 = 3.43 deg). Slow in debug (~2 min); in release ~5 s:
-/// `cargo test --release --test pss brute_force_full_sweep -- --ignored --nocapture`.
-#[test]
-#[ignore]
-fn brute_force_full_sweep() {
-    let mut t = Tally::default();
-    let f16 = preset("f16");
-    let bo = brute_opts(f16.alpha_range_deg);
-    let mut f16_opts = vec![qr_opts(false), qr_opts(true)];
-    f16_opts.push(f16.defaults);
-    for o in &f16_opts {
-        for de in F16_DE {
-            for da in F16_DA {
-                for dr in F16_DR {
-                    check_setting(
-                        &mut t,
-                        "f16",
-                        &f16.model,
-                        o,
-                        f16.alpha_range_deg,
-                        de,
-                        da,
-                        dr,
-                        &bo,
-                        true,
-                    );
-                }
-            }
-        }
-    }
-    let pf = preset("paper-fighter");
-    let bo = brute_opts(pf.alpha_range_deg);
-    for qr in [false, true] {
-        for de in PF_DE {
-            for da in PF_DA {
-                check_setting(
-                    &mut t,
-                    "paper-fighter",
-                    &pf.model,
-                    &qr_opts(qr),
-                    pf.alpha_range_deg,
-                    de,
-                    da,
-                    0.0,
-                    &bo,
-                    true,
-                );
-            }
-        }
-    }
-    report("full sweep", &t);
 }
 
 /// The brute force's prescreen (Newton only near sign changes of Eqs. 4, 5)
@@ -1432,37 +1191,4 @@ fn basic_solution_near_trim_is_stable() {
         .expect("basic in set");
     assert_eq!(s.stability, Stability::Stable, "{:?}", s.eigenvalues);
     assert_eq!(s.eigenvalues.len(), 5);
-}
-
-/// Dense aileron sweep (da 0..30 step 0.25 deg, qr off, dr 0) on both
-/// presets at three elevators each, brute force vs solver. Slow; release:
-/// `cargo test --release --test pss dense_aileron -- --ignored --nocapture`.
-/// Fails while the solver misses states (see `solver_misses_*`): it is the
-/// check for a fix of the scan.
-#[test]
-#[ignore = "slow (about 2 min in release)"]
-fn solver_misses_dense_aileron_sweep() {
-    let mut t = Tally::default();
-    for (name, des) in [("paper-fighter", PF_DE), ("f16", F16_DE)] {
-        let a = preset(name);
-        let bo = brute_opts(a.alpha_range_deg);
-        for de in des {
-            for i in 0..=120 {
-                let da = 0.25 * i as f64;
-                check_setting(
-                    &mut t,
-                    name,
-                    &a.model,
-                    &qr_opts(false),
-                    a.alpha_range_deg,
-                    de,
-                    da,
-                    0.0,
-                    &bo,
-                    false,
-                );
-            }
-        }
-    }
-    report("dense aileron sweep", &t);
 }

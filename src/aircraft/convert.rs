@@ -592,10 +592,11 @@ pub(crate) fn build_form1(common: Common, f: Form1) -> Result<Aircraft> {
     let has_cx = co.contains_key("CX");
     if let Some(ixz) = f.ixz {
         check_number(ixz, &p("Ixz_slugft2"), None)?;
-        if ix0 >= iz0 {
+        if ix0 == iz0 && ixz != 0.0 {
             return Err(bad_inertia(
                 format!(
-                    "with {} the body axes must have Ix < Iz (x is the axis of least inertia)",
+                    "with {} = {ixz} and Ix = Iz the principal axes are 45 deg from the body axes: \
+                     neither is the body x axis rotated a little",
                     p("Ixz_slugft2")
                 ),
                 ix0,
@@ -725,27 +726,11 @@ pub(crate) fn build_form1(common: Common, f: Form1) -> Result<Aircraft> {
     } else {
         ""
     };
-    if ix >= iy {
-        return Err(bad_inertia(
-            format!("{which}Ix must be smaller than Iy: the caret factors and the PSS method need Ix < Iy < Iz"),
-            ix,
-            iy,
-            iz,
-        ));
-    }
-    if iy >= iz {
-        return Err(bad_inertia(
-            format!("{which}Iy must be smaller than Iz: the caret factors and the PSS method need Ix < Iy < Iz"),
-            ix,
-            iy,
-            iz,
-        ));
-    }
-    if ix + iy < iz {
-        notes.push(format!(
-            "warning: Ix + Iy < Iz ({ix} + {iy} < {iz}) is impossible for a rigid body; check the inertias"
-        ));
-    }
+    // Any inertia set a rigid body can have: each principal moment at most the
+    // sum of the other two (with equality only for a flat body). The plain
+    // dimensional equations need no ordering: Jx, Jy, Jz only change sign.
+    check_rigid_body(which, ix, iy, iz)?;
+    notes.extend(inertia_warnings(which, ix, iy, iz));
     if !missing.is_empty() {
         notes.push(format!("taken as zero (not given): {}", missing.join(", ")));
     }
@@ -890,6 +875,64 @@ pub(crate) fn build_form1(common: Common, f: Form1) -> Result<Aircraft> {
     })
 }
 
+/// Relative slack of the rigid-body (triangle) inequalities: rounding of data
+/// given to a few digits.
+const RIGID_BODY_SLACK: f64 = 1e-9;
+
+/// Refuse principal moments of inertia that no rigid body has: each must be
+/// at most the sum of the other two (Ix = sum of (y^2 + z^2) dm, and so on).
+fn check_rigid_body(which: &str, ix: f64, iy: f64, iz: f64) -> Result<()> {
+    for (name, x, rest) in [
+        ("Ix", ix, iy + iz),
+        ("Iy", iy, ix + iz),
+        ("Iz", iz, ix + iy),
+    ] {
+        if x > rest * (1.0 + RIGID_BODY_SLACK) {
+            return Err(Error::InvalidInertia {
+                reason: format!(
+                    "{which}{name} = {x} exceeds the sum of the other two ({rest}): no rigid body has these inertias"
+                ),
+                ix,
+                iy,
+                iz,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Notes for inertias that are possible but unusual for an airplane: the
+/// ordering Ix < Iy < Iz of a conventional one does not hold (each coupling
+/// factor Jx, Jy, Jz whose sign that flips is named), or the body is flat.
+fn inertia_warnings(which: &str, ix: f64, iy: f64, iz: f64) -> Vec<String> {
+    let mut notes = Vec::new();
+    if ix >= iy {
+        notes.push(format!(
+            "warning: {which}Ix >= Iy ({ix} >= {iy}): unusual for an airplane (a flying boat or a heavy fuselage load?); Jz = (Iy - Ix)/Iz = {:.4} is not positive",
+            (iy - ix) / iz
+        ));
+    }
+    if iy >= iz {
+        notes.push(format!(
+            "warning: {which}Iy >= Iz ({iy} >= {iz}): unusual for an airplane; Jx = (Iz - Iy)/Ix = {:.4} is not positive",
+            (iz - iy) / ix
+        ));
+    }
+    if ix >= iz {
+        notes.push(format!(
+            "warning: {which}Ix >= Iz: Jy = (Iz - Ix)/Iy = {:.4} is not positive",
+            (iz - ix) / iy
+        ));
+    }
+    if ix + iy <= iz * (1.0 + 1e-6) || ix + iz <= iy * (1.0 + 1e-6) || iy + iz <= ix * (1.0 + 1e-6)
+    {
+        notes.push(format!(
+            "warning: the inertias ({ix}, {iy}, {iz}) are those of a flat body (one equals the sum of the other two); check them"
+        ));
+    }
+    notes
+}
+
 /// Form 2 -> [`Aircraft`].
 pub(crate) fn build_form2(common: Common, f: Form2) -> Result<Aircraft> {
     let mut notes: Vec<String> = Vec::new();
@@ -903,29 +946,43 @@ pub(crate) fn build_form2(common: Common, f: Form2) -> Result<Aircraft> {
     ] {
         check_number(x, &p(name), None)?;
     }
-    for (name, x, meaning) in [
-        ("Jx", f.jx, "Iz > Iy"),
-        ("Jy", f.jy, "Iz > Ix"),
-        ("Jz", f.jz, "Iy > Ix"),
-    ] {
-        if x <= 0.0 {
+    // Any rigid body: |Jx|, |Jy|, |Jz| <= 1 (the triangle inequalities of the
+    // principal moments); the signs follow the ordering of Ix, Iy, Iz.
+    for (name, x) in [("Jx", f.jx), ("Jy", f.jy), ("Jz", f.jz)] {
+        if x.abs() > 1.0 + RIGID_BODY_SLACK {
             return Err(Error::invalid(
                 p(name),
                 Some(x),
-                format!("must be positive ({meaning}): the PSS method needs Ix < Iy < Iz"),
+                "|J| must be at most 1: Jx = (Iz - Iy)/Ix and the others are at most 1 in magnitude for a rigid body",
             ));
         }
     }
-    // Consistency: Jx, Jz determine Iy/Ix and Iz/Ix, hence Jy.
-    let a = (1.0 + f.jz * f.jx) / (1.0 - f.jz);
-    if f.jz < 1.0 && a > 0.0 {
-        let jy = (a + f.jx - 1.0) / a;
-        if ((jy - f.jy) / f.jy).abs() > 0.02 {
+    for (name, x, meaning) in [
+        ("Jx", f.jx, "Iy >= Iz"),
+        ("Jy", f.jy, "Ix >= Iz"),
+        ("Jz", f.jz, "Ix >= Iy"),
+    ] {
+        if x <= 0.0 {
             notes.push(format!(
-                "warning: Jy = {} is inconsistent with Jx and Jz (which imply Jy = {jy:.4} for some Ix < Iy < Iz)",
+                "warning: {name} = {x} is not positive ({meaning}): unusual for an airplane; the PSS equations hold for any sign"
+            ));
+        }
+    }
+    // Consistency: Jx, Jz determine Iy/Ix = a and Iz/Ix = a + Jx, hence Jy.
+    let a = (1.0 + f.jz * f.jx) / (1.0 - f.jz);
+    if f.jz < 1.0 && a > 0.0 && a + f.jx > 0.0 {
+        let jy = (a + f.jx - 1.0) / a;
+        if (jy - f.jy).abs() > 0.02 * f.jy.abs().max(0.05) {
+            notes.push(format!(
+                "warning: Jy = {} is inconsistent with Jx and Jz (which imply Jy = {jy:.4})",
                 f.jy
             ));
         }
+    } else {
+        notes.push(format!(
+            "warning: no positive inertias Ix, Iy, Iz give Jx = {} and Jz = {}; check the coupling factors",
+            f.jx, f.jz
+        ));
     }
     if f.g_over_v < 0.0 || f.g_over_v > 32.174 {
         return Err(Error::invalid(

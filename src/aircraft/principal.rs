@@ -20,11 +20,22 @@
 use super::convert::Coef;
 
 /// Principal axes of the x-z inertia block: (eps rad, Ix', Iz').
+///
+/// The principal axis nearest body x is taken (|eps| <= 45 deg), whichever of
+/// Ix, Iz is larger: with Ix < Iz (the usual airplane) it is the axis of the
+/// smaller moment, `eps = atan2(2 Ixz, Iz - Ix) / 2`; with Ix > Iz it is the
+/// larger one, eps = atan(2 Ixz / (Iz - Ix)) / 2, so that alpha stays the
+/// angle to (nearly) the fuselage axis. Ix' + Iz' = Ix + Iz either way.
 pub(crate) fn principal_axes(ix: f64, iz: f64, ixz: f64) -> (f64, f64, f64) {
-    let eps = 0.5 * (2.0 * ixz).atan2(iz - ix);
     let mean = 0.5 * (ix + iz);
     let rad = (0.5 * (iz - ix)).hypot(ixz);
-    (eps, mean - rad, mean + rad)
+    if iz >= ix {
+        let eps = 0.5 * (2.0 * ixz).atan2(iz - ix);
+        (eps, mean - rad, mean + rad)
+    } else {
+        let eps = 0.5 * (2.0 * ixz / (iz - ix)).atan();
+        (eps, mean + rad, mean - rad)
+    }
 }
 
 /// Linear combination of coefficients, `sum w_i x_i`, evaluated pointwise in alpha.
@@ -260,6 +271,28 @@ mod tests {
         };
         assert!(quad(xp, zp).abs() < 1e-9 * iz);
         assert!((quad(xp, xp) - a).abs() < 1e-9 * iz);
+    }
+
+    #[test]
+    fn with_ix_above_iz_the_axis_nearest_body_x_is_kept() {
+        // a flying boat style set (Ix > Iz in body axes), both signs of Ixz
+        for ixz in [900.0, -900.0, 0.0] {
+            let (ix, iz) = (60000.0, 50000.0);
+            let (eps, a, b) = principal_axes(ix, iz, ixz);
+            assert!(eps.abs() < 45f64.to_radians(), "{}", eps.to_degrees());
+            assert!((a + b - (ix + iz)).abs() < 1e-9);
+            assert!((a * b - (ix * iz - ixz * ixz)).abs() < 1e-6 * ix * iz);
+            assert!(a >= ix && b <= iz, "{a} {b}");
+            let (s, c) = eps.sin_cos();
+            let j = [[ix, -ixz], [-ixz, iz]];
+            let quad = |u: [f64; 2], v: [f64; 2]| {
+                (0..2)
+                    .map(|i| (0..2).map(|k| u[i] * j[i][k] * v[k]).sum::<f64>())
+                    .sum::<f64>()
+            };
+            assert!(quad([c, s], [-s, c]).abs() < 1e-9 * ix);
+            assert!((quad([c, s], [c, s]) - a).abs() < 1e-9 * ix);
+        }
     }
 
     #[test]

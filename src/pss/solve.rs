@@ -287,7 +287,6 @@ pub(crate) fn find_all_presampled(
     let u_ref = pre.as_ref().map(|p| p.u_ref);
 
     let elim_with = |c: &Coeffs, a: f64| -> Elimination { eliminate(model, mopts, c, a, u) };
-    let elim_at = |a: f64| -> Elimination { elim_with(&src.coeffs(a), a) };
     // R~ with its spurious factor divided out (`spurious_factors`)
     let resultant_at = |e: &Pair| -> f64 {
         if mirror {
@@ -349,16 +348,41 @@ pub(crate) fn find_all_presampled(
     let mut cands: Vec<State5> = Vec::new();
     let p_lim = po.p_max_radps * 1.05 + 0.1;
     for &alpha in &roots {
-        let e = elim_at(alpha);
-        for p in common_root_guesses(&e, p_lim) {
-            if let Some((q, r, beta)) = e.qrb(p) {
-                cands.push(State5 {
-                    r,
-                    q,
-                    alpha,
-                    beta,
-                    p,
-                });
+        let c = src.coeffs(alpha);
+        let e = elim_with(&c, alpha);
+        let guesses = common_root_guesses(&e, p_lim);
+        let push = |p: f64, cands: &mut Vec<State5>| {
+            let (q, r, beta) = e.qrb(p)?;
+            let x = State5 {
+                r,
+                q,
+                alpha,
+                beta,
+                p,
+            };
+            cands.push(x);
+            Some(x)
+        };
+        for &p in &guesses {
+            push(p, &mut cands);
+        }
+        // Where (10) vanishes identically, or nearly (a symmetric aircraft at
+        // alpha = 0 with no constant terms: every numerator (7)-(9) is zero
+        // there, so (10) is 0 for every p), its roots say nothing about the
+        // common root. The roots of (11)/(12) are tried as well, kept when the
+        // five equations (1)-(5) themselves nearly hold there.
+        for p in e.b.real_roots_in(-p_lim, p_lim) {
+            if guesses
+                .iter()
+                .any(|g| (g - p).abs() <= 1e-9 * (1.0 + p.abs()))
+            {
+                continue;
+            }
+            let Some(x) = push(p, &mut Vec::new()) else {
+                continue;
+            };
+            if residuals_at(model, mopts, &c, &x, u).1 < 1e-6 {
+                cands.push(x);
             }
         }
     }

@@ -607,3 +607,80 @@ mod no_panics {
         }
     }
 }
+
+/// Issue 22 item 6: any inertia set a rigid body can have loads, with a
+/// warning where the airplane order Ix < Iy < Iz does not hold; the coupling
+/// factors are the plain ones, of either sign. Sets no rigid body has are refused.
+#[test]
+fn any_rigid_body_inertia_loads() {
+    let set = |ix: f64, iy: f64, iz: f64| {
+        let mut v = paper_json();
+        v["model"]["Ix_slugft2"] = Value::from(ix);
+        v["model"]["Iy_slugft2"] = Value::from(iy);
+        v["model"]["Iz_slugft2"] = Value::from(iz);
+        load_value(&v)
+    };
+    for (ix, iy, iz, warn) in [
+        (25_000.0, 140_000.0, 125_000.0, "Iy >= Iz"),
+        (60_000.0, 50_000.0, 100_000.0, "Ix >= Iy"),
+        (90_000.0, 100_000.0, 80_000.0, "Ix >= Iz"),
+    ] {
+        let a = set(ix, iy, iz).unwrap_or_else(|e| panic!("({ix}, {iy}, {iz}): {e}"));
+        let m = &a.model;
+        assert!((m.jx - (iz - iy) / ix).abs() < 1e-15);
+        assert!((m.jy - (iz - ix) / iy).abs() < 1e-15);
+        assert!((m.jz - (iy - ix) / iz).abs() < 1e-15);
+        assert!(
+            a.notes.iter().any(|n| n.contains(warn)),
+            "({ix}, {iy}, {iz}): {:?}",
+            a.notes
+        );
+    }
+    // the usual order: no inertia warning
+    let a = set(25_000.0, 120_000.0, 140_000.0).expect("usual");
+    assert!(
+        !a.notes.iter().any(|n| n.contains("unusual")),
+        "{:?}",
+        a.notes
+    );
+    // no rigid body: one moment above the sum of the other two
+    let e = set(300_000.0, 120_000.0, 140_000.0).unwrap_err();
+    assert_eq!(e.kind(), "InvalidInertia", "{e}");
+    assert!(e.to_string().contains("exceeds the sum"), "{e}");
+    // a flat body is possible (Iz = Ix + Iy), with a note
+    let a = set(40_000.0, 100_000.0, 140_000.0).expect("flat");
+    assert!(
+        a.notes.iter().any(|n| n.contains("flat body")),
+        "{:?}",
+        a.notes
+    );
+}
+
+/// Form 2: coupling factors of either sign within |J| <= 1.
+#[test]
+fn form2_coupling_factors_of_either_sign() {
+    let text = read("tests/fixtures/aircraft/form2.json");
+    let mut v: Value = serde_json::from_str(&text).expect("json");
+    // Ix = 1, Iy = 5.6, Iz = 5 (Iy > Iz): Jx = -0.6, Jy = 4/5.6, Jz = 4.6/5
+    v["model"]["Jx"] = Value::from(-0.6);
+    v["model"]["Jy"] = Value::from(4.0 / 5.6);
+    v["model"]["Jz"] = Value::from(4.6 / 5.0);
+    let a = load_value(&v).expect("Jx < 0");
+    assert_eq!(a.model.jx, -0.6);
+    assert!(
+        a.notes
+            .iter()
+            .any(|n| n.contains("Jx = -0.6 is not positive")),
+        "{:?}",
+        a.notes
+    );
+    assert!(
+        !a.notes.iter().any(|n| n.contains("inconsistent")),
+        "{:?}",
+        a.notes
+    );
+    v["model"]["Jx"] = Value::from(-1.5);
+    let e = load_value(&v).unwrap_err();
+    assert_eq!(e.kind(), "InvalidValue", "{e}");
+    assert!(e.to_string().contains("at most 1"), "{e}");
+}

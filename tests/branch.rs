@@ -487,3 +487,136 @@ fn a_mirror_pair_basic_solution_is_the_member_that_rolls_with_the_aileron() {
         }
     }
 }
+
+fn symmetric_jet() -> Aircraft {
+    jumpcalc::parse_aircraft(include_str!("fixtures/aircraft/symmetric-jet.json")).unwrap()
+}
+
+fn jet_sweep(ac: &Aircraft, p_max: f64, to_deg: f64) -> SweepResult {
+    let mo = ModelOptions {
+        qr_term: true,
+        kinematics: jumpcalc::model::Kinematics::SmallAngle,
+        gravity: jumpcalc::model::Gravity::None,
+        ..Default::default()
+    };
+    let so = SweepOptions {
+        to_deg,
+        step_deg: 1.0,
+        pss: PssOptions {
+            alpha_range_deg: ac.alpha_range_deg,
+            p_max_radps: p_max,
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    sweep(&ac.model, &mo, &Controls::from_deg(0.0, 0.0, 0.0), &so).unwrap()
+}
+
+/// Issue 24 items 1 and 4: the symmetric jet at de = 0: the basic curve is
+/// the symmetric roll p = 5 da (alpha = 0) from the trim; where it leaves the
+/// roll-rate bound the sweep says so, and the bound is an option.
+#[test]
+fn symmetric_roll_is_drawn_and_the_roll_rate_bound_is_reported() {
+    let ac = symmetric_jet();
+    let r = jet_sweep(&ac, 2.0, 30.0);
+    let basic = r.branches.iter().find(|b| b.basic).expect("basic curve");
+    for pt in &basic.points {
+        let p = 5.0 * pt.control_deg * DEG;
+        assert!(pt.state.alpha.abs() < 1e-9, "{pt:?}");
+        assert!((pt.state.p - p).abs() < 1e-9, "{pt:?}");
+    }
+    // p = 2 at da = 2/5 rad = 22.92 deg: the curve ends there, with a warning
+    let (_, hi) = basic.control_range_deg();
+    assert!((hi - 0.4 / DEG).abs() < 1e-6, "ends at {hi}");
+    assert!(
+        r.warnings
+            .iter()
+            .any(|w| w.contains("roll-rate bound |p| = 2 rad/s") && w.contains("--p-max")),
+        "{:?}",
+        r.warnings
+    );
+    // with the bound raised the curve goes on to the end of the range, no warning
+    let r = jet_sweep(&ac, 10.0, 30.0);
+    let basic = r.branches.iter().find(|b| b.basic).expect("basic curve");
+    assert!((basic.control_range_deg().1 - 30.0).abs() < 1e-9);
+    assert!(
+        !r.warnings.iter().any(|w| w.contains("roll-rate bound")),
+        "{:?}",
+        r.warnings
+    );
+}
+
+/// Issue 24 item 5: with no symmetric trim at the elevator there is no basic
+/// solution and no jump, and the sweep says so.
+#[test]
+fn no_trim_no_basic_solution_and_no_jump() {
+    let mut ac = symmetric_jet();
+    // a nose-down moment no alpha in range balances: T(alpha) = -5 - 5 alpha
+    // vanishes only at alpha = -57 deg
+    ac.model.pitch.constant = jumpcalc::model::Curve::Const(-5.0);
+    let r = jet_sweep(&ac, 10.0, 30.0);
+    assert!(
+        r.branches.iter().all(|b| !b.basic),
+        "{:?}",
+        r.branches.len()
+    );
+    assert!(r.critical.jumps.is_empty(), "{:?}", r.critical.jumps);
+    assert!(
+        r.warnings.iter().any(|w| w.contains("no symmetric trim")),
+        "{:?}",
+        r.warnings
+    );
+}
+
+/// The native numbers that `tests/node/analysis.test.mjs` compares the wasm
+/// build with (issue 24 item 6): the jump of the paper fighter at de = 4 deg
+/// with the aircraft's defaults and the default sweep (what
+/// `paper.sweep({ de_deg: 4 })` computes). The fixture must match this build
+/// to 1e-12; `JUMPCALC_WRITE_FIXTURES=1` rewrites it.
+#[test]
+fn native_reference_for_the_wasm_check() {
+    let ac = paper();
+    let so = SweepOptions {
+        pss: PssOptions {
+            alpha_range_deg: ac.alpha_range_deg,
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    let r = sweep(
+        &ac.model,
+        &ac.defaults,
+        &Controls::from_deg(4.0, 0.0, 0.0),
+        &so,
+    )
+    .unwrap();
+    let j = &r.critical.jumps[0];
+    let got = [
+        j.control_deg,
+        j.basic_at_fold.p_radps,
+        j.basic_at_fold.alpha_deg,
+        j.basic_at_fold.beta_deg,
+    ];
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/fixtures/native/fold-de4.json");
+    let text = format!(
+        "{{\n  \"what\": \"paper-fighter sweep de = 4 deg, defaults: critical.jumps[0] (tests/branch.rs native_reference_for_the_wasm_check)\",\n  \"control_deg\": {:e},\n  \"p_radps\": {:e},\n  \"alpha_deg\": {:e},\n  \"beta_deg\": {:e}\n}}\n",
+        got[0], got[1], got[2], got[3]
+    );
+    if std::env::var("JUMPCALC_WRITE_FIXTURES").is_ok() {
+        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+        std::fs::write(&path, &text).unwrap();
+    }
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&path).expect("fixture")).unwrap();
+    for (k, x) in ["control_deg", "p_radps", "alpha_deg", "beta_deg"]
+        .iter()
+        .zip(got)
+    {
+        let want = v[k].as_f64().unwrap();
+        assert!(
+            (x - want).abs() <= 1e-12 * (1.0 + want.abs()),
+            "{k}: native {x:e}, fixture {want:e} (rewrite with JUMPCALC_WRITE_FIXTURES=1)"
+        );
+    }
+}

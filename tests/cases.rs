@@ -102,14 +102,14 @@ const EXPECTED: &[(&str, &str, Verdict, &str)] = &[
     (
         "negative-g",
         "threshold-constant",
-        A,
-        "sim.rs: no jump at 20, jump at 22 (here 21)",
+        C,
+        "sim.rs: no jump at 20, jump at 22 (here 21: one scan step late is close)",
     ),
     (
         "negative-g",
         "threshold-varying",
-        A,
-        "sim.rs: no jump at 22, jump at 24 (here 23)",
+        C,
+        "sim.rs: no jump at 22, jump at 24 (here 23: one scan step late)",
     ),
     ("negative-g", "threshold-order", A, "sim.rs: varying later"),
     ("positive-g", "trim", A, "paper.rs"),
@@ -147,14 +147,14 @@ const EXPECTED: &[(&str, &str, Verdict, &str)] = &[
     (
         "positive-g",
         "threshold-constant",
-        A,
-        "jump from 5 (paper about 4)",
+        C,
+        "jump from 5 (paper about 4: one scan step late)",
     ),
     (
         "positive-g",
         "threshold-varying",
-        A,
-        "jump from 7 (paper about 6)",
+        C,
+        "jump from 7 (paper about 6: one scan step late)",
     ),
     ("positive-g", "threshold-order", A, "varying later"),
     ("positive-g", "slower-varying", A, "varying jumps later"),
@@ -370,4 +370,52 @@ fn cli_cases_table_json_and_errors() {
         assert_eq!(code, 2, "{bad:?}: {out}");
         assert!(err.starts_with("jumpcalc: "), "{err}");
     }
+}
+
+/// Issue 24 item 3: every statement says whether the default aircraft was
+/// fitted to it; the time histories, the 2.1-g thresholds and the Fig. 6-9
+/// runs are out of sample, the sweep statements of version 2's objective are
+/// fit targets.
+#[test]
+fn statements_say_whether_they_were_fit_targets() {
+    use jumpcalc::cases::FitRole;
+    let r = default_report();
+    let role = |c: &str, s: &str| {
+        case(r, c)
+            .statements
+            .iter()
+            .find(|x| x.id == s)
+            .unwrap_or_else(|| panic!("{c}/{s}"))
+            .fit
+    };
+    assert_eq!(role("one-g", "trim"), FitRole::Constructed);
+    assert_eq!(role("negative-g", "fold"), FitRole::FitTarget);
+    assert_eq!(role("positive-g", "roll-reversal"), FitRole::FitTarget);
+    assert_eq!(
+        role("negative-g", "threshold-constant"),
+        FitRole::Version1Target
+    );
+    for (c, s) in [
+        ("one-g", "fig6-da15"),
+        ("negative-g", "fig7-jump-time"),
+        ("negative-g", "fig8"),
+        ("positive-g", "fig9-da6"),
+        ("positive-g", "threshold-varying"),
+        ("positive-g", "slower-varying"),
+    ] {
+        assert_eq!(role(c, s), FitRole::OutOfSample, "{c}/{s}");
+    }
+    let mut out = (0, 0);
+    for c in &r.cases {
+        for s in c
+            .statements
+            .iter()
+            .filter(|s| s.fit == FitRole::OutOfSample)
+        {
+            out.0 += 1;
+            out.1 += usize::from(s.verdict == Verdict::Agrees);
+        }
+    }
+    println!("out of sample: {} statements, {} agree", out.0, out.1);
+    assert!(out.0 >= 12, "{out:?}");
 }

@@ -220,7 +220,7 @@ fn basic_reaches(m: &Model, mo: &ModelOptions, p: PssOptions, de: f64, da: f64) 
 }
 
 #[test]
-fn linear_aero_boundary_matches_brute_force_bisection_on_existence() {
+fn linear_aero_boundary_matches_a_bisection_on_sweep_existence() {
     let m = linear_model();
     let mo = ModelOptions {
         kinematics: Kinematics::SmallAngle,
@@ -240,7 +240,10 @@ fn linear_aero_boundary_matches_brute_force_bisection_on_existence() {
     for de in des {
         let on = basic_fold_on_curves(&env, de);
         assert_eq!(on.len(), 1, "de {de}: {on:?} rows {:?}", env.rows);
-        // brute force: bisection on the existence of the basic solution
+        // bisection on the existence of the basic solution in whole sweeps: a
+        // consistency check of the map's fold curve (continued in two
+        // controls) against `sweep`'s one-control fold, not an independent
+        // brute force (both rest on the same continuation and PSS search)
         let (mut lo, mut hi) = (on[0] - 0.05, on[0] + 0.05);
         assert!(basic_reaches(&m, &mo, p, de, lo));
         assert!(!basic_reaches(&m, &mo, p, de, hi));

@@ -346,6 +346,20 @@ fn pss_preset() {
     // Each execution is a full PSS search (tens of ms in debug): few of them.
     let extra = random_inputs("pss_preset", 4, 48);
     smoke("pss_preset", pss_preset::run, None, &extra, F64_TOKENS, 100);
+    solver_reached("pss_preset", &pss_preset::REACHED, 20);
+}
+
+/// The inputs that reached the solver and the PSS whose residuals were
+/// checked, printed; at least `min` inputs must reach it (else the target
+/// tests only the option decoders).
+fn solver_reached(target: &str, reached: &std::sync::atomic::AtomicUsize, min: usize) {
+    use std::sync::atomic::Ordering;
+    let n = reached.load(Ordering::Relaxed);
+    eprintln!(
+        "fuzz smoke {target}: {n} inputs reached find_all; {} PSS residuals checked (all solver targets so far)",
+        common::CHECKED.load(Ordering::Relaxed)
+    );
+    assert!(n >= min, "{target}: only {n} inputs reached find_all");
 }
 
 #[test]
@@ -359,4 +373,5 @@ fn pss_const_model() {
         F64_TOKENS,
         100,
     );
+    solver_reached("pss_const_model", &pss_const_model::REACHED, 20);
 }

@@ -226,7 +226,10 @@ fn fmt(x: &State5) -> String {
 }
 
 /// Largest |equation| / (sum of |terms| + 1e-300) of the five PSS equations,
-/// recomputed from the model (independent of the solver's own residual).
+/// recomputed here with the model's `pss_residual_with_scale` (plain curve
+/// evaluation, no floor). It checks the number the solver reports, not the
+/// equations themselves: the solver's residual is built on the same function
+/// (`pss::solve::residuals_at` calls `pss_residual_at`).
 fn recomputed_residual(m: &Model, o: &ModelOptions, x: &State5, u: &Controls) -> f64 {
     let (f, s) = pss_residual_with_scale(m, o, x, u);
     (0..5)

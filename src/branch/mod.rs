@@ -229,7 +229,25 @@ pub fn sweep(
         Some(k) => sets[k].clone(),
         None => pss::find_all_in(&scan, model, mopts, &pb.controls(0.0), &so.pss)?.states,
     };
-    let basic_seed = basic_of(&pb, &zero_set).map(|p| Problem::pack(&p.state, 0.0));
+    let basic = basic_of(&pb, &zero_set);
+    if pss::solve::is_mirror_symmetric(model, &pb.controls(0.0)) {
+        let at = format!("{} = 0", swept_name(so.swept));
+        match basic {
+            None => warnings.push(format!(
+                "no symmetric trim (p = r = beta = 0) at {at} in alpha [{}, {}] deg: no curve is \
+                 the basic solution and no jump is reported",
+                so.pss.alpha_range_deg.0, so.pss.alpha_range_deg.1
+            )),
+            Some(b) if b.stability != Stability::Stable => warnings.push(format!(
+                "the trim at {at} (alpha = {:.2} deg) is unstable ({:?}): the basic solution \
+                 starts at an unstable trim",
+                b.state.alpha / DEG,
+                b.stability
+            )),
+            Some(_) => {}
+        }
+    }
+    let basic_seed = basic.map(|p| Problem::pack(&p.state, 0.0));
 
     let mut paths: Vec<(Path, bool)> = Vec::new();
     let mut covered: Vec<Vec<bool>> = sets.iter().map(|s| vec![false; s.len()]).collect();
@@ -249,6 +267,11 @@ pub fn sweep(
                         p.points.last().map(|y| y[5] / DEG).unwrap_or(f64::NAN),
                         p.end
                     ));
+                }
+                if let Some(w) = limit_warning(so, p) {
+                    if !warnings.contains(&w) {
+                        warnings.push(w);
+                    }
                 }
             }
             if fwd.end == continuation::PathEnd::Closed {
@@ -297,13 +320,56 @@ pub fn sweep(
     })
 }
 
+/// A curve that ends on the roll-rate bound or an end of the alpha range goes
+/// on beyond it (the PSS are only cut off there): say so, with the option
+/// that moves the bound.
+fn limit_warning(so: &SweepOptions, p: &continuation::Path) -> Option<String> {
+    let y = p.points.last()?;
+    let at = format!(
+        "{} = {:.2} deg (p = {:.3} rad/s, alpha = {:.2} deg)",
+        swept_name(so.swept),
+        y[5] / DEG,
+        y[4],
+        y[2] / DEG
+    );
+    match p.end {
+        continuation::PathEnd::RollRateLimit => Some(format!(
+            "a curve leaves the roll-rate bound |p| = {} rad/s at {at} and is not drawn beyond it \
+             (raise the bound: option p_max_radps, CLI --p-max)",
+            so.pss.p_max_radps
+        )),
+        continuation::PathEnd::AlphaLimit => Some(format!(
+            "a curve leaves the alpha range [{}, {}] deg at {at} and is not drawn beyond it \
+             (widen it: option alpha_range_deg, CLI --alpha-min / --alpha-max)",
+            so.pss.alpha_range_deg.0, so.pss.alpha_range_deg.1
+        )),
+        _ => None,
+    }
+}
+
 /// The basic solution among the PSS at zero swept control: stable preferred,
 /// then the smallest |p| (the paper's curve 1 starts at p = 0, da = 0). The
 /// two members of a mirror pair tie up to rounding; then the one that rolls
 /// with the swept control (|p| grows as it increases along the curve) is
 /// taken, and if that does not decide, the one with p > 0: the choice never
 /// depends on the last bits.
+///
+/// When the controls at zero swept control are mirror symmetric (no lateral
+/// control acts there), the basic solution is the branch from the trim: only a
+/// symmetric trim p = r = beta = 0 can start it (stable preferred, then the
+/// smallest |alpha|). With no trim there is no basic solution (None), even if
+/// autorotations exist; [`sweep`] says so in its warnings.
 pub fn basic_of<'s>(pb: &Problem, states: &'s [pss::Pss]) -> Option<&'s pss::Pss> {
+    if pss::solve::is_mirror_symmetric(pb.model, &pb.controls(0.0)) {
+        return states
+            .iter()
+            .filter(|s| is_symmetric_trim(&s.state))
+            .min_by(|a, b| {
+                (a.stability != Stability::Stable)
+                    .cmp(&(b.stability != Stability::Stable))
+                    .then(a.state.alpha.abs().total_cmp(&b.state.alpha.abs()))
+            });
+    }
     let key = |s: &pss::Pss| (s.stability != Stability::Stable, s.state.p.abs());
     let best = states
         .iter()
@@ -325,6 +391,11 @@ pub fn basic_of<'s>(pb: &Problem, states: &'s [pss::Pss]) -> Option<&'s pss::Pss
         .map(|s| (rolls_with(s), s))
         .max_by(|a, b| a.0.cmp(&b.0).then(a.1.state.p.total_cmp(&b.1.state.p)))
         .map(|(_, s)| s)
+}
+
+/// p = r = beta = 0 (to rounding): a symmetric (longitudinal) trim.
+fn is_symmetric_trim(x: &crate::model::State5) -> bool {
+    x.p.abs() < 1e-9 && x.r.abs() < 1e-9 && x.beta.abs() < 1e-9
 }
 
 pub(crate) fn swept_name(s: Swept) -> &'static str {

@@ -252,6 +252,8 @@ pub struct StatementResult {
     /// The rule and the tolerance behind the verdict.
     pub detail: String,
     pub check: Check,
+    /// Whether the default aircraft was fitted to this statement ([`super::fit_role`]).
+    pub fit: super::FitRole,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Default)]
@@ -709,6 +711,7 @@ pub fn run(case: &Case, ac: &Aircraft) -> Result<CaseRun> {
                     format!("{detail}; tolerance: {}", st.tolerance)
                 },
                 check: st.check.clone(),
+                fit: super::fit_role(case.id, st.id),
             }
         })
         .collect();

@@ -276,6 +276,60 @@ fn trim_statement(figure: &'static str, paper: &'static str, alpha: f64) -> Stat
     }
 }
 
+/// Threshold tolerance: below the 1-deg step of the scans, so that a
+/// threshold one scan step from the paper's is "close", not "agrees".
+const THRESHOLD_TOL_DEG: f64 = 0.5;
+
+/// How a statement relates to the fitting of the default aircraft (the
+/// reconstructed paper fighter, `data/paper_fighter/README.md`): a reader
+/// sees which agreements are out-of-sample evidence.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FitRole {
+    /// True by construction: the longitudinal tables were solved for the three trims.
+    Constructed,
+    /// A term of the objective version 2 was fitted to (`examples/fit_paper_fighter.rs`,
+    /// with jumpcalc's own sweep).
+    FitTarget,
+    /// Among the targets version 1, the starting point of version 2, was tuned to
+    /// (another solver); not in version 2's objective.
+    Version1Target,
+    /// Used by neither fit: out-of-sample evidence.
+    OutOfSample,
+}
+
+impl FitRole {
+    /// Short label for tables.
+    pub fn label(self) -> &'static str {
+        match self {
+            FitRole::Constructed => "built",
+            FitRole::FitTarget => "fit",
+            FitRole::Version1Target => "fit v1",
+            FitRole::OutOfSample => "-",
+        }
+    }
+}
+
+/// The role of statement `statement_id` of case `case_id` in the fitting of
+/// the default aircraft (see [`FitRole`]; the objective terms are listed in
+/// `examples/fit_paper_fighter.rs`, the version-1 targets in the data README).
+pub fn fit_role(case_id: &str, statement_id: &str) -> FitRole {
+    match (case_id, statement_id) {
+        (_, "trim") => FitRole::Constructed,
+        ("one-g", "five-pss" | "only-basic-stable" | "no-jump")
+        | (
+            "negative-g",
+            "counts" | "only-basic-stable" | "fold" | "destination" | "one-stable-beyond",
+        )
+        | ("positive-g", "roll-reversal" | "fold" | "nothing-stable-beyond") => FitRole::FitTarget,
+        ("one-g", "far-apart")
+        | ("negative-g", "threshold-constant" | "threshold-varying" | "threshold-order") => {
+            FitRole::Version1Target
+        }
+        _ => FitRole::OutOfSample,
+    }
+}
+
 fn threshold_statements(
     figure: &'static str,
     constant: (&'static str, f64),
@@ -289,9 +343,9 @@ fn threshold_statements(
             check: Check::Threshold {
                 scan: "constant-gravity",
                 da_deg: constant.1,
-                tol_deg: FOLD_TOL_DEG,
+                tol_deg: THRESHOLD_TOL_DEG,
             },
-            tolerance: "threshold within 1.5 deg (scan step 1 deg); close: a threshold elsewhere",
+            tolerance: "threshold within 0.5 deg (scan step 1 deg, so one step late is close); close: a threshold elsewhere",
         },
         Statement {
             id: "threshold-varying",
@@ -300,9 +354,9 @@ fn threshold_statements(
             check: Check::Threshold {
                 scan: "varying-gravity",
                 da_deg: varying.1,
-                tol_deg: FOLD_TOL_DEG,
+                tol_deg: THRESHOLD_TOL_DEG,
             },
-            tolerance: "threshold within 1.5 deg (scan step 1 deg); close: a threshold elsewhere",
+            tolerance: "threshold within 0.5 deg (scan step 1 deg, so one step late is close); close: a threshold elsewhere",
         },
         Statement {
             id: "threshold-order",

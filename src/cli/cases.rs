@@ -142,21 +142,22 @@ fn text_case(s: &mut String, c: &CaseReport) {
     }
     let _ = writeln!(
         s,
-        "{:<10} {:<22} {:<13} computed / paper",
-        "verdict", "statement", "figure"
+        "{:<10} {:<7} {:<22} {:<13} computed / paper",
+        "verdict", "fit", "statement", "figure"
     );
     for st in &c.statements {
         let _ = writeln!(
             s,
-            "{:<10} {:<22} {:<13} {}",
+            "{:<10} {:<7} {:<22} {:<13} {}",
             mark(st.verdict),
+            st.fit.label(),
             st.id,
             st.figure,
             st.computed
         );
-        let _ = writeln!(s, "{:47}paper: \"{}\"", "", st.paper);
+        let _ = writeln!(s, "{:55}paper: \"{}\"", "", st.paper);
         if st.verdict != Verdict::Agrees {
-            let _ = writeln!(s, "{:47}{}", "", st.detail);
+            let _ = writeln!(s, "{:55}{}", "", st.detail);
         }
     }
     for e in &c.errors {

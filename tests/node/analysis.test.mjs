@@ -170,3 +170,14 @@ test("the page's chunked map job (www/js/jobs.js) gives the same map as one call
   const plain = JOBS.envelope(paper, { ...args, grid_counts: false }, () => {});
   assert.deepEqual(plain, paper.envelope({ ...args, grid_counts: false }));
 });
+
+test("wasm against native: the jump at de = 4 deg equals the native build's within 1e-9", async () => {
+  // tests/fixtures/native/fold-de4.json is pinned to the native build by
+  // tests/branch.rs (native_reference_for_the_wasm_check) to 1e-12
+  const want = JSON.parse(await repoText("tests/fixtures/native/fold-de4.json"));
+  const j = paper.sweep({ de_deg: 4 }).critical.jumps[0];
+  near(j.control_deg, want.control_deg, 1e-9, "control_deg");
+  near(j.basic_at_fold.p_radps, want.p_radps, 1e-9, "p_radps");
+  near(j.basic_at_fold.alpha_deg, want.alpha_deg, 1e-9, "alpha_deg");
+  near(j.basic_at_fold.beta_deg, want.beta_deg, 1e-9, "beta_deg");
+});

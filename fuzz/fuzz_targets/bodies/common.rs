@@ -8,8 +8,12 @@
 
 #![allow(dead_code)]
 
-use jumpcalc::model::{Controls, Gravity, Kinematics, ModelOptions};
-use jumpcalc::pss::{PssOptions, StabilityOptions};
+use jumpcalc::model::{Controls, Gravity, Kinematics, Model, ModelOptions};
+use jumpcalc::pss::{PssOptions, PssSet, StabilityOptions};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// PSS whose residual `check_set` recomputed (all solver targets).
+pub static CHECKED: AtomicUsize = AtomicUsize::new(0);
 
 /// The unread rest of a fuzz input.
 pub struct Input<'a> {
@@ -135,4 +139,33 @@ pub fn pss_options(u: &mut Input, default_range: (f64, f64)) -> PssOptions {
         };
     }
     po
+}
+
+/// Every PSS `find_all` returns: finite, its reported scaled residual below
+/// the tolerance it was asked for, and the residual recomputed from the model
+/// (`jumpcalc::pss::solve::scaled_residual`, plain curve evaluation instead of
+/// the search's fast tables) the same to within a factor 2 (1e-9 with the
+/// default tolerance). A failure panics: a finding.
+pub fn check_set(model: &Model, mopts: &ModelOptions, u: &Controls, po: &PssOptions, set: &PssSet) {
+    for s in &set.states {
+        let x = s.state;
+        assert!(
+            x.to_array().iter().all(|v| v.is_finite()),
+            "non-finite PSS {x:?}"
+        );
+        assert!(
+            s.residual < po.residual_tol,
+            "reported residual {} >= tolerance {} at {x:?}",
+            s.residual,
+            po.residual_tol
+        );
+        let r = jumpcalc::pss::solve::scaled_residual(model, mopts, &x, u);
+        assert!(
+            r < 2.0 * po.residual_tol,
+            "recomputed residual {r} (reported {}) >= 2 x tolerance {} at {x:?}",
+            s.residual,
+            po.residual_tol
+        );
+        CHECKED.fetch_add(1, Ordering::Relaxed);
+    }
 }

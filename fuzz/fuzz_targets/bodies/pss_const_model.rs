@@ -2,11 +2,16 @@
 //! (`jumpcalc::pss::find_all`) on random constant-derivative models: every
 //! derivative, J factor and g/V typical, scaled, uniform in +-50 or any finite
 //! f64 within 1e4 (see `value`), with arbitrary finite controls, model options
-//! and valid PSS options. Errors are fine; only a panic is a finding.
+//! and valid PSS options. Errors are fine; a panic is a finding, and so is a returned PSS
+//! whose residual fails the solver's tolerance (`common::check_set`).
 
 use crate::common::{self, Input};
 use jumpcalc::model::{AlphaDerivs, BetaDerivs, Curve, Model, PitchDerivs, RollDerivs, YawDerivs};
 use jumpcalc::pss::find_all;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// Inputs that reached `find_all` (valid options): counted by the smoke test.
+pub static REACHED: AtomicUsize = AtomicUsize::new(0);
 
 /// Typical values (midpoints of the plausible ranges of tests/properties.rs),
 /// in the order jx, jy, jz, g/V, then the curves as in `Model`.
@@ -91,5 +96,8 @@ pub fn run(data: &[u8]) {
     if po.validate().is_err() {
         return;
     }
-    let _ = find_all(&model, &mopts, &controls, &po);
+    REACHED.fetch_add(1, Ordering::Relaxed);
+    if let Ok(set) = find_all(&model, &mopts, &controls, &po) {
+        common::check_set(&model, &mopts, &controls, &po, &set);
+    }
 }

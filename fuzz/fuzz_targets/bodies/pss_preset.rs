@@ -1,10 +1,15 @@
 //! Body of the `pss_preset` target: the PSS search (`jumpcalc::pss::find_all`)
 //! on the paper-fighter preset, built once, with arbitrary finite controls
 //! within +-90 deg, arbitrary model options and arbitrary PSS options that
-//! pass `validate()`. Errors are fine; only a panic is a finding.
+//! pass `validate()`. Errors are fine; a panic is a finding, and so is a returned PSS
+//! whose residual fails the solver's tolerance (`common::check_set`).
 
 use crate::common::{self, Input};
 use jumpcalc::pss::find_all;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// Inputs that reached `find_all` (valid options): counted by the smoke test.
+pub static REACHED: AtomicUsize = AtomicUsize::new(0);
 use jumpcalc::Aircraft;
 use std::sync::OnceLock;
 
@@ -29,5 +34,8 @@ pub fn run(data: &[u8]) {
     if po.validate().is_err() {
         return;
     }
-    let _ = find_all(&a.model, &mopts, &controls, &po);
+    REACHED.fetch_add(1, Ordering::Relaxed);
+    if let Ok(set) = find_all(&a.model, &mopts, &controls, &po) {
+        common::check_set(&a.model, &mopts, &controls, &po, &set);
+    }
 }

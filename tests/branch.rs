@@ -453,36 +453,34 @@ fn every_stability_change_of_a_densely_sampled_curve_is_reported() {
 }
 
 #[test]
-fn a_mirror_pair_basic_solution_is_the_member_that_rolls_with_the_aileron() {
-    // F-16 at de = 5 and 10 deg: no PSS is stable at da = 0 and the smallest
-    // |p| is a mirror pair, equal up to rounding. The basic curve starts from
-    // the member whose roll rate grows with the aileron (the other leaves the
-    // alpha range within a fraction of a degree and is no jump).
+fn without_a_symmetric_trim_there_is_no_basic_solution() {
+    // F-16 at de = 5 and 10 deg: no symmetric trim (p = r = beta = 0) in the
+    // alpha range, only autorotating mirror pairs. Issue 24 item 5: no curve
+    // is labelled basic (it once was the member of the pair that rolls with
+    // the aileron, and a jump was reported from it), no jump is reported, and
+    // the sweep says why.
     let f16 = jumpcalc::parse_aircraft(jumpcalc::presets::preset("f16").unwrap()).unwrap();
     for qr in [false, true] {
         let (mo, so) = options(&f16, qr);
         for de in [5.0, 10.0] {
             let r = sweep(&f16.model, &mo, &Controls::from_deg(de, 0.0, 0.0), &so).unwrap();
-            let basic = r.branches.iter().find(|b| b.basic).expect("a basic curve");
-            let (a, b) = (
-                &basic.points[0],
-                &basic.points[basic.points.len().min(3) - 1],
+            let at0 =
+                find_all(&f16.model, &mo, &Controls::from_deg(de, 0.0, 0.0), &so.pss).unwrap();
+            assert!(
+                at0.states.iter().all(|s| s.state.p.abs() > 1e-3),
+                "qr {qr} de {de}: a trim exists after all"
+            );
+            assert!(!at0.states.is_empty(), "qr {qr} de {de}: no PSS at all");
+            assert!(r.branches.iter().all(|b| !b.basic), "qr {qr} de {de}");
+            assert!(
+                r.critical.jumps.is_empty(),
+                "qr {qr} de {de}: {:?}",
+                r.critical.jumps
             );
             assert!(
-                a.control_deg.abs() < 1e-12 && a.state.p.abs() > 0.1,
-                "qr {qr} de {de}"
-            );
-            assert!(
-                b.state.p.abs() > a.state.p.abs() && b.control_deg > 0.0,
-                "qr {qr} de {de}: p {} at da 0 -> {} at da {}",
-                a.state.p,
-                b.state.p,
-                b.control_deg
-            );
-            assert!(basic.control_range_deg().1 > 20.0, "qr {qr} de {de}");
-            assert!(
-                r.critical.jumps.iter().all(|j| j.control_deg > 1.0),
-                "qr {qr} de {de}"
+                r.warnings.iter().any(|w| w.contains("no symmetric trim")),
+                "qr {qr} de {de}: {:?}",
+                r.warnings
             );
         }
     }

@@ -431,3 +431,38 @@ fn dense_aileron_sweep() {
     }
     report("dense aileron sweep", &t);
 }
+
+/// Issue 24 item 6: the paper cases count PSS on the traced curves
+/// (`cases::curve_counts`), which bypasses `find_all`; here `find_all`'s own
+/// set at every seed aileron of the three case sweeps must have the same
+/// count (the dense aileron sweep above checks those sets against the brute
+/// force at the same elevators).
+#[test]
+fn paper_cases_find_all_sets_equal_the_traced_counts() {
+    let ac = preset("paper-fighter");
+    let mut seeds = 0;
+    for id in jumpcalc::cases::CASE_IDS {
+        let case = jumpcalc::cases::by_id(id).expect("case");
+        let run = jumpcalc::cases::run(&case, &ac).expect("run");
+        let sw = run.sweep.as_ref().expect("sweep");
+        for c in jumpcalc::cases::curve_counts(sw) {
+            // an aileron where a curve ends at a fold exactly is counted
+            // without that curve; the set may hold its (double) point
+            let at_fold = sw
+                .critical
+                .folds
+                .iter()
+                .any(|f| (f.control_deg - c.da_deg).abs() < 1e-6);
+            if !at_fold {
+                assert_eq!(
+                    c.find_all_count, c.count,
+                    "{id} da = {}: find_all {} PSS, traced curves {} ({:?})",
+                    c.da_deg, c.find_all_count, c.count, c.members
+                );
+            }
+            seeds += 1;
+        }
+    }
+    println!("{seeds} seed ailerons, find_all = traced counts");
+    assert!(seeds > 150);
+}

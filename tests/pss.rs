@@ -422,7 +422,6 @@ fn mirror_symmetry_and_symmetric_trim() {
 ///   de = +4, da = 1e-4: alpha = 0.846243194344122 rad (48.486163 deg),
 ///     p = -1.500877903710795, q = -0.040113913063915, r = -1.702740185527183,
 ///     beta = 0.086097163498786
-/// Un-ignore when fixed: it is meant to run by default.
 #[test]
 fn tiny_aileron_splits_mirror_pairs() {
     let mut t = Tally::default();

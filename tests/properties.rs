@@ -16,9 +16,10 @@
 //!   infinity anywhere in the output.
 //!
 //! Run: `cargo test --test properties` (28 cases per property; a few seconds
-//! in debug). On failure proptest prints the minimal input and records the
-//! seed in `tests/properties.proptest-regressions`. A larger run:
-//! `PROPTEST_CASES=1000 cargo test --release --test properties`.
+//! in debug); `cargo test --release --test properties` runs 1000 per
+//! property. On failure proptest prints the minimal input and records the
+//! seed in `tests/properties.proptest-regressions`. Any count:
+//! `PROPTEST_CASES=N cargo test --release --test properties`.
 
 use jumpcalc::model::equations::pss_residual_with_scale;
 use jumpcalc::model::{
@@ -28,8 +29,11 @@ use jumpcalc::model::{
 use jumpcalc::pss::{find_all, PssOptions, PssSet};
 use proptest::prelude::*;
 
-/// Cases per property unless PROPTEST_CASES says otherwise.
-const CASES: u32 = 28;
+/// Cases per property unless PROPTEST_CASES says otherwise: 28 in a debug
+/// build (the quick run of `cargo test`), 1000 in release, where the manual
+/// large runs found the solver misses recorded in
+/// `tests/properties.proptest-regressions` (issue 24 item 6).
+const CASES: u32 = if cfg!(debug_assertions) { 28 } else { 1000 };
 
 fn config() -> ProptestConfig {
     let cases = std::env::var("PROPTEST_CASES")

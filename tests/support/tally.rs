@@ -44,7 +44,7 @@ pub struct Tally {
 }
 
 /// Compare brute force and solver at one setting; failures go into `t`.
-#[allow(clippy::too_many_arguments)]
+#[allow(clippy::too_many_arguments)] // a test helper: each argument is one column of the report
 pub fn check_setting(
     t: &mut Tally,
     name: &str,

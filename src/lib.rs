@@ -12,6 +12,7 @@ pub mod cases;
 pub mod envelope;
 pub mod error;
 pub mod import;
+pub mod jsbsim;
 pub mod linalg;
 pub mod model;
 pub mod plot;

@@ -113,7 +113,14 @@ fn check_aircraft(file: &JsbsimFile, entry: &Value) -> Result<(f64, f64, f64, us
             .max((mass.weight_lbs - w).abs() / w.abs().max(1e-9))
             .max(rel(&mass.cg_in, &cg, cg_scale))
             .max(rel(&mine, &inertia, scale))
-            .max((mass.ixz() - num(&m["inertia/ixz-slugs_ft2"])).abs() / scale);
+            // JSBSim reports the tensor element J13 (minus the product Ixz).
+            .max((mass.j[0][2] - num(&m["inertia/ixz-slugs_ft2"])).abs() / scale);
+    }
+    if mse > TOL {
+        println!(
+            "mass of {}: weight {} cg {:?} J {:?}; JSBSim {}",
+            file.name, mass.weight_lbs, mass.cg_in, mass.j, cases[0]["mass"]
+        );
     }
     Ok((fe, me, mse, cases.len()))
 }

@@ -203,9 +203,11 @@ impl JsbsimAero {
             if derived(name, &probe, g).is_some() || Some(i) == clsq || controlled.contains(&i) {
                 continue;
             }
-            let (v, why) = match cond.inputs.iter().find(|(n, _)| n == name) {
-                Some((_, v)) => (*v, "set by the user"),
-                None => input_default(name, air.altitude_ft, g.b_ft),
+            let declared = file.declared.iter().find(|d| d.0 == i).map(|d| d.1);
+            let (v, why) = match (cond.inputs.iter().find(|(n, _)| n == name), declared) {
+                (Some((_, v)), _) => (*v, "set by the user"),
+                (None, Some(v)) => (v, "declared by the file"),
+                (None, None) => input_default(name, air.altitude_ft, g.b_ft),
             };
             base[i] = v;
             notes.push(format!("input {name} = {v} ({why})"));

@@ -101,6 +101,9 @@ impl Op {
     }
 }
 
+/// Marks a table key that is a function's value, not a leaf property.
+pub const FUNC_KEY: usize = 1 << 40;
+
 /// A function body.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Expr {
@@ -215,14 +218,10 @@ fn table(node: &Node, res: &mut dyn Resolver) -> Result<Table> {
     for v in elements(*node).filter(|c| c.tag_name().name() == "independentVar") {
         let text = text_of(&v);
         let (sign, name) = signed_name(&text);
+        // A lookup on a function reads its value (marked by FUNC_KEY).
         let prop = match res.resolve(name) {
             Ref::Prop(i) => i,
-            Ref::Func(_) => {
-                return Err(err_at(
-                    &v,
-                    format!("table lookups on a function (`{name}`) are not supported"),
-                ))
-            }
+            Ref::Func(j) => j | FUNC_KEY,
         };
         let key = Key { prop, sign };
         let slot = match v.attribute("lookup").map(str::trim).unwrap_or("row") {
@@ -272,7 +271,14 @@ impl Expr {
             Expr::Value(v) => *v,
             Expr::Prop { idx, sign } => sign * props.get(*idx).copied().unwrap_or(f64::NAN),
             Expr::Func { idx, sign } => sign * funcs.get(*idx).copied().unwrap_or(f64::NAN),
-            Expr::Table(t) => t.value(&|i| props.get(i).copied().unwrap_or(f64::NAN)),
+            Expr::Table(t) => t.value(&|i| {
+                let v = if i & FUNC_KEY != 0 {
+                    funcs.get(i & !FUNC_KEY)
+                } else {
+                    props.get(i)
+                };
+                v.copied().unwrap_or(f64::NAN)
+            }),
             Expr::Op(op, a) => eval_op(*op, a, props, funcs),
         }
     }
@@ -285,7 +291,11 @@ impl Expr {
             Expr::Func { idx, .. } => f(Ref::Func(*idx)),
             Expr::Table(t) => {
                 for k in [Some(t.row), t.col, t.tab].into_iter().flatten() {
-                    f(Ref::Prop(k.prop));
+                    if k.prop & FUNC_KEY != 0 {
+                        f(Ref::Func(k.prop & !FUNC_KEY));
+                    } else {
+                        f(Ref::Prop(k.prop));
+                    }
                 }
             }
             Expr::Op(_, a) => a.iter().for_each(|e| e.visit_refs(f)),

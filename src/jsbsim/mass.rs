@@ -23,6 +23,9 @@ pub struct PointMass {
     pub name: String,
     pub weight_lbs: f64,
     pub loc_in: [f64; 3],
+    /// The mass's own inertia about its centre (diagonal, slug ft^2): a
+    /// pointmass `<form>` or a tank's radius, as JSBSim computes them.
+    pub own_inertia: [f64; 3],
 }
 
 /// Mass properties as loaded.
@@ -93,6 +96,35 @@ fn point_mass(node: Node, weight_tag: &str) -> Result<PointMass> {
         name: node.attribute("name").unwrap_or("").to_string(),
         weight_lbs,
         loc_in: location(loc)?,
+        own_inertia: [0.0; 3],
+    })
+}
+
+/// `FGMassBalance::PointMass::CalculateShapeInertia`.
+fn shape_inertia(node: Node, weight_lbs: f64) -> Result<[f64; 3]> {
+    let Some(form) = child(node, "form") else {
+        return Ok([0.0; 3]);
+    };
+    let r = child_value(form, "radius", Quantity::Length)?.unwrap_or(0.0);
+    let l = child_value(form, "length", Quantity::Length)?.unwrap_or(0.0);
+    let m = weight_lbs * LBTOSLUG;
+    Ok(match form.attribute("shape").unwrap_or("") {
+        "tube" => {
+            let t = m / 12.0 * (6.0 * r * r + l * l);
+            [m * r * r, t, t]
+        }
+        "cylinder" => {
+            let t = m / 12.0 * (3.0 * r * r + l * l);
+            [m / 2.0 * r * r, t, t]
+        }
+        "sphere" => [m / 3.0 * r * r * 2.0; 3],
+        "ball" => [m / 5.0 * r * r * 2.0; 3],
+        other => {
+            return Err(err_at(
+                &form,
+                format!("pointmass shape \"{other}\" is not tube, cylinder, sphere or ball"),
+            ))
+        }
     })
 }
 
@@ -119,7 +151,11 @@ pub fn parse_mass(node: Node, propulsion: Option<Node>) -> Result<MassBalance> {
     for c in elements(node) {
         match c.tag_name().name() {
             "location" if c.attribute("name") == Some("CG") => empty_cg = Some(location(c)?),
-            "pointmass" => point_masses.push(point_mass(c, "weight")?),
+            "pointmass" => {
+                let mut pm = point_mass(c, "weight")?;
+                pm.own_inertia = shape_inertia(c, pm.weight_lbs)?;
+                point_masses.push(pm);
+            }
             _ => {}
         }
     }
@@ -130,6 +166,22 @@ pub fn parse_mass(node: Node, propulsion: Option<Node>) -> Result<MassBalance> {
         for t in elements(p).filter(|c| c.tag_name().name() == "tank") {
             let mut pm = point_mass(t, "contents")?;
             pm.name = format!("tank {}", tanks.len());
+            if child(t, "grain_config").is_some() {
+                return Err(err_at(
+                    &t,
+                    "solid-propellant tanks (<grain_config>) are not supported",
+                ));
+            }
+            // FGTank::CalculateInertias, liquid: a sphere of the tank's radius (inches).
+            let radius_in = child_value(t, "radius", Quantity::Location)?.unwrap_or(0.0);
+            let factor = match child(t, "inertia_factor") {
+                Some(f) => super::xml::number_of(&f)?,
+                None => 1.0,
+            };
+            if radius_in > 0.0 {
+                let i = pm.weight_lbs * LBTOSLUG * factor * 0.4 * radius_in * radius_in / 144.0;
+                pm.own_inertia = [i; 3];
+            }
             tanks.push(pm);
         }
     }
@@ -197,6 +249,9 @@ impl MassBalance {
                 LBTOSLUG * m.weight_lbs,
                 structural_to_body(&cg, &m.loc_in),
             );
+            for (k, row) in j.iter_mut().enumerate() {
+                row[k] += m.own_inertia[k];
+            }
         }
         MassState {
             weight_lbs: weight,

@@ -66,6 +66,8 @@ pub struct JsbsimFile {
     pub rp_shift: Option<usize>,
     /// Elements accepted but not evaluated, and why (the loader notes).
     pub notes: Vec<String>,
+    /// Properties the file declares (`<property value="...">`) with their values.
+    pub declared: Vec<(usize, f64)>,
 }
 
 /// Forces and moments of one evaluation.
@@ -121,6 +123,12 @@ pub fn parse(text: &str, file: &str) -> Result<JsbsimFile> {
         ));
     }
     let name = root.attribute("name").unwrap_or("").to_string();
+    if let Some(b) = child(root, "buoyant_forces") {
+        return Err(err_at(
+            &b,
+            "lighter-than-air gas cells add mass, inertia and forces that this reader does not model",
+        ));
+    }
     let metrics = mass::parse_metrics(
         child(root, "metrics").ok_or_else(|| err_at(&root, "no <metrics> section"))?,
     )?;
@@ -140,6 +148,7 @@ pub fn parse(text: &str, file: &str) -> Result<JsbsimFile> {
     // Pass 1: every function's name and node, in JSBSim's order.
     let mut nodes: Vec<(Node, Option<usize>)> = Vec::new(); // (function node, axis slot)
     let mut shift_node = None;
+    let mut declared_nodes = Vec::new();
     let mut force_axes: Option<ForceAxes> = None;
     for c in elements(aero) {
         match c.tag_name().name() {
@@ -181,6 +190,7 @@ pub fn parse(text: &str, file: &str) -> Result<JsbsimFile> {
                 c.tag_name().name(),
                 line_of(&c)
             )),
+            "property" => declared_nodes.push(c),
             "description" | "documentation" => {}
             other => return Err(err_at(&c, format!("<{other}> in <aerodynamics> is not supported"))),
         }
@@ -228,6 +238,18 @@ pub fn parse(text: &str, file: &str) -> Result<JsbsimFile> {
         }
     }
     let rp_shift = shift_node.map(|_| all.len() - 1);
+    let mut declared = Vec::new();
+    for d in declared_nodes {
+        let pname = xml::text_of(&d).trim().to_string();
+        if pname.is_empty() || fmap.contains_key(&pname) {
+            return Err(err_at(&d, format!("`{pname}` cannot be declared here")));
+        }
+        let v = match d.attribute("value") {
+            Some(v) => xml::number(&d, v)?,
+            None => 0.0,
+        };
+        declared.push((props.index(&pname), v));
+    }
     let order = eval_order(&functions)?;
     Ok(JsbsimFile {
         name,
@@ -240,6 +262,7 @@ pub fn parse(text: &str, file: &str) -> Result<JsbsimFile> {
         force_axes,
         rp_shift,
         notes,
+        declared,
     })
 }
 

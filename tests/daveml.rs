@@ -23,7 +23,12 @@ fn shared_files_report() {
         eprintln!("skipped: not present (shared DAVE-ML files)");
         return;
     };
-    for sub in ["Demos/F16_aero.dml", "Models/F-16/F16_aero.dml", "Models/F-16/F16_aero_latdir.dml", "Models/F-16/F16_aero_pitch_moment.dml"] {
+    for sub in [
+        "Demos/F16_aero.dml",
+        "Models/F-16/F16_aero.dml",
+        "Models/F-16/F16_aero_latdir.dml",
+        "Models/F-16/F16_aero_pitch_moment.dml",
+    ] {
         let t = std::fs::read_to_string(dir.join(sub)).unwrap();
         match DaveModel::parse(&t) {
             Ok(m) => eprintln!("{sub}: {}", m.run_checks().summary()),

@@ -5,7 +5,8 @@ use jumpcalc::model::{Gravity, Kinematics, ModelOptions};
 use jumpcalc::pss::PssOptions;
 use jumpcalc::{Aircraft, Error, Result};
 
-/// `--aircraft` is a preset name or a file path (JSON; `.csv` needs `--meta`).
+/// `--aircraft` is a preset name or a file path (JSON; `.csv` needs `--meta`; a model
+/// file `.dml`/`.xml` is imported with the condition and mass options, see `import`).
 pub fn load_aircraft(args: &Args) -> Result<Aircraft> {
     let a = args
         .get("aircraft")
@@ -22,6 +23,16 @@ pub fn load_aircraft(args: &Args) -> Result<Aircraft> {
             ),
         )
     })?;
+    if let Some(red) = super::import::load_reduced(a, &text, args)? {
+        // the self-check and warnings reach the terminal on every command
+        for w in &red.warnings {
+            eprintln!("jumpcalc: WARNING: {w}");
+        }
+        if let Some(n) = red.aircraft.notes.iter().find(|n| n.contains("self-check")) {
+            eprintln!("jumpcalc: {a}: {n}");
+        }
+        return Ok(red.aircraft);
+    }
     if a.to_ascii_lowercase().ends_with(".csv") {
         let meta_path = args.require("meta")?;
         let meta_text = std::fs::read_to_string(meta_path)

@@ -6,6 +6,7 @@ pub mod args;
 mod cases;
 mod common;
 mod envelope;
+mod import;
 mod pss_cmd;
 mod simulate;
 
@@ -27,6 +28,15 @@ USAGE:
   jumpcalc cases    [--aircraft A] [--case one-g|negative-g|positive-g] [--json]
                     (the paper's three cases: each statement, the computed result, a verdict)
   jumpcalc presets
+  jumpcalc import MODEL.dml|MODEL.xml --v-fps V (--h-ft H | --qbar-psf Q) [mass, geometry]
+                  [--de0-deg DEG|trim] [--out aircraft.json] [--json]
+  Model files (DAVE-ML .dml; .xml by its root element) work as --aircraft on every command
+  with the same options: --v-fps --h-ft --qbar-psf --mach, --weight-lb | --mass-slug, --g-fps2,
+  --ixx-slugft2 --iyy-slugft2 --izz-slugft2 [--ixz-slugft2], --s-ft2 --b-ft --cbar-ft (what the
+  file lacks), --de0-deg DEG|trim (elevator of the linearisation, default trim),
+  --theta0 DEG, --alpha-grid-deg FROM:TO:STEP, --name TEXT,
+  --map ROLE=VAR[,ROLE=-VAR] (roles alpha beta p q r alphadot de da dr v mach h cx cy cz cl cm cn),
+  --set VAR=VALUE[,VAR=VALUE] (model inputs such as the F-16's xcg).
 
 A is a file path or a preset name (paper-fighter, f16). Angles and controls in degrees,
 rates in rad/s. Common options: --alpha-min DEG --alpha-max DEG --alpha-step DEG
@@ -47,6 +57,7 @@ pub fn run(argv: &[String]) -> Result<String> {
         "envelope" => envelope::run(rest),
         "sensitivity" => envelope::sensitivity(rest),
         "compare" => envelope::compare(rest),
+        "import" => import::run(rest),
         "presets" => Ok(jumpcalc::presets::preset_names().join("\n") + "\n"),
         "help" | "--help" | "-h" => Ok(USAGE.to_string()),
         other => Err(Error::option(

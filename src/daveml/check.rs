@@ -47,8 +47,7 @@ impl CheckReport {
     /// "N of M check cases reproduced (worst error E against tolerance T)".
     pub fn summary(&self) -> String {
         if self.shots.is_empty() {
-            return "the file has no check cases (checkData): the model is not self-checked"
-                .into();
+            return "the file has no check cases (checkData): the model is not self-checked".into();
         }
         let mut s = format!(
             "{} of {} check cases reproduced (worst error {:.3e} against tolerance {:.1e})",
@@ -72,7 +71,11 @@ impl CheckReport {
         let mut out = Vec::new();
         for (k, s) in self.shots.iter().enumerate() {
             if let Some(e) = &s.error {
-                out.push(format!("check case {} \"{}\" could not run: {e}", k + 1, s.name));
+                out.push(format!(
+                    "check case {} \"{}\" could not run: {e}",
+                    k + 1,
+                    s.name
+                ));
             } else if !s.passed {
                 if let Some((v, want, got, tol)) = &s.worst {
                     out.push(format!(
@@ -95,7 +98,11 @@ impl CheckReport {
                     s.name,
                     s.internal_mismatches.len(),
                     list.join(", "),
-                    if s.internal_mismatches.len() > 4 { ", ..." } else { "" }
+                    if s.internal_mismatches.len() > 4 {
+                        ", ..."
+                    } else {
+                        ""
+                    }
                 ));
             }
         }
@@ -124,7 +131,9 @@ pub fn run(m: &DaveModel) -> CheckReport {
         let bad_input = shot.inputs.iter().find(|s| !m.is_free(s.var));
         if let Some(s) = bad_input {
             let id = m.vars.get(s.var).map_or("?", |v| v.id.as_str());
-            res.error = Some(format!("check input `{id}` is computed by the model, not an input"));
+            res.error = Some(format!(
+                "check input `{id}` is computed by the model, not an input"
+            ));
             rep.shots.push(res);
             continue;
         }
@@ -149,7 +158,11 @@ pub fn run(m: &DaveModel) -> CheckReport {
             let e = (got - o.value).abs();
             let pass = e <= tol;
             ok &= pass;
-            let ratio = if e.is_nan() { f64::INFINITY } else { e / tol.max(f64::MIN_POSITIVE) };
+            let ratio = if e.is_nan() {
+                f64::INFINITY
+            } else {
+                e / tol.max(f64::MIN_POSITIVE)
+            };
             let id = m.vars.get(o.var).map_or(String::new(), |v| v.id.clone());
             if ratio > shot_ratio {
                 shot_ratio = ratio;
@@ -161,7 +174,11 @@ pub fn run(m: &DaveModel) -> CheckReport {
                 rep.worst_tol = tol;
             }
         }
-        let itol = if min_tol.is_finite() { min_tol } else { DEFAULT_TOL };
+        let itol = if min_tol.is_finite() {
+            min_tol
+        } else {
+            DEFAULT_TOL
+        };
         for s in &shot.internals {
             let got = vals.get(s.var).copied().unwrap_or(f64::NAN);
             if (got - s.value).abs() > itol || got.is_nan() {

@@ -205,7 +205,10 @@ fn apply(op: Op, args: &[Expr], vals: &[f64]) -> f64 {
         Op::Power => a.powf(x(1)),
         Op::Root => a.sqrt(),
         Op::Abs => a.abs(),
-        Op::Min => args.iter().map(|e| e.eval(vals)).fold(f64::INFINITY, f64::min),
+        Op::Min => args
+            .iter()
+            .map(|e| e.eval(vals))
+            .fold(f64::INFINITY, f64::min),
         Op::Max => args
             .iter()
             .map(|e| e.eval(vals))
@@ -458,10 +461,7 @@ mod tests {
             eval("<apply><max/><ci>x</ci><ci>y</ci><cn>1</cn></apply>", &v),
             2.0
         );
-        assert_eq!(
-            eval("<cn type=\"e-notation\">1.5<sep/>2</cn>", &v),
-            150.0
-        );
+        assert_eq!(eval("<cn type=\"e-notation\">1.5<sep/>2</cn>", &v), 150.0);
         let at = eval(
             "<apply><csymbol definitionURL=\"http://daveml.org/function_spaces.html#atan2\">atan2</csymbol><cn>1</cn><cn>-1</cn></apply>",
             &v,
@@ -471,7 +471,10 @@ mod tests {
         assert_eq!(eval(pw, &v), 1.0);
         assert_eq!(eval(&format!("<apply>{pw}</apply>"), &[3.0, 0.0]), 2.0);
         assert_eq!(
-            eval("<apply><root/><degree><cn>3</cn></degree><cn>27</cn></apply>", &v),
+            eval(
+                "<apply><root/><degree><cn>3</cn></degree><cn>27</cn></apply>",
+                &v
+            ),
             3.0000000000000004_f64.min(27f64.powf(1.0 / 3.0))
         );
     }

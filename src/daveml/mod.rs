@@ -13,7 +13,7 @@
 //! [`DaveModel::run_checks`] runs every `checkData` static shot. The
 //! aerodynamic wrapper for the PSS reduction is [`aero::DaveAero`].
 
-// pub mod aero;
+pub mod aero;
 mod check;
 pub mod mathml;
 mod read;

@@ -74,7 +74,13 @@ pub fn parse(text: &str) -> Result<DaveModel> {
                 r.push_ungridded(c, id, t)?;
             }
             "fileHeader" | "function" | "checkData" => {}
-            other => return Err(err(&doc, c, format!("unsupported DAVE-ML element `{other}`"))),
+            other => {
+                return Err(err(
+                    &doc,
+                    c,
+                    format!("unsupported DAVE-ML element `{other}`"),
+                ))
+            }
         }
     }
     // pass 2: calculations and functions, which refer to variables and tables
@@ -369,7 +375,13 @@ impl<'a, 'i> Reader<'a, 'i> {
                 }
             }
         }
-        let dep = dep.ok_or_else(|| err(d, n, format!("function `{fname}` has no dependent variable")))?;
+        let dep = dep.ok_or_else(|| {
+            err(
+                d,
+                n,
+                format!("function `{fname}` has no dependent variable"),
+            )
+        })?;
         let t = match (simple_pts, simple_dep, defn) {
             (Some((var, pn, bp, extrap)), Some(data), None) if axes.is_empty() => {
                 table::check_breakpoints(&bp).map_err(|m| err(d, pn, m))?;
@@ -377,12 +389,23 @@ impl<'a, 'i> Reader<'a, 'i> {
                     return Err(err(
                         d,
                         n,
-                        format!("{} independent and {} dependent points", bp.len(), data.len()),
+                        format!(
+                            "{} independent and {} dependent points",
+                            bp.len(),
+                            data.len()
+                        ),
                     ));
                 }
                 let interp = self.interp(pn)?;
                 Table {
-                    axes: vec![Axis { var, bp, interp, extrap, min: None, max: None }],
+                    axes: vec![Axis {
+                        var,
+                        bp,
+                        interp,
+                        extrap,
+                        min: None,
+                        max: None,
+                    }],
                     data,
                 }
             }
@@ -405,7 +428,10 @@ impl<'a, 'i> Reader<'a, 'i> {
             return Err(err(
                 d,
                 n,
-                format!("variable `{}` is computed twice (calculation or another function)", v.id),
+                format!(
+                    "variable `{}` is computed twice (calculation or another function)",
+                    v.id
+                ),
             ));
         }
         v.producer = Producer::Table(self.tables.len());
@@ -486,7 +512,10 @@ impl<'a, 'i> Reader<'a, 'i> {
                     return Err(err(
                         d,
                         *tn,
-                        format!("the table has {} values; its breakpoints make {n}", data.len()),
+                        format!(
+                            "the table has {} values; its breakpoints make {n}",
+                            data.len()
+                        ),
                     ));
                 }
                 Ok(Table { axes, data })
@@ -500,7 +529,12 @@ impl<'a, 'i> Reader<'a, 'i> {
                         return Err(err(
                             d,
                             *tn,
-                            format!("dataPoint {} has {} numbers, expected {}", k + 1, p.len(), nd + 1),
+                            format!(
+                                "dataPoint {} has {} numbers, expected {}",
+                                k + 1,
+                                p.len(),
+                                nd + 1
+                            ),
                         ));
                     }
                     rows.push((p[..nd].to_vec(), p[nd]));
@@ -554,11 +588,17 @@ impl<'a, 'i> Reader<'a, 'i> {
     fn axis(&self, n: Node) -> Result<Axis> {
         let d = self.doc;
         for a in n.attributes() {
-            if !matches!(a.name(), "varID" | "min" | "max" | "extrapolate" | "interpolate") {
+            if !matches!(
+                a.name(),
+                "varID" | "min" | "max" | "extrapolate" | "interpolate"
+            ) {
                 return Err(err(
                     d,
                     n,
-                    format!("unsupported attribute `{}` of <independentVarRef>", a.name()),
+                    format!(
+                        "unsupported attribute `{}` of <independentVarRef>",
+                        a.name()
+                    ),
                 ));
             }
         }

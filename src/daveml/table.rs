@@ -256,7 +256,10 @@ mod tests {
     #[test]
     fn bilinear_clamp_and_extrapolate() {
         let t = Table {
-            axes: vec![axis(0, &[0.0, 1.0], false), axis(1, &[0.0, 10.0, 20.0], false)],
+            axes: vec![
+                axis(0, &[0.0, 1.0], false),
+                axis(1, &[0.0, 10.0, 20.0], false),
+            ],
             data: vec![0.0, 1.0, 2.0, 10.0, 11.0, 12.0],
         };
         assert_eq!(t.eval(&[0.5, 5.0]), 0.5 * 0.5 + 0.5 * 10.5);

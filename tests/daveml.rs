@@ -1,9 +1,13 @@
-//! DAVE-ML reader: the shared NASA files (skipped when absent) and the own fixtures.
+//! DAVE-ML: the shared NASA files (skipped, saying so, when absent), the
+//! reduction of the F-16 model against the F-16 preset, and the own fixtures
+//! in `tests/fixtures/daveml/`.
 
+use jumpcalc::daveml::aero::{DaveAero, DaveOptions};
 use jumpcalc::daveml::DaveModel;
+use jumpcalc::import::{reduce, Condition, Elevator, MassGeometry, ReduceOptions};
 use std::path::PathBuf;
 
-/// `../shared/data/daveml` via JUMPCALC_SHARED, ../shared, /work/shared.
+/// `data/daveml` of the shared folder: JUMPCALC_SHARED, ../shared, /work/shared.
 fn shared_daveml() -> Option<PathBuf> {
     let mut cands = Vec::new();
     if let Ok(s) = std::env::var("JUMPCALC_SHARED") {
@@ -17,33 +21,190 @@ fn shared_daveml() -> Option<PathBuf> {
         .find(|p| p.is_dir())
 }
 
-#[test]
-fn shared_files_report() {
+fn shared_file(rel: &str) -> Option<String> {
     let Some(dir) = shared_daveml() else {
-        eprintln!("skipped: not present (shared DAVE-ML files)");
-        return;
+        eprintln!("skipped: not present (shared DAVE-ML folder data/daveml)");
+        return None;
     };
-    for sub in [
-        "Demos/F16_aero.dml",
-        "Models/F-16/F16_aero.dml",
-        "Models/F-16/F16_aero_latdir.dml",
-        "Models/F-16/F16_aero_pitch_moment.dml",
-    ] {
-        let t = std::fs::read_to_string(dir.join(sub)).unwrap();
-        match DaveModel::parse(&t) {
-            Ok(m) => eprintln!("{sub}: {}", m.run_checks().summary()),
-            Err(e) => eprintln!("{sub}: ERR {e}"),
+    match std::fs::read_to_string(dir.join(rel)) {
+        Ok(t) => Some(t),
+        Err(_) => {
+            eprintln!("skipped: not present ({rel})");
+            None
         }
     }
-    for e in std::fs::read_dir(dir.join("Examples")).unwrap() {
-        let p = e.unwrap().path();
-        let t = std::fs::read_to_string(&p).unwrap();
-        match DaveModel::parse(&t) {
-            Ok(m) => {
-                let r = m.run_checks();
-                eprintln!("{}: {} {:?}", p.display(), r.summary(), r.problems());
+}
+
+/// What each shared file must give: Ok(shots reproduced, shots) or the error kind
+/// and a substring of its message (the files' own defects, see their README).
+fn expected(rel: &str) -> Result<(usize, usize), (&'static str, &'static str)> {
+    match rel {
+        "Demos/F16_aero.dml" => Ok((17, 17)),
+        "Models/F-16/F16_aero.dml" => Err(("XmlError", "line 137")),
+        "Models/F-16/F16_aero_latdir.dml" => Err(("XmlError", "undefined variable `cbar`")),
+        "Models/F-16/F16_aero_pitch_moment.dml" => Err(("XmlError", "`absbeta`")),
+        "Examples/simple_aero.dml" => Ok((0, 0)),
+        "Examples/twoD_table.dml" => Ok((0, 0)),
+        "Examples/tables.dml" => Ok((6, 6)),
+        "Examples/twoD_ungridded.dml" => Ok((4, 4)),
+        "Examples/threeD_ungridded.dml" => Ok((0, 0)),
+        // shot 3 expects quotient(6, 5) = 1.2: MathML's quotient is the integer part (1)
+        "Examples/basic_functions.dml" => Ok((2, 3)),
+        "Examples/switch_logic.dml" => Ok((14, 14)),
+        "Examples/comparison_functions.dml" => Ok((5, 5)),
+        "Examples/unary_and_binary_minus.dml" => Ok((4, 4)),
+        "Examples/limited_variableDef.dml" => Ok((5, 5)),
+        "Examples/alpha_beta_to_alphaT_phi.dml" => Ok((17, 17)),
+        _ => Err(("?", "unlisted file")),
+    }
+}
+
+#[test]
+fn every_shared_file_reproduces_its_check_cases_or_its_documented_defect() {
+    let Some(dir) = shared_daveml() else {
+        eprintln!("skipped: not present (shared DAVE-ML folder data/daveml)");
+        return;
+    };
+    let mut files = vec![
+        "Demos/F16_aero.dml".to_string(),
+        "Models/F-16/F16_aero.dml".to_string(),
+        "Models/F-16/F16_aero_latdir.dml".to_string(),
+        "Models/F-16/F16_aero_pitch_moment.dml".to_string(),
+    ];
+    if let Ok(rd) = std::fs::read_dir(dir.join("Examples")) {
+        let mut ex: Vec<String> = rd
+            .filter_map(|e| e.ok())
+            .map(|e| format!("Examples/{}", e.file_name().to_string_lossy()))
+            .filter(|n| n.ends_with(".dml"))
+            .collect();
+        ex.sort();
+        files.extend(ex);
+    }
+    let mut failures = Vec::new();
+    for rel in &files {
+        let Ok(text) = std::fs::read_to_string(dir.join(rel)) else {
+            eprintln!("skipped: not present ({rel})");
+            continue;
+        };
+        let got = DaveModel::parse(&text).map(|m| {
+            let r = m.run_checks();
+            eprintln!("{rel}: {}", r.summary());
+            for p in r.problems() {
+                eprintln!("    {p}");
             }
-            Err(e) => eprintln!("{}: ERR {e}", p.display()),
+            (r.passed, r.shots.len())
+        });
+        match (expected(rel), &got) {
+            (Ok(want), Ok(g)) if want == *g => {}
+            (Err((kind, sub)), Err(e)) if e.kind() == kind && e.to_string().contains(sub) => {
+                eprintln!("{rel}: {e}");
+            }
+            (want, _) => failures.push(format!("{rel}: expected {want:?}, got {got:?}")),
+        }
+    }
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+/// The F-16 preset's condition and mass (presets/f16.json, DERIVATION.md).
+fn f16_options() -> ReduceOptions {
+    ReduceOptions {
+        condition: Condition {
+            v_fps: 500.0,
+            h_ft: Some(10_000.0),
+            ..Condition::default()
+        },
+        mass: MassGeometry {
+            s_ft2: Some(300.0),
+            weight_lb: Some(25_000.0),
+            g_fps2: Some(32.17),
+            ix_slugft2: Some(9496.0),
+            iy_slugft2: Some(55814.0),
+            iz_slugft2: Some(63100.0),
+            ixz_slugft2: Some(982.0),
+            ..MassGeometry::default()
+        },
+        elevator: Elevator::Trim,
+        ..ReduceOptions::default()
+    }
+}
+
+fn f16_dave() -> Option<DaveAero> {
+    let text = shared_file("Demos/F16_aero.dml")?;
+    let opts = DaveOptions {
+        set: vec![("xcg".into(), 0.35)],
+        file_name: "F16_aero.dml".into(),
+        ..DaveOptions::default()
+    };
+    Some(DaveAero::from_text(&text, &opts).expect("F-16 rev 400 loads"))
+}
+
+#[test]
+fn f16_import_gives_the_presets_coefficients_and_pss_sets() {
+    let Some(dave) = f16_dave() else { return };
+    let red = reduce(&dave, &f16_options()).expect("F-16 reduces");
+    let (a_trim, de_trim) = red.trim_deg.expect("trim");
+    // the preset's trim (DERIVATION.md): alpha 4.476 deg, de -0.565 deg
+    assert!((a_trim - 4.47600704911).abs() < 1e-6, "{a_trim}");
+    assert!((de_trim + 0.565).abs() < 1e-3, "{de_trim}");
+    let preset: serde_json::Value =
+        serde_json::from_str(jumpcalc::presets::preset("f16").expect("f16 preset")).unwrap();
+    let pc = &preset["model"]["coefficients"];
+    let ic = &red.file["model"]["coefficients"];
+    let per_deg = [
+        "CZde", "Cmde", "CYb", "CYda", "CYdr", "Clb", "Clda", "Cldr", "Cnb", "Cnda", "Cndr",
+    ];
+    let n = 12;
+    let mut checked = 0;
+    for (name, iv) in ic.as_object().unwrap() {
+        let ivals: Vec<f64> = iv
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        assert_eq!(ivals.len(), n, "{name}");
+        let pvals: Vec<f64> = match pc.get(name) {
+            None => vec![0.0; n],
+            Some(serde_json::Value::Array(a)) => a.iter().map(|x| x.as_f64().unwrap()).collect(),
+            Some(x) => vec![x.as_f64().unwrap(); n],
+        };
+        // preset: per degree, aileron_sign -1 (Stevens & Lewis' left-roll aileron)
+        let unit = if per_deg.contains(&name.as_str()) {
+            180.0 / std::f64::consts::PI
+        } else {
+            1.0
+        };
+        let sign = if name.ends_with("da") { -1.0 } else { 1.0 };
+        for k in 0..n {
+            let want = pvals[k] * unit * sign;
+            let got = ivals[k];
+            // the preset's numbers were printed with 12 significant digits
+            assert!(
+                (got - want).abs() <= 1e-9 * want.abs().max(1e-3),
+                "{name} row {k}: import {got}, preset {want}"
+            );
+        }
+        checked += 1;
+    }
+    assert_eq!(checked, 24);
+    // the same PSS sets: compare the sweep from the preset and from the import
+    let pre = jumpcalc::parse_aircraft(jumpcalc::presets::preset("f16").unwrap()).unwrap();
+    let imp = &red.aircraft;
+    assert_eq!(pre.alpha_range_deg, imp.alpha_range_deg);
+    assert!((pre.defaults.theta0_deg - imp.defaults.theta0_deg).abs() < 1e-6);
+    let po = jumpcalc::pss::PssOptions {
+        alpha_range_deg: pre.alpha_range_deg,
+        ..Default::default()
+    };
+    for &(de, da) in &[(-0.565, 0.0), (-0.565, 5.0), (-4.0, 12.0), (2.0, -8.0)] {
+        let c = jumpcalc::model::Controls::from_deg(de, da, 0.0);
+        let a = jumpcalc::pss::find_all(&pre.model, &pre.defaults, &c, &po).unwrap();
+        let b = jumpcalc::pss::find_all(&imp.model, &imp.defaults, &c, &po).unwrap();
+        assert_eq!(a.states.len(), b.states.len(), "de {de} da {da}");
+        for (x, y) in a.states.iter().zip(&b.states) {
+            for (u, v) in x.state.to_array().iter().zip(y.state.to_array()) {
+                assert!((u - v).abs() < 1e-7, "de {de} da {da}: {x:?} vs {y:?}");
+            }
         }
     }
 }

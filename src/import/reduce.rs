@@ -332,7 +332,7 @@ pub fn reduce(model: &dyn AeroModel, opts: &ReduceOptions) -> Result<Reduced> {
     let de0 = match opts.elevator {
         Elevator::Deg(d) => {
             notes.push(format!(
-                "CZ, CX, Cm and all slopes taken at elevator de0 = {d} deg"
+                "CZ, CX, Cm and all slopes taken at elevator de0 = {d} deg; CZ and Cm written as their tangent lines in de there (CZ(de0) - CZde de0, likewise Cm); CX at de0"
             ));
             d * DEG
         }
@@ -345,7 +345,7 @@ pub fn reduce(model: &dyn AeroModel, opts: &ReduceOptions) -> Result<Reduced> {
             )?;
             trim_deg = Some((a / DEG, d / DEG));
             notes.push(format!(
-                "1-g wings-level trim (CZ qbar S = -W cos(alpha), Cm = 0, theta = alpha, thrust along body x, no thrust moment): alpha {:.4} deg, de {:.4} deg; CZ, CX, Cm and all slopes taken at that elevator",
+                "1-g wings-level trim (CZ qbar S = -W cos(alpha), Cm = 0, theta = alpha, thrust along body x, no thrust moment): alpha {:.4} deg, de {:.4} deg; CZ, CX, Cm and all slopes taken at that elevator, CZ and Cm written as their tangent lines in de there (CZ(de0) - CZde de0, likewise Cm), CX at de0",
                 a / DEG,
                 d / DEG
             ));
@@ -377,9 +377,34 @@ pub fn reduce(model: &dyn AeroModel, opts: &ReduceOptions) -> Result<Reduced> {
         let [_, cyr, _, clr, _, cnr] = ctx.slope(a, &c0, Var::R, "r")?;
         let [_, cyda, _, clda, _, cnda] = ctx.slope(a, &c0, Var::Da, "da")?;
         let [_, cydr, _, cldr, _, cndr] = ctx.slope(a, &c0, Var::Dr, "dr")?;
+        // form 1 adds CZde de and Cmde de to CZ(alpha), Cm(alpha) with the
+        // absolute elevator: the constant terms are the tangent lines at de0
+        // continued to de = 0
         let row = [
-            c0.cz, c0.cx, c0.cm, czde, cmde, cmq, cmad, cyb, cyp, cyr, cyda, cydr, clb, clp, clq,
-            clr, clda, cldr, cnb, cnp, cnq, cnr, cnda, cndr,
+            c0.cz - czde * de0,
+            c0.cx,
+            c0.cm - cmde * de0,
+            czde,
+            cmde,
+            cmq,
+            cmad,
+            cyb,
+            cyp,
+            cyr,
+            cyda,
+            cydr,
+            clb,
+            clp,
+            clq,
+            clr,
+            clda,
+            cldr,
+            cnb,
+            cnp,
+            cnq,
+            cnr,
+            cnda,
+            cndr,
         ];
         for (col, x) in cols.iter_mut().zip(row) {
             col.push(x);

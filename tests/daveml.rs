@@ -208,3 +208,27 @@ fn f16_import_gives_the_presets_coefficients_and_pss_sets() {
         }
     }
 }
+
+fn fixture(name: &str) -> String {
+    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/fixtures/daveml")
+        .join(name);
+    std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+}
+
+#[test]
+fn every_mathml_operator_matches_python_math() {
+    let m = DaveModel::parse(&fixture("operators.dml")).expect("operators.dml");
+    let r = m.run_checks();
+    assert_eq!(r.shots.len(), 5);
+    assert!(r.all_passed(), "{}: {:#?}", r.summary(), r.problems());
+    assert!(r.worst_error <= 1e-12, "{}", r.summary());
+}
+
+#[test]
+fn every_table_kind_and_lookup_option_matches_its_check_cases() {
+    let m = DaveModel::parse(&fixture("tables.dml")).expect("tables.dml");
+    let r = m.run_checks();
+    assert_eq!(r.shots.len(), 7);
+    assert!(r.all_passed(), "{}: {:#?}", r.summary(), r.problems());
+}

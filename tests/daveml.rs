@@ -232,3 +232,243 @@ fn every_table_kind_and_lookup_option_matches_its_check_cases() {
     assert_eq!(r.shots.len(), 7);
     assert!(r.all_passed(), "{}: {:#?}", r.summary(), r.problems());
 }
+
+/// A minimal valid model with `body` inserted after the variables x, y.
+fn doc(body: &str) -> String {
+    format!(
+        "<?xml version=\"1.0\"?>\n<DAVEfunc>\n<fileHeader name=\"t\"/>\n\
+         <variableDef name=\"x\" varID=\"x\" units=\"nd\"/>\n\
+         <variableDef name=\"y\" varID=\"y\" units=\"nd\"/>\n{body}\n</DAVEfunc>\n"
+    )
+}
+
+fn parse_err(text: &str) -> jumpcalc::Error {
+    match DaveModel::parse(text) {
+        Ok(_) => panic!("accepted: {}", &text[..text.len().min(300)]),
+        Err(e) => e,
+    }
+}
+
+#[test]
+fn malformed_and_hostile_xml_get_named_errors() {
+    // not well-formed: names the line
+    let e = parse_err("<DAVEfunc>\n<variableDef varID=\"x\">\n</DAVEfunc>");
+    assert_eq!(e.kind(), "XmlError");
+    assert!(e.to_string().contains("line 3"), "{e}");
+    // billion laughs: bounded entity expansion
+    let mut dtd = String::from("<!DOCTYPE DAVEfunc [\n<!ENTITY lol \"lol\">\n");
+    for k in 1..=9 {
+        let prev = if k == 1 {
+            "lol".to_string()
+        } else {
+            format!("lol{}", k - 1)
+        };
+        dtd.push_str(&format!(
+            "<!ENTITY lol{k} \"{}\">\n",
+            format!("&{prev};").repeat(10)
+        ));
+    }
+    dtd.push_str("]>\n");
+    let bomb =
+        format!("<?xml version=\"1.0\"?>\n{dtd}<DAVEfunc><fileHeader name=\"&lol9;\"/></DAVEfunc>");
+    let t0 = std::time::Instant::now();
+    let e = parse_err(&bomb);
+    assert_eq!(e.kind(), "XmlError", "{e}");
+    assert!(t0.elapsed().as_secs_f64() < 5.0);
+    // external entity: never fetched
+    let xxe = "<?xml version=\"1.0\"?>\n<!DOCTYPE DAVEfunc [<!ENTITY x SYSTEM \"file:///etc/passwd\">]>\n<DAVEfunc><fileHeader name=\"&x;\"/></DAVEfunc>";
+    let e = parse_err(xxe);
+    assert_eq!(e.kind(), "XmlError", "{e}");
+    // deep element nesting
+    let deep = format!(
+        "<DAVEfunc>{}{}</DAVEfunc>",
+        "<a>".repeat(100_000),
+        "</a>".repeat(100_000)
+    );
+    let e = parse_err(&deep);
+    assert_eq!(e.kind(), "XmlError", "{e}");
+    // deep MathML nesting within the element limit
+    let mut m = "<ci>x</ci>".to_string();
+    for _ in 0..100 {
+        m = format!("<apply><abs/>{m}</apply>");
+    }
+    let e = parse_err(&doc(&format!(
+        "<variableDef name=\"o\" varID=\"o\" units=\"nd\"><calculation><math>{m}</math></calculation></variableDef>"
+    )));
+    assert!(
+        e.to_string().contains("deep") || e.to_string().contains("nest"),
+        "{e}"
+    );
+    // a table too large to allocate: refused before the data are read
+    let bp: String = (0..3000).map(|k| format!("{k} ")).collect();
+    let huge = doc(&format!(
+        "<variableDef name=\"o\" varID=\"o\" units=\"nd\"/>\
+         <breakpointDef bpID=\"B1\"><bpVals>{bp}</bpVals></breakpointDef>\
+         <breakpointDef bpID=\"B2\"><bpVals>{bp}</bpVals></breakpointDef>\
+         <function name=\"f\"><independentVarRef varID=\"x\"/><independentVarRef varID=\"y\"/><dependentVarRef varID=\"o\"/>\
+         <functionDefn><griddedTable><breakpointRefs><bpRef bpID=\"B1\"/><bpRef bpID=\"B2\"/></breakpointRefs><dataTable>1 2 3</dataTable></griddedTable></functionDefn></function>"
+    ));
+    let e = parse_err(&huge);
+    assert!(matches!(e.kind(), "LimitExceeded" | "XmlError"), "{e}");
+    assert!(
+        e.to_string().contains("9000000") || e.to_string().contains("limit"),
+        "{e}"
+    );
+    // a table whose data do not fill its grid
+    let short = doc(
+        "<variableDef name=\"o\" varID=\"o\" units=\"nd\"/>\
+         <breakpointDef bpID=\"B1\"><bpVals>0 1 2</bpVals></breakpointDef>\
+         <function name=\"f\"><independentVarRef varID=\"x\"/><dependentVarRef varID=\"o\"/>\
+         <functionDefn><griddedTable><breakpointRefs><bpRef bpID=\"B1\"/></breakpointRefs><dataTable>1 2</dataTable></griddedTable></functionDefn></function>",
+    );
+    let e = parse_err(&short);
+    assert!(
+        e.to_string().contains('3') && e.to_string().contains('2'),
+        "{e}"
+    );
+    // a dependency cycle
+    let calc = |id: &str, other: &str| {
+        format!("<variableDef name=\"{id}\" varID=\"{id}\" units=\"nd\"><calculation><math><apply><plus/><ci>{other}</ci><cn>1</cn></apply></math></calculation></variableDef>")
+    };
+    let e = parse_err(&doc(&format!("{}{}", calc("a", "b"), calc("b", "a"))));
+    assert_eq!(e.kind(), "XmlError");
+    assert!(e.to_string().contains("cycle"), "{e}");
+    // a self-reference, an undefined variable, an unknown element and operator, the wrong root
+    let e = parse_err(&doc(&calc("a", "a")));
+    assert!(e.to_string().contains("cycle"), "{e}");
+    let e = parse_err(&doc(&calc("a", "nowhere")));
+    assert!(
+        e.to_string().contains("undefined variable `nowhere`"),
+        "{e}"
+    );
+    let e = parse_err(&doc("<gizmo/>"));
+    assert!(
+        e.to_string().contains("gizmo") && e.to_string().contains("line"),
+        "{e}"
+    );
+    let e = parse_err(&doc(
+        "<variableDef name=\"o\" varID=\"o\" units=\"nd\"><calculation><math><apply><factorial/><ci>x</ci></apply></math></calculation></variableDef>",
+    ));
+    assert!(e.to_string().contains("factorial"), "{e}");
+    let e = parse_err("<fdm_config/>");
+    assert!(e.to_string().contains("DAVEfunc"), "{e}");
+    // duplicate IDs
+    let e = parse_err(&doc("<variableDef name=\"x\" varID=\"x\" units=\"nd\"/>"));
+    assert!(e.to_string().contains("twice"), "{e}");
+}
+
+#[test]
+fn cli_import_writes_an_aircraft_file_and_refuses_hostile_files() {
+    let exe = env!("CARGO_BIN_EXE_jumpcalc");
+    let dir = std::env::temp_dir().join(format!("jumpcalc-daveml-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    // a cycle: exit 2, named error on stderr
+    let bad = dir.join("cycle.dml");
+    std::fs::write(
+        &bad,
+        doc("<variableDef name=\"a\" varID=\"a\" units=\"nd\"><calculation><math><ci>a</ci></math></calculation></variableDef>"),
+    )
+    .unwrap();
+    let out = std::process::Command::new(exe)
+        .args([
+            "import",
+            bad.to_str().unwrap(),
+            "--v-fps",
+            "500",
+            "--h-ft",
+            "0",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("XmlError") && err.contains("cycle"), "{err}");
+    // the F-16, when present
+    let Some(dir_sh) = shared_daveml() else {
+        eprintln!("skipped: not present (shared DAVE-ML folder data/daveml)");
+        return;
+    };
+    let f16 = dir_sh.join("Demos/F16_aero.dml");
+    let file = dir.join("f16.json");
+    let args = [
+        "--v-fps",
+        "500",
+        "--h-ft",
+        "10000",
+        "--weight-lb",
+        "25000",
+        "--g-fps2",
+        "32.17",
+        "--ixx-slugft2",
+        "9496",
+        "--iyy-slugft2",
+        "55814",
+        "--izz-slugft2",
+        "63100",
+        "--ixz-slugft2",
+        "982",
+        "--s-ft2",
+        "300",
+        "--set",
+        "xcg=0.35",
+    ];
+    let out = std::process::Command::new(exe)
+        .arg("import")
+        .arg(&f16)
+        .args(args)
+        .arg("--out")
+        .arg(&file)
+        .output()
+        .unwrap();
+    let so = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{so} {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(so.contains("17 of 17 check cases reproduced"), "{so}");
+    let ac = jumpcalc::parse_aircraft(&std::fs::read_to_string(&file).unwrap()).unwrap();
+    let pre = jumpcalc::parse_aircraft(jumpcalc::presets::preset("f16").unwrap()).unwrap();
+    // both in principal axes (Ixz rotation by 1.049 deg)
+    assert_eq!(ac.alpha_range_deg, pre.alpha_range_deg);
+    // --aircraft FILE.dml on another command, and the same sweep as the preset
+    let sweep = |aircraft: &std::path::Path, extra: &[&str]| {
+        let o = std::process::Command::new(exe)
+            .args(["sweep", "--aircraft"])
+            .arg(aircraft)
+            .args(extra)
+            .args(["--de", "-0.565", "--da", "0:20:4", "--json"])
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        v["curves"].clone()
+    };
+    let a = sweep(&f16, &args);
+    let b = sweep(std::path::Path::new("f16"), &[]);
+    assert_eq!(a.as_array().map(Vec::len), b.as_array().map(Vec::len));
+    assert!(a.as_array().is_some_and(|c| !c.is_empty()));
+    // missing mass: a MissingField naming the option
+    let out = std::process::Command::new(exe)
+        .arg("import")
+        .arg(&f16)
+        .args(["--v-fps", "500", "--h-ft", "10000", "--set", "xcg=0.35"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        err.contains("MissingField") && err.contains("--s-ft2"),
+        "{err}"
+    );
+    // a missing model input: names it and the option
+    let out = std::process::Command::new(exe)
+        .arg("import")
+        .arg(&f16)
+        .args(&args[..args.len() - 2])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("xcg") && err.contains("--set"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

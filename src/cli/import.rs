@@ -9,6 +9,7 @@ use jumpcalc::daveml::aero::{DaveAero, DaveOptions};
 use jumpcalc::import::{
     reduce, AeroModel, Condition, Elevator, MassGeometry, ReduceOptions, Reduced,
 };
+use jumpcalc::jsbsim::aero::{Condition as JsbsimCondition, JsbsimAero};
 use jumpcalc::{Error, Result};
 
 /// The model-file formats the importers read.
@@ -54,11 +55,63 @@ fn read_model(
             };
             Ok(Box::new(DaveAero::from_text(text, &opts)?))
         }
-        ModelFormat::JsBSim => Err(Error::option(
-            "--aircraft",
-            format!("`{path}`: JSBSim models are not read by this build"),
-        )),
+        ModelFormat::JsBSim => {
+            let file = jumpcalc::jsbsim::parse(text, &file_name(path))?;
+            let mut cond = jsbsim_condition(args)?;
+            cond.file_name = file_name(path);
+            Ok(Box::new(JsbsimAero::new(file, &cond)?))
+        }
     }
+}
+
+/// The JSBSim reader's condition from the same options as the reduction's:
+/// altitude (`--h-ft`, default 0), and `--qbar-psf` with `--v-fps`, or Mach
+/// (`--mach`, default V / a(h)); `--set PROP=VALUE,...` holds input
+/// properties, `--map elevator=PROP,aileron=PROP,rudder=PROP` picks the
+/// control positions, `--weight-lb` replaces the loaded weight.
+fn jsbsim_condition(args: &Args) -> Result<JsbsimCondition> {
+    let h = args.number("h-ft")?.unwrap_or(0.0);
+    let v = args.number("v-fps")?;
+    let q = args.number("qbar-psf")?;
+    let mut c = JsbsimCondition {
+        altitude_ft: h,
+        weight_lbs: args.number("weight-lb")?,
+        ..JsbsimCondition::default()
+    };
+    match (v, q, args.number("mach")?) {
+        (Some(v), Some(q), _) => {
+            c.v_fps = Some(v);
+            c.qbar_psf = Some(q);
+        }
+        (_, _, Some(m)) => c.mach = Some(m),
+        (Some(v), None, None) => {
+            c.mach = Some(v / jumpcalc::jsbsim::atmosphere::standard(h)?.sound_fps)
+        }
+        (None, _, None) => {
+            return Err(Error::option(
+                "--mach",
+                "a JSBSim aircraft needs --mach (with --h-ft) or --v-fps",
+            ))
+        }
+    }
+    c.inputs = pairs(args, "set")?
+        .into_iter()
+        .map(|(k, v)| parse_number("set", &v).map(|x| (k, x)))
+        .collect::<Result<Vec<_>>>()?;
+    for (k, v) in pairs(args, "map")? {
+        match k.as_str() {
+            "elevator" => c.elevator = Some(v),
+            "aileron" => c.aileron = Some(v),
+            "rudder" => c.rudder = Some(v),
+            _ => {
+                return Err(Error::option(
+                    "--map",
+                    format!("`{k}`: a JSBSim control is elevator, aileron or rudder"),
+                ))
+            }
+        }
+    }
+    Ok(c)
 }
 
 fn file_name(path: &str) -> String {
@@ -88,7 +141,20 @@ fn pairs(args: &Args, name: &str) -> Result<Vec<(String, String)>> {
 
 /// The reduction's options from the command line.
 pub fn reduce_options(args: &Args) -> Result<ReduceOptions> {
-    let v = args.require("v-fps")?;
+    // Without --v-fps, Mach and altitude give it (V = M a(h)).
+    let v_text;
+    let v = match (
+        args.get("v-fps"),
+        args.number("mach")?,
+        args.number("h-ft")?,
+    ) {
+        (Some(v), _, _) => v,
+        (None, Some(m), Some(h)) => {
+            v_text = format!("{}", m * jumpcalc::import::atmosphere::standard(h)?.1);
+            v_text.as_str()
+        }
+        _ => args.require("v-fps")?,
+    };
     let g = args.number("g-fps2")?;
     let mut mass = MassGeometry {
         s_ft2: args.number("s-ft2")?,

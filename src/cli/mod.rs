@@ -28,7 +28,7 @@ USAGE:
   jumpcalc cases    [--aircraft A] [--case one-g|negative-g|positive-g] [--json]
                     (the paper's three cases: each statement, the computed result, a verdict)
   jumpcalc presets
-  jumpcalc import MODEL.dml|MODEL.xml --v-fps V (--h-ft H | --qbar-psf Q) [mass, geometry]
+  jumpcalc import MODEL.dml|MODEL.xml (--v-fps V | --mach M) (--h-ft H | --qbar-psf Q) [mass, geometry]
                   [--de0-deg DEG|trim] [--out aircraft.json] [--json]
   Model files (DAVE-ML .dml; .xml by its root element) work as --aircraft on every command
   with the same options: --v-fps --h-ft --qbar-psf --mach, --weight-lb | --mass-slug, --g-fps2,
@@ -37,6 +37,8 @@ USAGE:
   --theta0 DEG, --alpha-grid-deg FROM:TO:STEP, --name TEXT,
   --map ROLE=VAR[,ROLE=-VAR] (roles alpha beta p q r alphadot de da dr v mach h cx cy cz cl cm cn),
   --set VAR=VALUE[,VAR=VALUE] (model inputs such as the F-16's xcg).
+  JSBSim .xml: mass, inertia and geometry from the file; --set PROP=VALUE holds input
+  properties (flaps, gear ..., listed in the notes), --map elevator=PROP,aileron=PROP,rudder=PROP.
 
 A is a file path or a preset name (paper-fighter, f16). Angles and controls in degrees,
 rates in rad/s. Common options: --alpha-min DEG --alpha-max DEG --alpha-step DEG

@@ -7,7 +7,7 @@ use super::atmosphere;
 use super::mass::MassState;
 use super::props::{derived, input_default, FlightState};
 use super::JsbsimFile;
-use crate::import::{AeroModel, AeroState, BodyCoeffs};
+use crate::import::{AeroModel, AeroState, BodyCoeffs, MassGeometry, ModelInfo};
 use crate::{Error, Result};
 
 /// The flight condition a user chooses.
@@ -23,6 +23,8 @@ pub struct Condition {
     pub weight_lbs: Option<f64>,
     /// Input properties held at other values than the defaults.
     pub inputs: Vec<(String, f64)>,
+    /// The file's name, for the provenance (`source`) of a reduced aircraft.
+    pub file_name: String,
     /// Control position properties instead of the detected ones.
     pub elevator: Option<String>,
     pub aileron: Option<String>,
@@ -105,6 +107,7 @@ pub struct JsbsimAero {
     pub rudder: ControlMap,
     /// Loader notes: every input and its value, every assumption.
     pub notes: Vec<String>,
+    file_name: String,
 }
 
 const ELEVATOR: [&str; 1] = ["fcs/elevator-pos-rad"];
@@ -171,7 +174,15 @@ impl JsbsimAero {
     pub fn new(file: JsbsimFile, cond: &Condition) -> Result<Self> {
         let air = cond.air()?;
         let mut mass = file.mass.total();
-        let mut notes = file.notes.clone();
+        let mut notes = vec![format!(
+            "JSBSim aircraft `{}`: aerodynamics evaluated as JSBSim 1.3 does (tables clamped at their ends); moments moved from the AERORP to the loaded cg ({:.3}, {:.3}, {:.3}) in",
+            file.name, mass.cg_in[0], mass.cg_in[1], mass.cg_in[2]
+        )];
+        notes.push(format!(
+            "condition: V {:.3} ft/s, Mach {:.4}, altitude {} ft, density {:.6e} slug/ft^3",
+            air.v_fps, air.mach, air.altitude_ft, air.rho_slugft3
+        ));
+        notes.extend(file.notes.iter().cloned());
         if let Some(w) = cond.weight_lbs {
             if !(w > 0.0 && w.is_finite()) {
                 return Err(Error::invalid("weight_lbs", Some(w), "must be positive"));
@@ -234,6 +245,7 @@ impl JsbsimAero {
             aileron,
             rudder,
             notes,
+            file_name: cond.file_name.clone(),
         };
         me.detect_signs()?;
         Ok(me)
@@ -375,6 +387,40 @@ impl JsbsimAero {
 }
 
 impl AeroModel for JsbsimAero {
+    fn info(&self) -> ModelInfo {
+        let g = &self.file.metrics.geometry;
+        let m = &self.mass;
+        let name = if self.file.name.is_empty() {
+            "JSBSim aircraft".to_string()
+        } else {
+            self.file.name.clone()
+        };
+        ModelInfo {
+            name: format!("{name} (JSBSim import)"),
+            source: format!(
+                "JSBSim aircraft file {}, reduced by jumpcalc import",
+                if self.file_name.is_empty() {
+                    "(unnamed)".to_string()
+                } else {
+                    format!("`{}`", self.file_name)
+                }
+            ),
+            known: MassGeometry {
+                s_ft2: Some(g.s_ft2),
+                b_ft: Some(g.b_ft),
+                cbar_ft: Some(g.cbar_ft),
+                weight_lb: Some(m.weight_lbs),
+                g_fps2: None,
+                ix_slugft2: Some(m.j[0][0]),
+                iy_slugft2: Some(m.j[1][1]),
+                iz_slugft2: Some(m.j[2][2]),
+                ixz_slugft2: Some(m.ixz()),
+            },
+            notes: self.notes.clone(),
+            warnings: Vec::new(),
+        }
+    }
+
     fn coeffs(&self, s: &AeroState) -> Result<BodyCoeffs> {
         let f = self.forces(s)?;
         let g = &self.file.metrics.geometry;

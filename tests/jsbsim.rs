@@ -8,8 +8,13 @@
 //! package, and evaluates the same XML files (read from the package's folder,
 //! never copied) with jumpcalc's reader from JSBSim's inputs.
 
+use jumpcalc::branch::{SweepOptions, Swept};
+use jumpcalc::import::{reduce, Elevator, ReduceOptions};
+use jumpcalc::jsbsim::aero::{Condition, JsbsimAero};
 use jumpcalc::jsbsim::props::{derived, FlightState};
 use jumpcalc::jsbsim::{self, JsbsimFile};
+use jumpcalc::model::Controls;
+use jumpcalc::pss::PssOptions;
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -49,6 +54,80 @@ struct Row {
     moment_err: f64,
     mass_err: f64,
     cases: usize,
+    pss: String,
+}
+
+/// The one setting of the table: Mach 0.5 at 10,000 ft, 1-g trim, the file's
+/// loaded mass. PSS count at the trim elevator and zero aileron, and whether
+/// the basic solution jumps as the aileron goes from 0 to 30 deg (the paper's
+/// range).
+const SETTING_MACH: f64 = 0.5;
+const SETTING_H_FT: f64 = 10_000.0;
+
+fn pss_summary(file: JsbsimFile) -> Result<String, String> {
+    let cond = Condition {
+        mach: Some(SETTING_MACH),
+        altitude_ft: SETTING_H_FT,
+        ..Condition::default()
+    };
+    let aero = JsbsimAero::new(file, &cond).map_err(|e| e.to_string())?;
+    let no_alpha_table = jumpcalc::import::AeroModel::alpha_breakpoints_rad(&aero).len() < 2;
+    let v = aero.air.v_fps;
+    let opts = ReduceOptions {
+        condition: jumpcalc::import::Condition {
+            v_fps: v,
+            h_ft: Some(SETTING_H_FT),
+            qbar_psf: None,
+            mach: Some(SETTING_MACH),
+        },
+        elevator: Elevator::Trim,
+        // files without alpha tables (X15): rows every 2.5 deg
+        alpha_grid_deg: no_alpha_table.then(|| (0..=24).map(|k| -10.0 + 2.5 * k as f64).collect()),
+        ..ReduceOptions::default()
+    };
+    let red = reduce(&aero, &opts).map_err(|e| format!("not reduced: {e}"))?;
+    let de = red.trim_deg.map(|t| t.1).unwrap_or(0.0);
+    let ac = red.aircraft;
+    let po = PssOptions {
+        alpha_range_deg: ac.alpha_range_deg,
+        ..PssOptions::default()
+    };
+    let set = jumpcalc::pss::find_all(
+        &ac.model,
+        &ac.defaults,
+        &Controls::from_deg(de, 0.0, 0.0),
+        &po,
+    )
+    .map_err(|e| format!("PSS: {e}"))?;
+    let so = SweepOptions {
+        swept: Swept::Aileron,
+        from_deg: 0.0,
+        to_deg: 30.0,
+        step_deg: 1.0,
+        pss: po,
+        ..SweepOptions::default()
+    };
+    let jump = match jumpcalc::branch::sweep(
+        &ac.model,
+        &ac.defaults,
+        &Controls::from_deg(de, 0.0, 0.0),
+        &so,
+    ) {
+        Ok(r) => match r.critical.jumps.first() {
+            Some(j) => format!("jumps at da {:.2} deg", j.control_deg),
+            None => "no jump in 0..30 deg".into(),
+        },
+        Err(e) => format!("sweep: {e}"),
+    };
+    Ok(format!(
+        "trim de {de:.2} deg; {} PSS at da 0{}; {jump}",
+        set.states.len(),
+        if no_alpha_table {
+            " (alpha rows every 2.5 deg: no alpha table)"
+        } else {
+            ""
+        }
+    ))
 }
 
 fn check_aircraft(file: &JsbsimFile, entry: &Value) -> Result<(f64, f64, f64, usize), String> {
@@ -158,6 +237,7 @@ fn agrees_with_jsbsim_for_every_aircraft_of_the_package() {
             moment_err: f64::NAN,
             mass_err: f64::NAN,
             cases: 0,
+            pss: String::new(),
         };
         match jsbsim::parse(&text, &format!("{name}.xml")) {
             Err(e) => {
@@ -190,6 +270,7 @@ fn agrees_with_jsbsim_for_every_aircraft_of_the_package() {
                             if !ok {
                                 failures.push(format!("{name}: force {fe:.3e}, moment {me:.3e}"));
                             }
+                            row.pss = pss_summary(file).unwrap_or_else(|e| e);
                         }
                     }
                 }
@@ -198,17 +279,18 @@ fn agrees_with_jsbsim_for_every_aircraft_of_the_package() {
         rows.push(row);
     }
     let mut md = String::from(
-        "| aircraft | cases | max force error | max moment error | mass/cg/inertia error | result |\n|---|---|---|---|---|---|\n",
+        "| aircraft | cases | max force error | max moment error | mass/cg/inertia error | result | PSS at Mach 0.5, 10,000 ft, 1-g trim |\n|---|---|---|---|---|---|---|\n",
     );
     for r in &rows {
         md.push_str(&format!(
-            "| {} | {} | {:.1e} | {:.1e} | {:.1e} | {} |\n",
+            "| {} | {} | {:.1e} | {:.1e} | {:.1e} | {} | {} |\n",
             r.name,
             r.cases,
             r.force_err,
             r.moment_err,
             r.mass_err,
-            r.status.replace('|', "/")
+            r.status.replace('|', "/"),
+            r.pss.replace('|', "/")
         ));
     }
     let table = Path::new(env!("CARGO_TARGET_TMPDIR")).join("jsbsim-agreement.md");

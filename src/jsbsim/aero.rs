@@ -248,6 +248,15 @@ impl JsbsimAero {
             file_name: cond.file_name.clone(),
         };
         me.detect_signs()?;
+        let all = me.all_alpha_breakpoints();
+        let lim = ALPHA_ROW_LIMIT_DEG.to_radians();
+        if all.iter().any(|a| a.abs() > lim) {
+            me.notes.push(format!(
+                "alpha breakpoints beyond +-{ALPHA_ROW_LIMIT_DEG} deg (the file's reach {:.1}..{:.1} deg) replaced by rows at +-{ALPHA_ROW_LIMIT_DEG} deg",
+                all.first().copied().unwrap_or(0.0).to_degrees(),
+                all.last().copied().unwrap_or(0.0).to_degrees()
+            ));
+        }
         Ok(me)
     }
 
@@ -441,6 +450,34 @@ impl AeroModel for JsbsimAero {
     }
 
     fn alpha_breakpoints_rad(&self) -> Vec<f64> {
+        self.alpha_rows()
+    }
+}
+
+/// Largest |alpha| of the reduced rows (deg): the PSS model's alpha range
+/// stays inside +-90 deg, also after a principal-axis rotation.
+pub const ALPHA_ROW_LIMIT_DEG: f64 = 80.0;
+
+impl JsbsimAero {
+    /// The file's alpha breakpoints (on `aero/alpha-rad`, `aero/alpha-deg`,
+    /// `aero/alpha-wing-rad`) inside +-80 deg, with +-80 deg added where a
+    /// table reaches beyond.
+    pub fn alpha_rows(&self) -> Vec<f64> {
+        let mut out = self.all_alpha_breakpoints();
+        let lim = ALPHA_ROW_LIMIT_DEG.to_radians();
+        let beyond_lo = out.iter().any(|&a| a < -lim);
+        let beyond_hi = out.iter().any(|&a| a > lim);
+        out.retain(|a| a.abs() <= lim);
+        if beyond_lo {
+            out.insert(0, -lim);
+        }
+        if beyond_hi {
+            out.push(lim);
+        }
+        out
+    }
+
+    fn all_alpha_breakpoints(&self) -> Vec<f64> {
         let p = &self.file.props;
         let mut out = Vec::new();
         if let Some(i) = p.get("aero/alpha-rad") {

@@ -210,7 +210,7 @@ pub fn run(argv: &[String]) -> Result<String> {
     match &out {
         Some(o) => s.push_str(&format!("aircraft file written to {o}\n")),
         None => {
-            s.push_str("\n");
+            s.push('\n');
             s.push_str(&file_text);
         }
     }

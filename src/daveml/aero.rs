@@ -89,7 +89,7 @@ fn unit_factor(role: &str, units: &str) -> Option<f64> {
         "v" => match u {
             "f_s" | "fs-1" | "ft_s" | "ft/s" | "fps" => Some(1.0),
             "m_s" | "ms-1" | "m/s" => Some(0.3048),
-            "kt" | "kts" | "knot" | "knots" => Some(3600.0 / 6076.115_49),
+            "kt" | "kts" | "knot" | "knots" => Some(3600.0 / 6_076.115_49),
             _ => None,
         },
         "h" => match u {

@@ -519,7 +519,7 @@ fn known_list(known: &MassGeometry, user: &MassGeometry) -> String {
     let mut out = Vec::new();
     if let (Value::Object(k), Value::Object(u)) = (k, u) {
         for (name, v) in k {
-            if !v.is_null() && u.get(&name).is_none_or(Value::is_null) {
+            if !v.is_null() && u.get(&name).map_or(true, Value::is_null) {
                 out.push(name);
             }
         }

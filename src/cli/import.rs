@@ -2,70 +2,13 @@
 //! a third-party aerodynamic model file read by its importer and reduced to
 //! an aircraft by the shared reduction (`jumpcalc::import::reduce`) at the
 //! flight condition and mass given by the options below. The options are the
-//! same for every model format.
+//! same for every model format; the format dispatch is
+//! `jumpcalc::import::file::read_model`.
 
 use super::args::{parse_number, parse_range, Args};
-use jumpcalc::daveml::aero::{DaveAero, DaveOptions};
-use jumpcalc::import::{
-    reduce, AeroModel, Condition, Elevator, MassGeometry, ReduceOptions, Reduced,
-};
+use jumpcalc::import::file::De0;
+use jumpcalc::import::{ImportOptions, Reduced};
 use jumpcalc::{Error, Result};
-
-/// The model-file formats the importers read.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ModelFormat {
-    DaveMl,
-    JsBSim,
-}
-
-/// `Some(format)` when `path` names a model file (by extension, and for
-/// `.xml` by its root element).
-pub fn model_format(path: &str, text: &str) -> Option<ModelFormat> {
-    let lower = path.to_ascii_lowercase();
-    if lower.ends_with(".dml") {
-        return Some(ModelFormat::DaveMl);
-    }
-    if lower.ends_with(".xml") {
-        let head: String = text.chars().take(4096).collect();
-        if head.contains("<DAVEfunc") {
-            return Some(ModelFormat::DaveMl);
-        }
-        return Some(ModelFormat::JsBSim);
-    }
-    None
-}
-
-/// The importer of each format: one match arm per format.
-fn read_model(
-    format: ModelFormat,
-    path: &str,
-    text: &str,
-    args: &Args,
-) -> Result<Box<dyn AeroModel>> {
-    match format {
-        ModelFormat::DaveMl => {
-            let opts = DaveOptions {
-                map: pairs(args, "map")?.into_iter().collect(),
-                set: pairs(args, "set")?
-                    .into_iter()
-                    .map(|(k, v)| parse_number("set", &v).map(|x| (k, x)))
-                    .collect::<Result<Vec<_>>>()?,
-                file_name: file_name(path),
-            };
-            Ok(Box::new(DaveAero::from_text(text, &opts)?))
-        }
-        ModelFormat::JsBSim => Err(Error::option(
-            "--aircraft",
-            format!("`{path}`: JSBSim models are not read by this build"),
-        )),
-    }
-}
-
-fn file_name(path: &str) -> String {
-    std::path::Path::new(path)
-        .file_name()
-        .map_or_else(|| path.to_string(), |s| s.to_string_lossy().into_owned())
-}
 
 /// `--NAME k=v,k=v` as pairs.
 fn pairs(args: &Args, name: &str) -> Result<Vec<(String, String)>> {
@@ -86,34 +29,9 @@ fn pairs(args: &Args, name: &str) -> Result<Vec<(String, String)>> {
         .collect()
 }
 
-/// The reduction's options from the command line.
-pub fn reduce_options(args: &Args) -> Result<ReduceOptions> {
-    let v = args.require("v-fps")?;
-    let g = args.number("g-fps2")?;
-    let mut mass = MassGeometry {
-        s_ft2: args.number("s-ft2")?,
-        b_ft: args.number("b-ft")?,
-        cbar_ft: args.number("cbar-ft")?,
-        weight_lb: args.number("weight-lb")?,
-        g_fps2: g,
-        ix_slugft2: args.number("ixx-slugft2")?,
-        iy_slugft2: args.number("iyy-slugft2")?,
-        iz_slugft2: args.number("izz-slugft2")?,
-        ixz_slugft2: args.number("ixz-slugft2")?,
-    };
-    if let Some(m) = args.number("mass-slug")? {
-        if mass.weight_lb.is_some() {
-            return Err(Error::option(
-                "--mass-slug",
-                "give --mass-slug or --weight-lb, not both",
-            ));
-        }
-        mass.weight_lb = Some(m * g.unwrap_or(jumpcalc::aircraft::G_DEFAULT));
-    }
-    let elevator = match args.get("de0-deg") {
-        None | Some("trim") => Elevator::Trim,
-        Some(s) => Elevator::Deg(parse_number("de0-deg", s)?),
-    };
+/// The import options from the command line (same names as
+/// [`ImportOptions`], `-` for `_`; `--theta0` as on the other commands).
+pub fn import_options(args: &Args) -> Result<ImportOptions> {
     let alpha_grid_deg = match args.get("alpha-grid-deg") {
         None => None,
         Some(s) => {
@@ -125,36 +43,54 @@ pub fn reduce_options(args: &Args) -> Result<ReduceOptions> {
                     format!("{n} rows: too many"),
                 ));
             }
-            let dir = if b > a { 1.0 } else { -1.0 };
-            let mut g: Vec<f64> = (0..n).map(|k| a + dir * h * k as f64).collect();
-            g.sort_by(f64::total_cmp);
-            Some(g)
+            let (lo, hi) = if a < b { (a, b) } else { (b, a) };
+            Some((0..n).map(|k| (lo + h * k as f64).min(hi)).collect())
         }
     };
-    Ok(ReduceOptions {
-        condition: Condition {
-            v_fps: parse_number("v-fps", v)?,
-            h_ft: args.number("h-ft")?,
-            qbar_psf: args.number("qbar-psf")?,
-            mach: args.number("mach")?,
+    let mut set = std::collections::BTreeMap::new();
+    for (k, v) in pairs(args, "set")? {
+        set.insert(k, parse_number("set", &v)?);
+    }
+    Ok(ImportOptions {
+        v_fps: args.number("v-fps")?,
+        h_ft: args.number("h-ft")?,
+        qbar_psf: args.number("qbar-psf")?,
+        mach: args.number("mach")?,
+        s_ft2: args.number("s-ft2")?,
+        b_ft: args.number("b-ft")?,
+        cbar_ft: args.number("cbar-ft")?,
+        weight_lb: args.number("weight-lb")?,
+        mass_slug: args.number("mass-slug")?,
+        g_fps2: args.number("g-fps2")?,
+        ix_slugft2: args.number("ixx-slugft2")?,
+        iy_slugft2: args.number("iyy-slugft2")?,
+        iz_slugft2: args.number("izz-slugft2")?,
+        ixz_slugft2: args.number("ixz-slugft2")?,
+        de0_deg: match args.get("de0-deg") {
+            None => None,
+            Some("trim") => Some(De0::Word("trim".into())),
+            Some(s) => Some(De0::Deg(parse_number("de0-deg", s)?)),
         },
-        mass,
-        elevator,
-        alpha_grid_deg,
         theta0_deg: args.number("theta0")?,
+        alpha_grid_deg,
         name: args.get("name").map(str::to_string),
-        ..ReduceOptions::default()
+        map: pairs(args, "map")?.into_iter().collect(),
+        set,
     })
 }
 
-/// Read and reduce a model file; prints nothing.
+/// Read and reduce a model file (None when `path` is not one); prints nothing.
 pub fn load_reduced(path: &str, text: &str, args: &Args) -> Result<Option<Reduced>> {
-    let Some(format) = model_format(path, text) else {
+    if jumpcalc::import::detect(path, text).is_none() {
         return Ok(None);
-    };
-    let model = read_model(format, path, text, args)?;
-    let opts = reduce_options(args)?;
-    reduce(model.as_ref(), &opts).map(Some)
+    }
+    jumpcalc::import::import_model(&file_name(path), text, &import_options(args)?)
+}
+
+fn file_name(path: &str) -> String {
+    std::path::Path::new(path)
+        .file_name()
+        .map_or_else(|| path.to_string(), |s| s.to_string_lossy().into_owned())
 }
 
 /// `jumpcalc import MODEL [options] [--out FILE] [--json]`.

@@ -7,8 +7,10 @@
 //! breakpoints, see [`reduce`]) is written once, here, for every reader.
 
 pub mod atmosphere;
+pub mod file;
 mod reduce;
 
+pub use file::{detect, import_model, read_model, ImportOptions, ModelFormat};
 pub use reduce::{reduce, Condition, Elevator, ReduceOptions, Reduced, Steps, MAX_GRID};
 
 use crate::Result;

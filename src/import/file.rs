@@ -1,0 +1,215 @@
+//! A model file of any supported format -> [`AeroModel`] -> reduced aircraft,
+//! with one options object shared by the CLI, the wasm binding and the page
+//! (the names are the aircraft file's and the CLI's, with `-` as `_`).
+//!
+//! Adding a format is one variant of [`ModelFormat`], one line in
+//! [`detect`] and one match arm in [`read_model`].
+
+use super::{reduce, AeroModel, Condition, Elevator, MassGeometry, ReduceOptions, Reduced};
+use crate::daveml::aero::{DaveAero, DaveOptions};
+use crate::{Error, Result};
+use serde::Deserialize;
+use std::collections::BTreeMap;
+
+/// The model-file formats the importers read.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+pub enum ModelFormat {
+    #[serde(rename = "DAVE-ML")]
+    DaveMl,
+    #[serde(rename = "JSBSim")]
+    JsBSim,
+}
+
+/// The format of a model file, from its name (`.dml`; `.xml` by its root
+/// element), or None when it is not a model file.
+pub fn detect(file_name: &str, text: &str) -> Option<ModelFormat> {
+    let lower = file_name.to_ascii_lowercase();
+    if lower.ends_with(".dml") {
+        return Some(ModelFormat::DaveMl);
+    }
+    if lower.ends_with(".xml") {
+        let head: String = text.chars().take(8192).collect();
+        if head.contains("<DAVEfunc") {
+            return Some(ModelFormat::DaveMl);
+        }
+        return Some(ModelFormat::JsBSim);
+    }
+    None
+}
+
+/// The elevator of the linearisation: degrees or "trim".
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(untagged)]
+pub enum De0 {
+    Deg(f64),
+    Word(String),
+}
+
+/// Everything the user gives an import. Every field is optional; what the
+/// model file lacks must be given (the error names the field and the CLI option).
+#[derive(Debug, Clone, PartialEq, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ImportOptions {
+    pub v_fps: Option<f64>,
+    pub h_ft: Option<f64>,
+    pub qbar_psf: Option<f64>,
+    pub mach: Option<f64>,
+    #[serde(rename = "S_ft2")]
+    pub s_ft2: Option<f64>,
+    pub b_ft: Option<f64>,
+    pub cbar_ft: Option<f64>,
+    pub weight_lb: Option<f64>,
+    pub mass_slug: Option<f64>,
+    pub g_fps2: Option<f64>,
+    #[serde(rename = "Ix_slugft2")]
+    pub ix_slugft2: Option<f64>,
+    #[serde(rename = "Iy_slugft2")]
+    pub iy_slugft2: Option<f64>,
+    #[serde(rename = "Iz_slugft2")]
+    pub iz_slugft2: Option<f64>,
+    #[serde(rename = "Ixz_slugft2")]
+    pub ixz_slugft2: Option<f64>,
+    /// Elevator of the linearisation (deg) or "trim" (default).
+    pub de0_deg: Option<De0>,
+    pub theta0_deg: Option<f64>,
+    pub alpha_grid_deg: Option<Vec<f64>>,
+    pub name: Option<String>,
+    /// role -> model variable (`-id` negates); roles: see `daveml::aero`.
+    #[serde(default)]
+    pub map: BTreeMap<String, String>,
+    /// model input -> value.
+    #[serde(default)]
+    pub set: BTreeMap<String, f64>,
+}
+
+/// The field names of [`ImportOptions`] (for key checks in the binding).
+pub const IMPORT_OPTION_FIELDS: &[&str] = &[
+    "v_fps",
+    "h_ft",
+    "qbar_psf",
+    "mach",
+    "S_ft2",
+    "b_ft",
+    "cbar_ft",
+    "weight_lb",
+    "mass_slug",
+    "g_fps2",
+    "Ix_slugft2",
+    "Iy_slugft2",
+    "Iz_slugft2",
+    "Ixz_slugft2",
+    "de0_deg",
+    "theta0_deg",
+    "alpha_grid_deg",
+    "name",
+    "map",
+    "set",
+];
+
+impl ImportOptions {
+    /// Read from JSON text with precise errors.
+    pub fn from_json(text: &str) -> Result<ImportOptions> {
+        serde_json::from_str(text).map_err(|e| Error::Syntax {
+            format: "JSON",
+            line: e.line(),
+            column: e.column(),
+            message: e.to_string(),
+        })
+    }
+
+    /// The reduction's options.
+    pub fn reduce_options(&self) -> Result<ReduceOptions> {
+        let mut mass = MassGeometry {
+            s_ft2: self.s_ft2,
+            b_ft: self.b_ft,
+            cbar_ft: self.cbar_ft,
+            weight_lb: self.weight_lb,
+            g_fps2: self.g_fps2,
+            ix_slugft2: self.ix_slugft2,
+            iy_slugft2: self.iy_slugft2,
+            iz_slugft2: self.iz_slugft2,
+            ixz_slugft2: self.ixz_slugft2,
+        };
+        if let Some(m) = self.mass_slug {
+            if mass.weight_lb.is_some() {
+                return Err(Error::option(
+                    "mass_slug",
+                    "give mass_slug or weight_lb, not both",
+                ));
+            }
+            mass.weight_lb = Some(m * self.g_fps2.unwrap_or(crate::aircraft::G_DEFAULT));
+        }
+        let elevator = match &self.de0_deg {
+            None => Elevator::Trim,
+            Some(De0::Word(w)) if w == "trim" => Elevator::Trim,
+            Some(De0::Word(w)) => {
+                return Err(Error::option(
+                    "de0_deg",
+                    format!("`{w}`: a number (deg) or \"trim\""),
+                ))
+            }
+            Some(De0::Deg(d)) if d.is_finite() => Elevator::Deg(*d),
+            Some(De0::Deg(d)) => {
+                return Err(Error::option("de0_deg", format!("{d} is not finite")))
+            }
+        };
+        let Some(v) = self.v_fps else {
+            return Err(Error::MissingField {
+                field: "v_fps (true airspeed of the flight condition; CLI --v-fps)".into(),
+            });
+        };
+        Ok(ReduceOptions {
+            condition: Condition {
+                v_fps: v,
+                h_ft: self.h_ft,
+                qbar_psf: self.qbar_psf,
+                mach: self.mach,
+            },
+            mass,
+            elevator,
+            alpha_grid_deg: self.alpha_grid_deg.clone(),
+            theta0_deg: self.theta0_deg,
+            name: self.name.clone(),
+            ..ReduceOptions::default()
+        })
+    }
+
+    fn dave(&self, file_name: &str) -> DaveOptions {
+        DaveOptions {
+            map: self
+                .map
+                .iter()
+                .map(|(k, v)| (k.clone(), v.clone()))
+                .collect(),
+            set: self.set.iter().map(|(k, v)| (k.clone(), *v)).collect(),
+            file_name: file_name.to_string(),
+        }
+    }
+}
+
+/// The importer of each format: one match arm per format.
+pub fn read_model(
+    format: ModelFormat,
+    text: &str,
+    file_name: &str,
+    opts: &ImportOptions,
+) -> Result<Box<dyn AeroModel>> {
+    match format {
+        ModelFormat::DaveMl => Ok(Box::new(DaveAero::from_text(text, &opts.dave(file_name))?)),
+        ModelFormat::JsBSim => Err(Error::Xml {
+            file_kind: "JSBSim",
+            element: String::new(),
+            line: 0,
+            message: format!("`{file_name}`: JSBSim models are not read by this build"),
+        }),
+    }
+}
+
+/// Read a model file and reduce it (None when `file_name` is not a model file).
+pub fn import_model(file_name: &str, text: &str, opts: &ImportOptions) -> Result<Option<Reduced>> {
+    let Some(format) = detect(file_name, text) else {
+        return Ok(None);
+    };
+    let model = read_model(format, text, file_name, opts)?;
+    reduce(model.as_ref(), &opts.reduce_options()?).map(Some)
+}

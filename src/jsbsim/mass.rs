@@ -218,20 +218,14 @@ impl MassBalance {
     pub fn total(&self) -> MassState {
         let all = || self.point_masses.iter().chain(self.tanks.iter());
         let weight = self.empty_weight_lbs + all().map(|m| m.weight_lbs).sum::<f64>();
-        let mut moment = [0.0; 3];
-        for i in 0..3 {
-            moment[i] = self.empty_weight_lbs * self.empty_cg_in[i];
-        }
-        for m in self.point_masses.iter() {
-            for i in 0..3 {
-                moment[i] += m.weight_lbs * m.loc_in[i];
-            }
-        }
-        for m in self.tanks.iter() {
-            for i in 0..3 {
-                moment[i] += m.weight_lbs * m.loc_in[i];
-            }
-        }
+        // (empty weight moment + point masses' + tanks') / weight, as FGMassBalance.
+        let moment_of =
+            |ms: &[PointMass], k: usize| ms.iter().fold(0.0, |a, m| a + m.weight_lbs * m.loc_in[k]);
+        let moment: [f64; 3] = std::array::from_fn(|k| {
+            self.empty_weight_lbs * self.empty_cg_in[k]
+                + moment_of(&self.point_masses, k)
+                + moment_of(&self.tanks, k)
+        });
         let cg = if weight > 0.0 {
             [moment[0] / weight, moment[1] / weight, moment[2] / weight]
         } else {

@@ -515,6 +515,42 @@ impl AeroModel for DaveAero {
     }
 }
 
+/// A model input the user must give a value (no `initialValue`, not one of
+/// the mapped roles).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct UnsetInput {
+    pub id: String,
+    pub name: String,
+    pub units: String,
+}
+
+/// The inputs of `model` that [`DaveAero::new`] with `opts` would ask values for.
+pub fn unset_inputs(model: &DaveModel, opts: &DaveOptions) -> Vec<UnsetInput> {
+    let mapped_by_user: Vec<&str> = opts
+        .map
+        .iter()
+        .map(|(_, v)| v.trim().trim_start_matches('-'))
+        .collect();
+    let mut out = Vec::new();
+    for (i, v) in model.vars.iter().enumerate() {
+        if !model.is_free(i) || v.initial.is_some() {
+            continue;
+        }
+        let is_role = INPUT_ROLES
+            .iter()
+            .any(|r| standard_names(r).iter().any(|s| name_matches(&v.name, s)));
+        let given = opts.set.iter().any(|(k, _)| model.find(k) == Some(i));
+        if !is_role && !given && !mapped_by_user.iter().any(|m| model.find(m) == Some(i)) {
+            out.push(UnsetInput {
+                id: v.id.clone(),
+                name: v.name.clone(),
+                units: v.units.clone(),
+            });
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -213,3 +213,54 @@ pub fn import_model(file_name: &str, text: &str, opts: &ImportOptions) -> Result
     let model = read_model(format, text, file_name, opts)?;
     reduce(model.as_ref(), &opts.reduce_options()?).map(Some)
 }
+
+/// What a model file gives and lacks, for the page's import form.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Inspection {
+    pub format: ModelFormat,
+    pub name: String,
+    pub source: String,
+    /// Geometry and mass the file gives.
+    pub known: MassGeometry,
+    /// Model inputs without a value (DAVE-ML), to be given in `set`.
+    pub unset_inputs: Vec<crate::daveml::aero::UnsetInput>,
+    pub alpha_breakpoints_deg: Vec<f64>,
+    pub notes: Vec<String>,
+    pub warnings: Vec<String>,
+}
+
+/// Read a model file without reducing it.
+pub fn inspect_model(file_name: &str, text: &str) -> Result<Inspection> {
+    let Some(format) = detect(file_name, text) else {
+        return Err(Error::option(
+            "file",
+            format!("`{file_name}` is not a model file (.dml, .xml)"),
+        ));
+    };
+    let mut opts = ImportOptions::default();
+    let mut unset_inputs = Vec::new();
+    if format == ModelFormat::DaveMl {
+        let m = crate::daveml::DaveModel::parse(text)?;
+        unset_inputs = crate::daveml::aero::unset_inputs(&m, &opts.dave(file_name));
+        for u in &unset_inputs {
+            // a placeholder so that the model can be mapped; never used for numbers
+            opts.set.insert(u.id.clone(), 0.0);
+        }
+    }
+    let model = read_model(format, text, file_name, &opts)?;
+    let info = model.info();
+    Ok(Inspection {
+        format,
+        name: info.name,
+        source: info.source,
+        known: info.known,
+        unset_inputs,
+        alpha_breakpoints_deg: model
+            .alpha_breakpoints_rad()
+            .iter()
+            .map(|a| a / crate::model::DEG)
+            .collect(),
+        notes: info.notes,
+        warnings: info.warnings,
+    })
+}

@@ -10,7 +10,9 @@ pub mod atmosphere;
 pub mod file;
 mod reduce;
 
-pub use file::{detect, import_model, read_model, ImportOptions, ModelFormat};
+pub use file::{
+    detect, import_model, inspect_model, read_model, ImportOptions, Inspection, ModelFormat,
+};
 pub use reduce::{reduce, Condition, Elevator, ReduceOptions, Reduced, Steps, MAX_GRID};
 
 use crate::Result;

@@ -472,3 +472,123 @@ fn cli_import_writes_an_aircraft_file_and_refuses_hostile_files() {
     assert!(err.contains("xcg") && err.contains("--set"), "{err}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn tiny_model_reduces_to_its_known_derivatives() {
+    let text = fixture("tiny_aero.dml");
+    let dave = DaveAero::from_text(&text, &DaveOptions::default()).expect("tiny_aero.dml");
+    let info = jumpcalc::import::AeroModel::info(&dave);
+    assert!(info.warnings.is_empty(), "{:?}", info.warnings);
+    assert!(
+        info.notes
+            .iter()
+            .any(|n| n.contains("2 of 2 check cases reproduced")),
+        "{:?}",
+        info.notes
+    );
+    assert_eq!(info.known.s_ft2, Some(300.0));
+    assert_eq!(info.known.b_ft, Some(30.0));
+    assert_eq!(info.known.cbar_ft, Some(10.0));
+    let opts = ReduceOptions {
+        condition: Condition {
+            v_fps: 500.0,
+            qbar_psf: Some(200.0),
+            ..Condition::default()
+        },
+        mass: MassGeometry {
+            weight_lb: Some(20_000.0),
+            ix_slugft2: Some(10_000.0),
+            iy_slugft2: Some(50_000.0),
+            iz_slugft2: Some(58_000.0),
+            ..MassGeometry::default()
+        },
+        elevator: Elevator::Deg(2.0),
+        ..ReduceOptions::default()
+    };
+    let red = reduce(&dave, &opts).expect("reduces");
+    let r2d = 180.0 / std::f64::consts::PI;
+    let c = &red.file["model"]["coefficients"];
+    let col = |n: &str| -> Vec<f64> {
+        c[n].as_array()
+            .unwrap_or_else(|| panic!("{n}"))
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect()
+    };
+    let want: [(&str, f64); 21] = [
+        ("CZde", -0.005 * r2d),
+        ("Cmde", -0.01 * r2d),
+        ("Cmq", -5.0),
+        ("Cmadot", 0.0),
+        ("Clq", 0.01),
+        ("Cnq", 0.0),
+        ("CYb", -0.02 * r2d),
+        ("CYp", 0.1),
+        ("CYr", 0.3),
+        ("CYda", -0.0005 * r2d), // left-roll aileron: negated
+        ("CYdr", 0.002 * r2d),
+        ("Clb", -0.002 * r2d),
+        ("Clp", -0.4),
+        ("Clr", 0.1),
+        ("Clda", 0.002 * r2d),
+        ("Cldr", 0.0005 * r2d),
+        ("Cnb", 0.003 * r2d),
+        ("Cnp", -0.02),
+        ("Cnr", -0.3),
+        ("Cnda", -0.0004 * r2d),
+        ("Cndr", -0.0015 * r2d),
+    ];
+    for (n, w) in want {
+        for (k, g) in col(n).iter().enumerate() {
+            assert!(
+                (g - w).abs() <= 1e-8 * w.abs().max(1.0),
+                "{n} row {k}: {g} vs {w}"
+            );
+        }
+    }
+    let alpha: Vec<f64> = red.file["model"]["alpha_deg"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    assert_eq!(alpha, vec![-10.0, 0.0, 10.0, 20.0, 30.0]);
+    // CZ and Cm are the tangent lines at de0 = 2 deg continued to de = 0: the tables
+    let cz0 = [0.3, -0.1, -0.9, -1.5, -1.8];
+    let cm0 = [0.02, 0.0, -0.02, -0.01, 0.01];
+    for k in 0..5 {
+        assert!((col("CZ")[k] - cz0[k]).abs() < 1e-12, "CZ row {k}");
+        assert!((col("Cm")[k] - cm0[k]).abs() < 1e-12, "Cm row {k}");
+        let cx = -0.02 + 0.1 * alpha[k] / r2d;
+        assert!((col("CX")[k] - cx).abs() < 1e-12, "CX row {k}");
+    }
+    assert_eq!(red.file["model"]["S_ft2"].as_f64(), Some(300.0));
+    assert!(
+        red.aircraft.notes.iter().any(|n| n.contains("da = -`ail`")),
+        "{:?}",
+        red.aircraft.notes
+    );
+    // the saved file loads to the same aircraft
+    let again = jumpcalc::parse_aircraft(&red.file_text()).unwrap();
+    assert_eq!(again.model, red.aircraft.model);
+    // a map override: the aileron taken with the file's own sign
+    let mut o2 = DaveOptions::default();
+    o2.map.push(("da".into(), "ail".into()));
+    let dave2 = DaveAero::from_text(&text, &o2).unwrap();
+    let red2 = reduce(&dave2, &opts).unwrap();
+    let clda2 = red2.file["model"]["coefficients"]["Clda"][0]
+        .as_f64()
+        .unwrap();
+    assert!((clda2 + 0.002 * r2d).abs() < 1e-8, "{clda2}");
+    // what is missing is named
+    let e = reduce(
+        &dave,
+        &ReduceOptions {
+            mass: MassGeometry::default(),
+            ..opts.clone()
+        },
+    )
+    .unwrap_err();
+    assert_eq!(e.kind(), "MissingField");
+    assert!(e.to_string().contains("weight_lb"), "{e}");
+}

@@ -285,10 +285,20 @@ pub fn reduce(model: &dyn AeroModel, opts: &ReduceOptions) -> Result<Reduced> {
             g.clone()
         }
         None => {
+            // degrees back from radians: snapped to 9 decimals when that is
+            // within rounding (a file's 30 deg must stay 30, not 29.999999999999996)
             let mut g: Vec<f64> = model
                 .alpha_breakpoints_rad()
                 .iter()
-                .map(|a| a / DEG)
+                .map(|a| {
+                    let d = a / DEG;
+                    let r = (d * 1e9).round() / 1e9;
+                    if (r - d).abs() <= 1e-12 * d.abs().max(1.0) {
+                        r
+                    } else {
+                        d
+                    }
+                })
                 .collect();
             g.sort_by(f64::total_cmp);
             g.dedup_by(|a, b| (*a - *b).abs() < 1e-9);

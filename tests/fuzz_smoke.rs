@@ -21,6 +21,8 @@ mod aircraft_json;
 mod common;
 #[path = "../fuzz/fuzz_targets/bodies/csv_import.rs"]
 mod csv_import;
+#[path = "../fuzz/fuzz_targets/bodies/daveml.rs"]
+mod daveml;
 #[path = "../fuzz/fuzz_targets/bodies/pss_const_model.rs"]
 mod pss_const_model;
 #[path = "../fuzz/fuzz_targets/bodies/pss_preset.rs"]
@@ -358,5 +360,33 @@ fn pss_const_model() {
         &extra,
         F64_TOKENS,
         100,
+    );
+}
+
+#[test]
+fn daveml() {
+    let dict: &[&[u8]] = &[
+        b"<apply>",
+        b"</apply>",
+        b"<ci>alpha</ci>",
+        b"<cn>0</cn>",
+        b"<piecewise>",
+        b"<divide/>",
+        b"<quotient/>",
+        b"&lol;",
+        b"<!DOCTYPE DAVEfunc [<!ENTITY lol \"x\">]>",
+        b"<dataPoint>1 2 3</dataPoint>",
+        b"extrapolate=\"both\"",
+        b"interpolate=\"floor\"",
+        b"1e308",
+        b"NaN",
+    ];
+    smoke(
+        "daveml",
+        daveml::run,
+        Some(|d| jumpcalc::daveml::DaveModel::parse(&text(d)).is_ok()),
+        &[],
+        dict,
+        1500,
     );
 }

@@ -214,8 +214,11 @@ pub fn import_model(file_name: &str, text: &str, opts: &ImportOptions) -> Result
     reduce(model.as_ref(), &opts.reduce_options()?).map(Some)
 }
 
-/// What a model file gives and lacks, for the page's import form.
+/// What a model file gives and lacks, for the page's import form (camelCase
+/// field names, like the binding's aircraft summary; `known` keeps the
+/// aircraft file's names).
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[serde(rename_all = "camelCase")]
 pub struct Inspection {
     pub format: ModelFormat,
     pub name: String,

@@ -14,8 +14,8 @@ pub fn is_model_file(file_name: &str, text: &str) -> bool {
     crate::import::detect(file_name, text).is_some()
 }
 
-/// `{ format, name, source, known: { S_ft2, b_ft, ... }, unset_inputs: [{ id, name, units }],
-/// alpha_breakpoints_deg, notes, warnings }` (throws a named error for a bad file).
+/// `{ format, name, source, known: { S_ft2, b_ft, ... }, unsetInputs: [{ id, name, units }],
+/// alphaBreakpointsDeg, notes, warnings }` (throws a named error for a bad file).
 #[wasm_bindgen(js_name = inspectModel)]
 pub fn inspect_model(text: &str, file_name: &str) -> Result<JsValue, JsValue> {
     let i = crate::import::inspect_model(file_name, text).map_err(|e| js_error(&e))?;
@@ -23,6 +23,7 @@ pub fn inspect_model(text: &str, file_name: &str) -> Result<JsValue, JsValue> {
 }
 
 #[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
 struct Imported<'a> {
     /// The reduced `jumpcalc-aircraft/1` JSON text.
     aircraft_text: String,
@@ -35,7 +36,7 @@ struct Imported<'a> {
 /// Import a model file with options `{ v_fps, h_ft | qbar_psf, mach, weight_lb | mass_slug,
 /// g_fps2, Ix_slugft2, Iy_slugft2, Iz_slugft2, Ixz_slugft2, S_ft2, b_ft, cbar_ft,
 /// de0_deg (number or "trim"), theta0_deg, alpha_grid_deg, name, map: {role: varID},
-/// set: {varID: value} }`: `{ aircraft_text, name, notes, warnings, trim_deg }`.
+/// set: {varID: value} }`: `{ aircraftText, name, notes, warnings, trimDeg: [alpha, de] | null }`.
 #[wasm_bindgen(js_name = importModel)]
 pub fn import_model(text: &str, file_name: &str, options: JsValue) -> Result<JsValue, JsValue> {
     check_keys(&options, "import options", IMPORT_OPTION_FIELDS)?;

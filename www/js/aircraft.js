@@ -6,6 +6,7 @@ import { jc } from "./wasm.js";
 import { makeAircraft } from "./jobs.js";
 import { PlotView } from "./plots.js";
 import { plotExports, csv } from "./exports.js";
+import { ModelImport, isModelFile } from "./model-import.js";
 
 export const MAX_FILE_BYTES = 5 * 1024 * 1024;
 
@@ -25,6 +26,7 @@ export class AircraftPanel {
     this.app = app;
     this.pendingCsv = null;
     this.derivs = null;
+    this.models = new ModelImport(this);
     this.view = new PlotView($("derivs-plot"), { name: "derivatives" });
     plotExports($("derivs-exports"), () => `${this.app.label()}-derivatives`, [["plot", this.view]], [
       { label: "CSV", make: () => this.derivs && { suffix: ".csv", text: this.derivativesCsv(), type: "text/csv" } },
@@ -72,6 +74,10 @@ export class AircraftPanel {
       text = await file.text();
     } catch (err) {
       this.error(`Could not read ${label}`, { name: "FileReadError", message: String(err && err.message) });
+      return;
+    }
+    if (isModelFile(file.name, text)) {
+      this.models.open(text, file.name);
       return;
     }
     const looksCsv = /\.csv$/i.test(file.name) || (!/^\s*[{[]/.test(text) && /^[\s\ufeff]*#?[^\n]*alpha/i.test(text));

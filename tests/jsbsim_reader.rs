@@ -299,3 +299,43 @@ fn shared_files_all_load() {
         println!("skipped: not present");
     }
 }
+
+#[test]
+fn inspect_and_import_through_the_shared_dispatch() {
+    use jumpcalc::import::{import_model, inspect_model, ImportOptions, ModelFormat};
+    let i = inspect_model("tiny.xml", TINY).unwrap();
+    assert_eq!(i.format, ModelFormat::JsBSim);
+    assert_eq!(i.known.s_ft2, Some(200.0));
+    assert_eq!(i.known.weight_lb, Some(15_000.0));
+    assert!(
+        close(i.known.ixz_slugft2.unwrap(), 300.0, 1e-12),
+        "{:?}",
+        i.known
+    );
+    assert_eq!(i.alpha_breakpoints_deg.len(), 3);
+    let mut opts = ImportOptions {
+        v_fps: Some(500.0),
+        h_ft: Some(10_000.0),
+        ..ImportOptions::default()
+    };
+    opts.set.insert("test/de-coef".into(), -1.0);
+    let red = import_model("tiny.xml", TINY, &opts).unwrap().unwrap();
+    let (alpha, de) = red.trim_deg.unwrap();
+    // 1-g trim: CL = 0.1 + 4 alpha carries the weight (CD's share is small).
+    let qs =
+        0.5 * jumpcalc::import::atmosphere::standard(10_000.0).unwrap().0 * 500.0 * 500.0 * 200.0;
+    let cl_needed = 15_000.0 / qs;
+    assert!(
+        (alpha.to_radians() - (cl_needed - 0.1) / 4.0).abs() < 0.01,
+        "{alpha} {de}"
+    );
+    assert!(
+        red.aircraft.name.contains("JSBSim import"),
+        "{}",
+        red.aircraft.name
+    );
+    // An unknown control name is a named error.
+    opts.map.insert("flap".into(), "fcs/flap-pos-deg".into());
+    let e = import_model("tiny.xml", TINY, &opts).unwrap_err();
+    assert_eq!(e.kind(), "InvalidOption", "{e}");
+}

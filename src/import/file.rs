@@ -300,6 +300,12 @@ pub fn inspect_model(file_name: &str, text: &str) -> Result<Inspection> {
             opts.set.insert(u.id.clone(), 0.0);
         }
     }
+    if format == ModelFormat::JsBSim {
+        // a placeholder condition for the reader (its notes say it); the
+        // import itself uses the user's
+        opts.mach = Some(0.5);
+        opts.h_ft = Some(10_000.0);
+    }
     let model = read_model(format, text, file_name, &opts)?;
     let info = model.info();
     Ok(Inspection {

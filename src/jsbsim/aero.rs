@@ -107,6 +107,8 @@ pub struct JsbsimAero {
     pub rudder: ControlMap,
     /// Loader notes: every input and its value, every assumption.
     pub notes: Vec<String>,
+    /// What the user must see (control positions the reader cannot set).
+    pub warnings: Vec<String>,
     file_name: String,
 }
 
@@ -210,6 +212,17 @@ impl JsbsimAero {
             })
             .collect();
         let probe = FlightState::default();
+        let mut warnings = Vec::new();
+        for (i, name) in file.props.names().iter().enumerate() {
+            let control_like = ["elevator", "aileron", "rudder"].iter().any(|c| name.contains(c))
+                && name.starts_with("fcs/")
+                && !name.ends_with("-pos-rad");
+            if control_like && !controlled.contains(&i) {
+                warnings.push(format!(
+                    "the aerodynamics read `{name}`, a control position in other units that the reader cannot derive from the surface angle (it depends on the file's FCS limits): held at its input value (--set {name}=VALUE), so that part of the control's effect is not in the derivatives"
+                ));
+            }
+        }
         for (i, name) in file.props.names().iter().enumerate() {
             if derived(name, &probe, g).is_some() || Some(i) == clsq || controlled.contains(&i) {
                 continue;
@@ -245,6 +258,7 @@ impl JsbsimAero {
             aileron,
             rudder,
             notes,
+            warnings,
             file_name: cond.file_name.clone(),
         };
         me.detect_signs()?;
@@ -426,7 +440,7 @@ impl AeroModel for JsbsimAero {
                 ixz_slugft2: Some(m.ixz()),
             },
             notes: self.notes.clone(),
-            warnings: Vec::new(),
+            warnings: self.warnings.clone(),
         }
     }
 

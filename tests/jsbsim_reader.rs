@@ -339,3 +339,17 @@ fn inspect_and_import_through_the_shared_dispatch() {
     let e = import_model("tiny.xml", TINY, &opts).unwrap_err();
     assert_eq!(e.kind(), "InvalidOption", "{e}");
 }
+
+#[test]
+fn control_positions_in_other_units_are_warned_about() {
+    let text = TINY.replace("fcs/rudder-pos-rad", "fcs/rudder-pos-norm");
+    let m = JsbsimAero::new(parse(&text, "tiny.xml").unwrap(), &cond(-1.0)).unwrap();
+    assert!(
+        m.warnings.iter().any(|w| w.contains("fcs/rudder-pos-norm")),
+        "{:?}",
+        m.warnings
+    );
+    assert!(m.rudder.targets.is_empty());
+    let m = JsbsimAero::new(parse(TINY, "tiny.xml").unwrap(), &cond(-1.0)).unwrap();
+    assert!(m.warnings.is_empty(), "{:?}", m.warnings);
+}

@@ -214,7 +214,9 @@ impl JsbsimAero {
         let probe = FlightState::default();
         let mut warnings = Vec::new();
         for (i, name) in file.props.names().iter().enumerate() {
-            let control_like = ["elevator", "aileron", "rudder"].iter().any(|c| name.contains(c))
+            let control_like = ["elevator", "aileron", "rudder"]
+                .iter()
+                .any(|c| name.contains(c))
                 && name.starts_with("fcs/")
                 && !name.ends_with("-pos-rad");
             if control_like && !controlled.contains(&i) {

@@ -72,6 +72,19 @@ impl Grid {
 
     /// FGTable::GetValue(rowKey) / GetValue(rowKey, colKey), same arithmetic.
     pub fn value(&self, row_key: f64, col_key: f64) -> f64 {
+        if self.cols.len() <= 1 {
+            // FGTable::GetValue(key): the end values themselves outside.
+            let n = self.rows.len();
+            if n == 0 {
+                return f64::NAN;
+            }
+            if row_key <= self.rows[0] {
+                return self.at(0, 0);
+            }
+            if row_key >= self.rows[n - 1] {
+                return self.at(n - 1, 0);
+            }
+        }
         let (r0, r1, rf) = locate(&self.rows, row_key);
         if self.cols.len() <= 1 {
             let (lo, hi) = (self.at(r0, 0), self.at(r1, 0));
@@ -94,6 +107,15 @@ impl Table {
             return self.grids[0].value(row, col);
         }
         let t = self.tab.as_ref().map(k).unwrap_or(0.0);
+        // FGTable::GetValue(row, col, table): the end tables themselves outside.
+        if let (Some(first), Some(last)) = (self.tab_breaks.first(), self.tab_breaks.last()) {
+            if t <= *first {
+                return self.grids[0].value(row, col);
+            }
+            if t >= *last {
+                return self.grids[self.grids.len() - 1].value(row, col);
+            }
+        }
         let (t0, t1, tf) = locate(&self.tab_breaks, t);
         let (a, b) = (
             self.grids[t0].value(row, col),

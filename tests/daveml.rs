@@ -47,7 +47,8 @@ fn expected(rel: &str) -> Result<(usize, usize), (&'static str, &'static str)> {
         "Examples/twoD_table.dml" => Ok((0, 0)),
         "Examples/tables.dml" => Ok((6, 6)),
         "Examples/twoD_ungridded.dml" => Ok((4, 4)),
-        "Examples/threeD_ungridded.dml" => Ok((0, 0)),
+        // 48 scattered points in three inputs: only two-input scattered tables are read
+        "Examples/threeD_ungridded.dml" => Err(("XmlError", "more than two inputs")),
         // shot 3 expects quotient(6, 5) = 1.2: MathML's quotient is the integer part (1)
         "Examples/basic_functions.dml" => Ok((2, 3)),
         "Examples/switch_logic.dml" => Ok((14, 14)),

@@ -17,6 +17,7 @@ pub mod aero;
 mod check;
 pub mod mathml;
 mod read;
+pub mod scatter;
 pub mod table;
 mod xml;
 

@@ -28,6 +28,7 @@ struct Reader<'a, 'i> {
     tables: Vec<Table>,
     notes: Vec<String>,
     uncertainty_seen: bool,
+    scatter_note: bool,
 }
 
 pub fn parse(text: &str) -> Result<DaveModel> {
@@ -52,6 +53,7 @@ pub fn parse(text: &str) -> Result<DaveModel> {
         tables: Vec::new(),
         notes: Vec::new(),
         uncertainty_seen: false,
+        scatter_note: false,
     };
     let title = xml::elements(root)
         .find(|c| xml::name(*c) == "fileHeader")
@@ -101,6 +103,14 @@ pub fn parse(text: &str) -> Result<DaveModel> {
         r.notes.push(
             "uncertainty descriptions (<uncertainty>, <confidenceBound>) were read past: \
              the model is evaluated at its nominal values"
+                .into(),
+        );
+    }
+    if r.scatter_note {
+        r.notes.push(
+            "ungridded tables off a grid are interpolated linearly on the Delaunay triangulation \
+             of their points (in the file's units; a point on a circumcircle counts as inside); \
+             outside the points' hull the nearest triangle's clamped weights hold the value"
                 .into(),
         );
     }
@@ -407,6 +417,7 @@ impl<'a, 'i> Reader<'a, 'i> {
                         max: None,
                     }],
                     data,
+                    scatter: None,
                 }
             }
             (None, None, Some(fd)) if !axes.is_empty() => self.function_defn(fd, axes)?,
@@ -518,7 +529,11 @@ impl<'a, 'i> Reader<'a, 'i> {
                         ),
                     ));
                 }
-                Ok(Table { axes, data })
+                Ok(Table {
+                    axes,
+                    data,
+                    scatter: None,
+                })
             }
             RawTable::Ungridded(tn, pts) => {
                 let tn = &tn;
@@ -539,12 +554,48 @@ impl<'a, 'i> Reader<'a, 'i> {
                     }
                     rows.push((p[..nd].to_vec(), p[nd]));
                 }
-                let (bps, data) = table::grid_from_points(&rows, nd)
-                    .map_err(|m| err(d, *tn, format!("ungridded table: {m}")))?;
-                for (ax, bp) in axes.iter_mut().zip(bps) {
-                    ax.bp = bp;
+                match table::grid_from_points(&rows, nd) {
+                    Ok((bps, data)) => {
+                        for (ax, bp) in axes.iter_mut().zip(bps) {
+                            ax.bp = bp;
+                        }
+                        Ok(Table {
+                            axes,
+                            data,
+                            scatter: None,
+                        })
+                    }
+                    Err(m) if nd == 2 && !m.contains("same inputs") => {
+                        let pts: Vec<([f64; 2], f64)> =
+                            rows.iter().map(|(c, v)| ([c[0], c[1]], *v)).collect();
+                        let s = super::scatter::Scatter::new(&pts)
+                            .map_err(|m| err(d, *tn, format!("ungridded table: {m}")))?;
+                        for (k, ax) in axes.iter_mut().enumerate() {
+                            let mut bp: Vec<f64> = rows.iter().map(|(c, _)| c[k]).collect();
+                            bp.sort_by(f64::total_cmp);
+                            bp.dedup();
+                            ax.bp = bp;
+                        }
+                        self.scatter_note = true;
+                        Ok(Table {
+                            axes,
+                            data: Vec::new(),
+                            scatter: Some(s),
+                        })
+                    }
+                    Err(m) => Err(err(
+                        d,
+                        *tn,
+                        format!(
+                            "ungridded table: {m}{}",
+                            if nd > 2 {
+                                " in more than two inputs"
+                            } else {
+                                ""
+                            }
+                        ),
+                    )),
                 }
-                Ok(Table { axes, data })
             }
         }
     }

@@ -43,6 +43,9 @@ pub struct Axis {
 pub struct Table {
     pub axes: Vec<Axis>,
     pub data: Vec<f64>,
+    /// A two-input ungridded table off any grid: interpolated on its
+    /// triangulation (`data` is then empty).
+    pub scatter: Option<super::scatter::Scatter>,
 }
 
 /// Checks breakpoints: at least one, strictly increasing.
@@ -132,6 +135,22 @@ fn locate(ax: &Axis, x: f64) -> (usize, f64) {
 impl Table {
     /// Multilinear interpolation (per-axis floor/ceiling where asked) at `vals`.
     pub fn eval(&self, vals: &[f64]) -> f64 {
+        let limited = |ax: &Axis| {
+            let mut x = vals.get(ax.var).copied().unwrap_or(f64::NAN);
+            if let Some(lo) = ax.min {
+                x = x.max(lo);
+            }
+            if let Some(hi) = ax.max {
+                x = x.min(hi);
+            }
+            x
+        };
+        if let Some(s) = &self.scatter {
+            let (Some(a0), Some(a1)) = (self.axes.first(), self.axes.get(1)) else {
+                return f64::NAN;
+            };
+            return s.eval([limited(a0), limited(a1)]);
+        }
         let nd = self.axes.len();
         let mut idx = [0usize; MAX_DIMS];
         let mut frac = [0.0f64; MAX_DIMS];
@@ -261,6 +280,7 @@ mod tests {
                 axis(1, &[0.0, 10.0, 20.0], false),
             ],
             data: vec![0.0, 1.0, 2.0, 10.0, 11.0, 12.0],
+            scatter: None,
         };
         assert_eq!(t.eval(&[0.5, 5.0]), 0.5 * 0.5 + 0.5 * 10.5);
         assert_eq!(t.eval(&[2.0, 25.0]), 12.0); // held at the ends

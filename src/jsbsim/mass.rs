@@ -45,7 +45,7 @@ pub struct MassBalance {
 pub struct MassState {
     pub weight_lbs: f64,
     pub cg_in: [f64; 3],
-    /// Inertia tensor in body axes (slug ft^2): J[0][0] = Ixx, J[0][2] = -Ixz.
+    /// Inertia tensor in body axes (slug ft^2): `j[0][0]` = Ixx, `j[0][2]` = -Ixz.
     pub j: [[f64; 3]; 3],
 }
 

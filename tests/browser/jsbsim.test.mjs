@@ -1,0 +1,51 @@
+// Headless-Chromium test of a JSBSim aircraft file in the page: opened, the
+// model form shows the file's own geometry and mass, the import loads the
+// reduced aircraft, and a hostile file is a named error that keeps it.
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { readFile } from "node:fs/promises";
+import path from "node:path";
+import { ROOT, serve, launch, openReady, sameOrigin, assertClean } from "./harness.mjs";
+
+let server;
+let browser;
+let allowed;
+
+before(async () => {
+  server = await serve();
+  browser = await launch();
+  allowed = sameOrigin(server.url.replace(/\/$/, ""));
+});
+
+after(async () => {
+  if (browser) await browser.close();
+  if (server) await server.stop();
+});
+
+const waitState = (page, id, state, timeout = 60000) =>
+  page.waitForFunction(([i, s]) => document.getElementById(i).dataset.state === s, [id, state], { timeout });
+
+test("a JSBSim file opened in the page: its mass prefilled, import, a hostile file keeps the aircraft", async () => {
+  const { page, problems } = await openReady(browser.context, server.url, allowed);
+  const xml = await readFile(path.join(ROOT, "tests/fixtures/jsbsim_tiny.xml"));
+  await page.setInputFiles("#file", { name: "tiny.xml", mimeType: "application/xml", buffer: xml });
+  await page.waitForFunction(() => document.getElementById("model-form") && !document.getElementById("model-form").hidden);
+  assert.match(await page.textContent("#status"), /JSBSim/);
+  assert.equal(await page.inputValue("#model-S_ft2"), "200");
+  assert.equal(await page.inputValue("#model-weight_lb"), "15000");
+  await page.fill("#model-v_fps", "500");
+  await page.fill("#model-h_ft", "10000");
+  await page.fill("#model-de0_deg", "0");
+  await page.fill("#model-name", "Tiny JSBSim aircraft");
+  await page.click("#model-import");
+  await page.waitForFunction(() => document.getElementById("ac-name").textContent === "Tiny JSBSim aircraft");
+  assert.equal(await page.isVisible("#model-form"), false);
+  const deep = `<fdm_config>${"<a>".repeat(200)}${"</a>".repeat(200)}</fdm_config>`;
+  await page.setInputFiles("#file", { name: "deep.xml", mimeType: "application/xml", buffer: Buffer.from(deep) });
+  await waitState(page, "status", "error");
+  const text = await page.textContent("#status");
+  assert.match(text, /XmlError.*nest deeper/);
+  assert.equal(await page.textContent("#ac-name"), "Tiny JSBSim aircraft");
+  assertClean(problems);
+  await page.close();
+});

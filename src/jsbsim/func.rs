@@ -101,8 +101,9 @@ impl Op {
     }
 }
 
-/// Marks a table key that is a function's value, not a leaf property.
-pub const FUNC_KEY: usize = 1 << 40;
+/// Marks a table key that is a function's value, not a leaf property (bit 30: above any
+/// index a document within the node limit can make, and inside a 32-bit usize in wasm).
+pub const FUNC_KEY: usize = 1 << 30;
 
 /// A function body.
 #[derive(Debug, Clone, PartialEq)]

@@ -5,7 +5,7 @@ import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { readFile } from "node:fs/promises";
 import path from "node:path";
-import { ROOT, serve, launch, openReady, sameOrigin, assertClean } from "./harness.mjs";
+import { ROOT, serve, launch, openReady, sameOrigin, assertClean, plotSvgText } from "./harness.mjs";
 
 let server;
 let browser;
@@ -40,6 +40,14 @@ test("a JSBSim file opened in the page: its mass prefilled, import, a hostile fi
   await page.click("#model-import");
   await page.waitForFunction(() => document.getElementById("ac-name").textContent === "Tiny JSBSim aircraft");
   assert.equal(await page.isVisible("#model-form"), false);
+  // the branch diagram of the imported aircraft
+  await page.waitForFunction(
+    () => document.getElementById("branch-status").dataset.state === "ok" && /Tiny JSBSim/.test(document.querySelector("#branch-plot svg")?.getAttribute("aria-label") || ""),
+    null,
+    { timeout: 60000 },
+  );
+  const branch = await plotSvgText(page, "branch-plot");
+  assert.ok(branch && branch.startsWith("<svg"), "branch diagram SVG");
   const deep = `<fdm_config>${"<a>".repeat(200)}${"</a>".repeat(200)}</fdm_config>`;
   await page.setInputFiles("#file", { name: "deep.xml", mimeType: "application/xml", buffer: Buffer.from(deep) });
   await waitState(page, "status", "error");

@@ -13,9 +13,18 @@ const PRESETS: &[(&str, &str)] = &[
         include_str!("../presets/paper-fighter.json"),
     ),
     ("f16", include_str!("../presets/f16.json")),
+    // The JSBSim gallery (data/jsbsim_gallery/README.md: provenance, licence).
+    (
+        "f104-jsbsim",
+        include_str!("../data/jsbsim_gallery/f104.json"),
+    ),
+    (
+        "x15-jsbsim",
+        include_str!("../data/jsbsim_gallery/x15.json"),
+    ),
 ];
 
-const NAMES: &[&str] = &["paper-fighter", "f16"];
+const NAMES: &[&str] = &["paper-fighter", "f16", "f104-jsbsim", "x15-jsbsim"];
 
 /// The JSON text of a built-in aircraft, or `None` for an unknown name.
 pub fn preset(name: &str) -> Option<&'static str> {

@@ -449,6 +449,17 @@ fn cli_import_writes_an_aircraft_file_and_refuses_hostile_files() {
     let b = sweep(std::path::Path::new("f16"), &[]);
     assert_eq!(a.as_array().map(Vec::len), b.as_array().map(Vec::len));
     assert!(a.as_array().is_some_and(|c| !c.is_empty()));
+    // compare: the preset against the imported model at the same condition
+    let out = std::process::Command::new(exe)
+        .args(["compare", "--aircraft", "f16", "--aircraft2"])
+        .arg(&f16)
+        .args(args)
+        .args(["--de", "-0.565", "--da", "0:20:5", "--json"])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let so = String::from_utf8_lossy(&out.stdout);
+    assert!(so.contains("DAVE-ML import"), "{so}");
     // missing mass: a MissingField naming the option
     let out = std::process::Command::new(exe)
         .arg("import")

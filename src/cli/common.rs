@@ -11,6 +11,12 @@ pub fn load_aircraft(args: &Args) -> Result<Aircraft> {
     let a = args
         .get("aircraft")
         .unwrap_or(jumpcalc::presets::DEFAULT_PRESET);
+    load_aircraft_from(a, args)
+}
+
+/// [`load_aircraft`] for the aircraft `a` (a preset name or a path); a model
+/// file takes its condition and mass options from `args`.
+pub fn load_aircraft_from(a: &str, args: &Args) -> Result<Aircraft> {
     if let Some(text) = jumpcalc::presets::preset(a) {
         return jumpcalc::parse_aircraft(text);
     }

@@ -1,7 +1,7 @@
 //! `jumpcalc envelope`, `jumpcalc sensitivity`, `jumpcalc compare`.
 
 use super::args::{parse_number, parse_range, Args};
-use super::common::{load_aircraft, model_options, pss_options};
+use super::common::{load_aircraft, load_aircraft_from, model_options, pss_options};
 use jumpcalc::branch::{SweepOptions, Swept};
 use jumpcalc::envelope::{
     compare as compare_models, envelope, envelope_json, scale_parameter, sensitivity as sens,
@@ -293,13 +293,20 @@ pub fn compare(argv: &[String]) -> Result<String> {
     so.pss = po;
     let other = args.get("aircraft2").map(str::to_string);
     let scale = args.get("scale").map(str::to_string);
-    args.finish()?;
-    let (b_model, b_name) = match (other, scale) {
-        (Some(b), None) => {
-            let a2 = Args::parse(&["--aircraft".to_string(), b], &[])?;
-            let acb = load_aircraft(&a2)?;
-            (acb.model, acb.name)
+    // a model file as the second aircraft takes the same condition and mass options
+    let acb = match (&other, &scale) {
+        (Some(b), None) => Some(load_aircraft_from(b, &args)?),
+        (Some(_), Some(_)) => {
+            return Err(Error::option(
+                "--aircraft2/--scale",
+                "give exactly one of them",
+            ))
         }
+        _ => None,
+    };
+    args.finish()?;
+    let (b_model, b_name) = match (acb, scale) {
+        (Some(acb), None) => (acb.model, acb.name),
         (None, Some(sc)) => {
             let mut m = ac.model.clone();
             for item in sc.split(',') {

@@ -457,9 +457,22 @@ fn cli_import_writes_an_aircraft_file_and_refuses_hostile_files() {
         .args(["--de", "-0.565", "--da", "0:20:5", "--json"])
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    let so = String::from_utf8_lossy(&out.stdout);
-    assert!(so.contains("DAVE-ML import"), "{so}");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["curves_a"], v["curves_b"]);
+    let crit: Vec<serde_json::Value> = ["jumps", "folds"]
+        .iter()
+        .flat_map(|k| v[*k].as_array().cloned().unwrap_or_default())
+        .collect();
+    assert!(crit.len() >= 2, "{v}");
+    for c in &crit {
+        let d = c["change_deg"].as_f64().unwrap_or(f64::NAN);
+        assert!(d.abs() < 1e-6, "{c}");
+    }
     // missing mass: a MissingField naming the option
     let out = std::process::Command::new(exe)
         .arg("import")

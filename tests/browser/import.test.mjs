@@ -49,6 +49,12 @@ test("a DAVE-ML file opened in the page: form, named errors, import, hostile fil
   await page.waitForFunction(() => document.getElementById("ac-name").textContent === "Tiny imported model");
   assert.equal(await stateOf(page, "status"), "ok");
   assert.equal(await page.isVisible("#model-form"), false);
+  // the reduced aircraft can be saved as an aircraft file
+  const [dl] = await Promise.all([page.waitForEvent("download"), page.click("#model-save-button")]);
+  assert.equal(dl.suggestedFilename(), "tiny_aero.json");
+  const saved = JSON.parse(await readFile(await dl.path(), "utf8"));
+  assert.equal(saved.format, "jumpcalc-aircraft/1");
+  assert.equal(saved.name, "Tiny imported model");
   // a dependency cycle: named, and the imported aircraft stays
   const cycle = '<DAVEfunc><variableDef name="a" varID="a" units="nd"><calculation><math><ci>a</ci></math></calculation></variableDef></DAVEfunc>';
   await page.setInputFiles("#file", { name: "cycle.dml", mimeType: "application/xml", buffer: Buffer.from(cycle) });

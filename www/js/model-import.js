@@ -6,7 +6,7 @@
 // file, which loads like any JSON aircraft; a file that fails at any step
 // leaves the previous aircraft as it was. The form is built here (no markup in
 // index.html), with textContent only.
-import { $, el, setStatus } from "./dom.js";
+import { $, el, setStatus, download } from "./dom.js";
 import { jc } from "./wasm.js";
 
 /** [option name, label, placeholder]; the names are ImportOptions' (and the CLI's, `-` for `_`). */
@@ -106,6 +106,20 @@ export class ModelImport {
     $("model-v_fps").focus();
   }
 
+  /** A button that saves the reduced aircraft as a jumpcalc aircraft file. */
+  offerSave(text, fileName, name) {
+    let bar = document.getElementById("model-save");
+    if (!bar) {
+      bar = el("p", { id: "model-save", className: "hint" });
+      (this.form || $("csv-form")).after(bar);
+    }
+    bar.replaceChildren(
+      el("button", { id: "model-save-button", type: "button", className: "secondary", textContent: "Save aircraft file", on: { click: () => download(fileName, text, "application/json") } }),
+      ` the reduced "${name}" (jumpcalc-aircraft/1 JSON, with every assumption in its notes)`,
+    );
+    bar.hidden = false;
+  }
+
   hide() {
     this.pending = null;
     if (this.form) this.form.hidden = true;
@@ -142,6 +156,7 @@ export class ModelImport {
     if (!ok) return;
     this.hide();
     $("preset").value = "";
+    this.offerSave(r.aircraftText, fileName, r.name);
     if (r.warnings.length) setStatus("status", "error", [`Loaded ${r.name} with warnings:`, ...r.warnings.map((w) => `\nWARNING: ${w}`)]);
   }
 }

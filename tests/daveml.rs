@@ -617,3 +617,49 @@ fn tiny_model_reduces_to_its_known_derivatives() {
     assert_eq!(e.kind(), "MissingField");
     assert!(e.to_string().contains("weight_lb"), "{e}");
 }
+
+#[test]
+fn a_model_failing_its_check_cases_loads_with_a_warning_naming_the_shot() {
+    let text = fixture("tiny_aero.dml").replace(
+        "<signalValue>-0.030625000000000003</signalValue>",
+        "<signalValue>-0.0307</signalValue>",
+    );
+    let dave = DaveAero::from_text(&text, &DaveOptions::default()).expect("still loads");
+    let info = jumpcalc::import::AeroModel::info(&dave);
+    assert!(
+        info.notes
+            .iter()
+            .any(|n| n.contains("1 of 2 check cases reproduced")),
+        "{:?}",
+        info.notes
+    );
+    assert_eq!(info.warnings.len(), 1, "{:?}", info.warnings);
+    assert!(
+        info.warnings[0].contains("\"shot 1\"") && info.warnings[0].contains("cy"),
+        "{}",
+        info.warnings[0]
+    );
+    let opts = ReduceOptions {
+        condition: Condition {
+            v_fps: 500.0,
+            qbar_psf: Some(200.0),
+            ..Condition::default()
+        },
+        mass: MassGeometry {
+            weight_lb: Some(20_000.0),
+            ix_slugft2: Some(10_000.0),
+            iy_slugft2: Some(50_000.0),
+            iz_slugft2: Some(58_000.0),
+            ..MassGeometry::default()
+        },
+        elevator: Elevator::Deg(0.0),
+        ..ReduceOptions::default()
+    };
+    let red = reduce(&dave, &opts).unwrap();
+    assert_eq!(red.warnings.len(), 1);
+    assert!(
+        red.aircraft.notes[0].starts_with("WARNING: "),
+        "{}",
+        red.aircraft.notes[0]
+    );
+}

@@ -449,6 +449,30 @@ fn cli_import_writes_an_aircraft_file_and_refuses_hostile_files() {
     let b = sweep(std::path::Path::new("f16"), &[]);
     assert_eq!(a.as_array().map(Vec::len), b.as_array().map(Vec::len));
     assert!(a.as_array().is_some_and(|c| !c.is_empty()));
+    // compare: the preset against the imported model at the same condition
+    let out = std::process::Command::new(exe)
+        .args(["compare", "--aircraft", "f16", "--aircraft2"])
+        .arg(&f16)
+        .args(args)
+        .args(["--de", "-0.565", "--da", "0:20:5", "--json"])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["curves_a"], v["curves_b"]);
+    let crit: Vec<serde_json::Value> = ["jumps", "folds"]
+        .iter()
+        .flat_map(|k| v[*k].as_array().cloned().unwrap_or_default())
+        .collect();
+    assert!(crit.len() >= 2, "{v}");
+    for c in &crit {
+        let d = c["change_deg"].as_f64().unwrap_or(f64::NAN);
+        assert!(d.abs() < 1e-6, "{c}");
+    }
     // missing mass: a MissingField naming the option
     let out = std::process::Command::new(exe)
         .arg("import")
@@ -592,4 +616,50 @@ fn tiny_model_reduces_to_its_known_derivatives() {
     .unwrap_err();
     assert_eq!(e.kind(), "MissingField");
     assert!(e.to_string().contains("weight_lb"), "{e}");
+}
+
+#[test]
+fn a_model_failing_its_check_cases_loads_with_a_warning_naming_the_shot() {
+    let text = fixture("tiny_aero.dml").replace(
+        "<signalValue>-0.030625000000000003</signalValue>",
+        "<signalValue>-0.0307</signalValue>",
+    );
+    let dave = DaveAero::from_text(&text, &DaveOptions::default()).expect("still loads");
+    let info = jumpcalc::import::AeroModel::info(&dave);
+    assert!(
+        info.notes
+            .iter()
+            .any(|n| n.contains("1 of 2 check cases reproduced")),
+        "{:?}",
+        info.notes
+    );
+    assert_eq!(info.warnings.len(), 1, "{:?}", info.warnings);
+    assert!(
+        info.warnings[0].contains("\"shot 1\"") && info.warnings[0].contains("cy"),
+        "{}",
+        info.warnings[0]
+    );
+    let opts = ReduceOptions {
+        condition: Condition {
+            v_fps: 500.0,
+            qbar_psf: Some(200.0),
+            ..Condition::default()
+        },
+        mass: MassGeometry {
+            weight_lb: Some(20_000.0),
+            ix_slugft2: Some(10_000.0),
+            iy_slugft2: Some(50_000.0),
+            iz_slugft2: Some(58_000.0),
+            ..MassGeometry::default()
+        },
+        elevator: Elevator::Deg(0.0),
+        ..ReduceOptions::default()
+    };
+    let red = reduce(&dave, &opts).unwrap();
+    assert_eq!(red.warnings.len(), 1);
+    assert!(
+        red.aircraft.notes[0].starts_with("WARNING: "),
+        "{}",
+        red.aircraft.notes[0]
+    );
 }

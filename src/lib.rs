@@ -9,9 +9,11 @@
 pub mod aircraft;
 pub mod branch;
 pub mod cases;
+pub mod daveml;
 pub mod envelope;
 pub mod error;
 pub mod import;
+pub mod jsbsim;
 pub mod linalg;
 pub mod model;
 pub mod plot;

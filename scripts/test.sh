@@ -44,6 +44,9 @@ run clippy '^(warning|error)' cargo clippy --all-targets --locked -- -D warnings
 run clippy-wasm '^(warning|error)' cargo clippy --lib --locked --target wasm32-unknown-unknown -- -D warnings || true
 run doc '^(warning|error)' env RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --locked || true
 run cargo-test '^ +(Running|Doc-tests) |^test result:|^failures:|^    [a-z_:]+$|panicked at' cargo test --no-fail-fast || true
+# The dense brute-force sweeps and the full property-test run need optimised code
+# (debug would take far longer than the release build costs).
+run release-tests '^ +Running |^test result:|^failures:|^    [a-z_:]+$|panicked at' cargo test --release --no-fail-fast --test dense_completeness --test properties || true
 if run build-wasm 'build-wasm:' ./scripts/build-wasm.sh; then
   run node-tests "$node_summary" node --test tests/node/ || true
   if run build-offline 'build-offline:' env SKIP_WASM_BUILD=1 ./scripts/build-offline.sh; then
@@ -58,7 +61,7 @@ fi
 
 echo
 echo "=== stage timings (s):"
-for k in fmt clippy clippy-wasm doc cargo-test build-wasm node-tests build-offline build-site browser-tests; do
+for k in fmt clippy clippy-wasm doc cargo-test release-tests build-wasm node-tests build-offline build-site browser-tests; do
   [[ -n "${took[$k]:-}" ]] && printf '  %-14s %4d\n' "$k" "${took[$k]}"
 done
 if [[ ${#failed[@]} -gt 0 ]]; then

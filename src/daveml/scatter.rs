@@ -41,12 +41,16 @@ impl Scatter {
                 "{n} scattered points; the limit is {MAX_SCATTER_POINTS}"
             ));
         }
-        for i in 0..n {
-            for j in 0..i {
-                if points[i].0 == points[j].0 {
-                    return Err(format!("two points at the same inputs {:?}", points[i].0));
-                }
-            }
+        let mut sorted: Vec<[f64; 2]> = points.iter().map(|p| p.0).collect();
+        sorted.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
+        if let Some(w) = sorted.windows(2).find(|w| w[0] == w[1]) {
+            return Err(format!("two points at the same inputs {:?}", w[0]));
+        }
+        if points
+            .iter()
+            .any(|(p, v)| !(p[0].is_finite() && p[1].is_finite() && v.is_finite()))
+        {
+            return Err("a point is not finite".into());
         }
         let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
         for (p, _) in points {
@@ -67,27 +71,37 @@ impl Scatter {
                 .into_iter()
                 .partition(|t| in_circle(v[t[0]], v[t[1]], v[t[2]], p) >= 0.0);
             tris = keep;
-            let mut edges: Vec<(usize, usize)> = Vec::new();
+            // boundary edges of the cavity: those of one bad triangle only
+            let mut count: std::collections::HashMap<(usize, usize), u32> =
+                std::collections::HashMap::with_capacity(3 * bad.len());
             for t in &bad {
-                for e in [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])] {
-                    edges.push(e);
+                for (a, b) in [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])] {
+                    *count.entry((a.min(b), a.max(b))).or_insert(0) += 1;
                 }
             }
-            for &(a, b) in &edges {
-                let shared = edges
-                    .iter()
-                    .filter(|&&(c, d)| (c, d) == (a, b) || (c, d) == (b, a))
-                    .count();
-                if shared == 1 {
-                    let t = if orient(v[a], v[b], p) >= 0.0 {
-                        [a, b, i]
-                    } else {
-                        [b, a, i]
-                    };
-                    if orient(v[t[0]], v[t[1]], v[t[2]]) != 0.0 {
-                        tris.push(t);
+            for t in &bad {
+                for (a, b) in [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])] {
+                    if count.get(&(a.min(b), a.max(b))) == Some(&1) {
+                        let t = if orient(v[a], v[b], p) >= 0.0 {
+                            [a, b, i]
+                        } else {
+                            [b, a, i]
+                        };
+                        if orient(v[t[0]], v[t[1]], v[t[2]]) != 0.0 {
+                            tris.push(t);
+                        }
                     }
                 }
+            }
+            // a planar triangulation of k points (here i + 1 and the 3 of the
+            // super-triangle) has at most 2k - 5 triangles: more means the
+            // cavity was not star-shaped (near-cocircular points in floating
+            // point), and the work would grow without bound
+            if tris.len() > 2 * (i + 4) {
+                return Err(format!(
+                    "its points are too nearly cocircular or collinear to triangulate (at point {})",
+                    i + 1
+                ));
             }
         }
         tris.retain(|t| t.iter().all(|&k| k < n));
@@ -160,5 +174,44 @@ mod tests {
         assert!(out.is_finite() && out <= f(0.0, 0.0).max(f(0.0, 1.0)) + 1e-12);
         assert!(Scatter::new(&[([0.0, 0.0], 1.0), ([1.0, 1.0], 2.0), ([2.0, 2.0], 3.0)]).is_err());
         assert!(Scatter::new(&[([0.0, 0.0], 1.0), ([0.0, 0.0], 2.0), ([2.0, 1.0], 3.0)]).is_err());
+    }
+
+    #[test]
+    fn cocircular_points_at_the_limit_triangulate_quickly() {
+        // every insertion invalidates every triangle: the worst case for Bowyer-Watson;
+        // it must end (triangulated or refused) in bounded time
+        let n = 600;
+        let pts: Vec<([f64; 2], f64)> = (0..n)
+            .map(|k| {
+                let t = k as f64 * std::f64::consts::TAU / n as f64;
+                ([t.cos(), t.sin()], t.sin())
+            })
+            .collect();
+        let t0 = std::time::Instant::now();
+        if let Ok(s) = Scatter::new(&pts) {
+            assert!(s.eval([0.0, 0.0]).is_finite());
+        }
+        assert!(t0.elapsed().as_secs_f64() < 30.0, "{:?}", t0.elapsed());
+        // scattered points in general position triangulate (Euler: n + h - 2 triangles
+        // for h hull points)
+        let mut seed = 12345u64;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let pts: Vec<([f64; 2], f64)> = (0..2000).map(|_| ([rnd(), rnd()], 1.0)).collect();
+        let s = Scatter::new(&pts).unwrap();
+        assert!(
+            s.tris.len() >= 2000 && s.tris.len() <= 2 * 2000,
+            "{}",
+            s.tris.len()
+        );
+        assert!((s.eval([0.5, 0.5]) - 1.0).abs() < 1e-12);
+        let too_many: Vec<([f64; 2], f64)> = (0..=MAX_SCATTER_POINTS)
+            .map(|k| ([k as f64, (k * k % 7) as f64], 0.0))
+            .collect();
+        assert!(Scatter::new(&too_many).is_err());
     }
 }

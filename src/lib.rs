@@ -9,6 +9,7 @@
 pub mod aircraft;
 pub mod branch;
 pub mod cases;
+pub mod cycles;
 pub mod envelope;
 pub mod error;
 pub mod import;

@@ -5,6 +5,7 @@
 pub mod args;
 mod cases;
 mod common;
+mod cycles_text;
 mod envelope;
 mod pss_cmd;
 mod simulate;
@@ -17,6 +18,7 @@ jumpcalc: pseudosteady-state prediction of roll-coupling jumps (Young, Schy & Jo
 USAGE:
   jumpcalc pss      --aircraft A --de DEG --da DEG [--dr DEG] [--qr] [--json]
   jumpcalc sweep    --aircraft A --de DEG --da FROM:TO:STEP [--dr DEG] [--qr] [--json]
+                    [--cycles]  (limit-cycle families from every Hopf point, Floquet multipliers)
   jumpcalc simulate --aircraft A --de DEG --schedule \"0:da=18;5:da=24\" [--t-end S] [--dt S]
                     [--gravity varying|constant|none] [--qr] [--theta0 DEG] [--csv|--json]
   jumpcalc envelope --aircraft A --da FROM:TO:STEP --de FROM:TO:STEP [--dr DEG] [--no-grid] [--json]

@@ -7,7 +7,15 @@ use jumpcalc::report::PssSetReport;
 use jumpcalc::{Error, Result};
 use std::fmt::Write;
 
-pub const FLAGS: &[&str] = &["qr", "no-qr", "json", "csv", "paper-matrix", "raw"];
+pub const FLAGS: &[&str] = &[
+    "qr",
+    "no-qr",
+    "json",
+    "csv",
+    "paper-matrix",
+    "raw",
+    "cycles",
+];
 
 fn to_json<T: serde::Serialize>(v: &T) -> Result<String> {
     serde_json::to_string_pretty(v)
@@ -32,8 +40,26 @@ pub fn pss(argv: &[String]) -> Result<String> {
     let u = Controls::from_deg(de, da, dr);
     let set = jumpcalc::pss::find_all(&ac.model, &mo, &u, &po)?;
     let rep = PssSetReport::new(&u, &set);
+    // mode names of each PSS's eigenvalues (exact stability matrix), same order as rep.states
+    let modes: Vec<_> = set
+        .states
+        .iter()
+        .map(|p| jumpcalc::cycles::modes::pss_modes(&ac.model, &mo, &p.state, &u))
+        .collect();
     if json {
-        return to_json(&rep);
+        let mut v = serde_json::to_value(&rep)
+            .map_err(|e| Error::option("output", format!("cannot serialise: {e}")))?;
+        if let Some(states) = v.get_mut("states").and_then(|s| s.as_array_mut()) {
+            for (s, m) in states.iter_mut().zip(&modes) {
+                if let Some(o) = s.as_object_mut() {
+                    o.insert(
+                        "modes".into(),
+                        serde_json::to_value(m).unwrap_or(serde_json::Value::Null),
+                    );
+                }
+            }
+        }
+        return to_json(&v);
     }
     let mut s = String::new();
     let _ = writeln!(
@@ -49,7 +75,7 @@ pub fn pss(argv: &[String]) -> Result<String> {
         "{:>10} {:>10} {:>10} {:>10} {:>10}  {:<12} {:>10} {:>9}",
         "p_radps", "alpha_deg", "beta_deg", "q_radps", "r_radps", "stability", "max_re", "residual"
     );
-    for p in &rep.states {
+    for (i, p) in rep.states.iter().enumerate() {
         let _ = writeln!(
             s,
             "{:>10.4} {:>10.3} {:>10.3} {:>10.4} {:>10.4}  {:<12} {:>10.4} {:>9.1e}",
@@ -62,6 +88,25 @@ pub fn pss(argv: &[String]) -> Result<String> {
             p.max_real_part_per_s,
             p.residual
         );
+        if let Some(ms) = modes.get(i) {
+            let names: Vec<String> = ms
+                .iter()
+                .filter(|m| m.im_radps >= 0.0)
+                .map(|m| {
+                    let what = if m.name == "coupled" {
+                        format!("coupled({})", m.dominant.join(","))
+                    } else {
+                        m.name.to_string()
+                    };
+                    if m.im_radps > 0.0 {
+                        format!("{what} {:.3}+-{:.3}i", m.re_per_s, m.im_radps)
+                    } else {
+                        format!("{what} {:.3}", m.re_per_s)
+                    }
+                })
+                .collect();
+            let _ = writeln!(s, "{:>12}modes: {}", "", names.join("; "));
+        }
     }
     Ok(s)
 }
@@ -73,6 +118,7 @@ pub fn sweep(argv: &[String]) -> Result<String> {
     let mo = model_options(&args, &ac)?;
     let po = pss_options(&args, &ac)?;
     let json = args.flag("json");
+    let cycles = args.flag("cycles");
     // exactly one control is a range FROM:TO:STEP
     let mut fixed = [0.0f64; 3];
     let mut swept = None;
@@ -107,8 +153,19 @@ pub fn sweep(argv: &[String]) -> Result<String> {
     let base = Controls::from_deg(fixed[0], fixed[1], fixed[2]);
     let r = jumpcalc::branch::sweep(&ac.model, &mo, &base, &so)?;
     let rep = jumpcalc::report::SweepReport::new(&base, &r);
+    let cyc = if cycles {
+        let co = jumpcalc::cycles::CycleOptions::default();
+        Some(jumpcalc::cycles::aircraft::sweep_cycles(
+            &ac.model, &mo, &base, &so, &r, &co,
+        )?)
+    } else {
+        None
+    };
     if json {
-        return to_json(&rep);
+        return match &cyc {
+            None => to_json(&rep),
+            Some(c) => to_json(&serde_json::json!({ "sweep": rep, "cycles": c })),
+        };
     }
     let mut s = String::new();
     let c = rep.swept_control;
@@ -180,6 +237,9 @@ pub fn sweep(argv: &[String]) -> Result<String> {
     }
     for w in &rep.warnings {
         let _ = writeln!(s, "warning: {w}");
+    }
+    if let Some(c) = &cyc {
+        super::cycles_text::write(&mut s, c, rep.swept_control);
     }
     Ok(s)
 }

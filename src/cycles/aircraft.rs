@@ -3,9 +3,13 @@
 //!
 //! The equations are (A1)-(A5) with phi = 0 and theta = theta0 frozen in the
 //! g/V terms (as the PSS assume; `Gravity::None` drops them), the alpha-dot
-//! coupling of the pitch equation and the q r product always kept: the
-//! equations whose Jacobian is the exact stability matrix (Eq. 13), so a Hopf
-//! point of the sweep is a Hopf point of this field.
+//! coupling of the pitch equation kept, and the q r product of (A5) kept or
+//! dropped with `ModelOptions::qr_term`, so that the field's equilibria are
+//! exactly the PSS of Eqs. (1)-(5). Its Jacobian is the exact stability matrix
+//! (Eq. 13) with the qr term: then a Hopf point of the sweep is one of the
+//! field. Without it (the paper's PSS) the sweep's stability matrix still
+//! keeps the qr partials, so the field's Hopf point is slightly elsewhere
+//! (0.3 deg of aileron on the paper fighter at de = -6 deg).
 
 use super::{family, CycleOptions, EventKind, Family, FamilyEnd, Field};
 use crate::branch::{StabilityChangeKind, SweepResult, Swept};
@@ -22,6 +26,8 @@ pub struct AircraftField<'a> {
     /// Orbits must stay inside this alpha range (rad) and below this |p| (rad/s).
     pub alpha_range: (f64, f64),
     pub p_max: f64,
+    /// The model's table breakpoints in alpha, rad.
+    breakpoints: Vec<f64>,
 }
 
 impl<'a> AircraftField<'a> {
@@ -37,6 +43,7 @@ impl<'a> AircraftField<'a> {
             swept,
             alpha_range: (-90.0 * DEG, 90.0 * DEG),
             p_max: 20.0,
+            breakpoints: model.breakpoints(),
         }
     }
 
@@ -60,19 +67,42 @@ impl Field for AircraftField<'_> {
     fn rhs(&self, x: &[f64; 5], lambda: f64) -> [f64; 5] {
         let x7 = [x[0], x[1], x[2], x[3], x[4], 0.0, 0.0];
         let r = rates7_from(&self.src, &self.opts, &x7, &self.controls(lambda));
-        [r[0], r[1], r[2], r[3], r[4]]
+        // (A5) always has -Jx q r; the PSS without the qr term do not
+        let qr = if self.opts.qr_term {
+            0.0
+        } else {
+            self.src.model.jx * x[1] * x[0]
+        };
+        [r[0], r[1], r[2], r[3], r[4] + qr]
     }
     fn jac(&self, x: &[f64; 5], lambda: f64) -> [[f64; 5]; 5] {
         let (c, d) = self.src.coeffs_with_slopes(x[2]);
         let s = State5::from_array(*x);
         let u = self.controls(lambda);
-        jacobian_at(self.src.model, &self.opts, &c, &d, &s, &u, JacobianKind::Exact)
+        let mut a = jacobian_at(
+            self.src.model,
+            &self.opts,
+            &c,
+            &d,
+            &s,
+            &u,
+            JacobianKind::Exact,
+        );
+        if !self.opts.qr_term {
+            let jx = self.src.model.jx;
+            a[4][0] += jx * x[1];
+            a[4][1] += jx * x[0];
+        }
+        a
     }
     /// The rates are affine in the controls (linear control derivatives, also
     /// through the alpha-dot term), so a unit difference is exact up to rounding.
     fn d_lambda(&self, x: &[f64; 5], lambda: f64) -> [f64; 5] {
         let (a, b) = (self.rhs(x, lambda + 1.0), self.rhs(x, lambda));
         std::array::from_fn(|i| a[i] - b[i])
+    }
+    fn kinks(&self) -> (usize, &[f64]) {
+        (2, &self.breakpoints)
     }
     fn out_of_bounds(&self, lo: &[f64; 5], hi: &[f64; 5]) -> bool {
         lo[2] < self.alpha_range.0
@@ -207,7 +237,10 @@ pub fn field_of_sweep<'a>(
     so: &crate::branch::SweepOptions,
 ) -> AircraftField<'a> {
     let mut f = AircraftField::new(model, mopts, *base, so.swept);
-    f.alpha_range = (so.pss.alpha_range_deg.0 * DEG, so.pss.alpha_range_deg.1 * DEG);
+    f.alpha_range = (
+        so.pss.alpha_range_deg.0 * DEG,
+        so.pss.alpha_range_deg.1 * DEG,
+    );
     f.p_max = so.pss.p_max_radps;
     f
 }
@@ -255,4 +288,55 @@ pub fn sweep_cycles(
         }
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::equations::{pss_residual, tests::wiggly_model};
+
+    #[test]
+    fn field_jacobian_matches_finite_differences_and_equilibria_are_pss() {
+        let m = wiggly_model();
+        for qr in [false, true] {
+            let mo = ModelOptions {
+                qr_term: qr,
+                theta0_deg: 5.0,
+                ..Default::default()
+            };
+            let f = AircraftField::new(&m, &mo, Controls::from_deg(2.0, 0.0, 3.0), Swept::Aileron);
+            let x = [0.3, -0.1, 0.2, 0.05, 1.2];
+            let l = 10.0 * DEG;
+            let a = f.jac(&x, l);
+            let h = 1e-6;
+            for j in 0..5 {
+                let (mut xp, mut xm) = (x, x);
+                xp[j] += h;
+                xm[j] -= h;
+                let (fp, fm) = (f.rhs(&xp, l), f.rhs(&xm, l));
+                for i in 0..5 {
+                    let fd = (fp[i] - fm[i]) / (2.0 * h);
+                    assert!(
+                        (fd - a[i][j]).abs() < 1e-6 * (1.0 + fd.abs()),
+                        "qr {qr} d{i}/d{j}"
+                    );
+                }
+            }
+            let (fp, fm) = (f.rhs(&x, l + h), f.rhs(&x, l - h));
+            let dl = f.d_lambda(&x, l);
+            for i in 0..5 {
+                assert!(((fp[i] - fm[i]) / (2.0 * h) - dl[i]).abs() < 1e-6);
+            }
+            // where the PSS residual (1)-(5) is r, the rates are r too, except
+            // q' which adds m_ad alpha' (so r_q + m_ad r_alpha)
+            let s = State5::from_array(x);
+            let res = pss_residual(&m, &mo, &s, &f.controls(l));
+            let rates = f.rhs(&x, l);
+            let m_ad = m.coeffs(x[2]).m_ad;
+            for i in [0, 2, 3, 4] {
+                assert!((res[i] - rates[i]).abs() < 1e-12, "qr {qr} eq {i}");
+            }
+            assert!((res[1] + m_ad * res[2] - rates[1]).abs() < 1e-12);
+        }
+    }
 }

@@ -83,9 +83,11 @@ pub fn crossing(a: &Floquet, b: &Floquet, fold: bool) -> Option<(EventKind, f64)
     if a.unstable == b.unstable {
         return None;
     }
-    let mb = *b
-        .nontrivial()
-        .min_by(|x, y| (modulus(x) - 1.0).abs().total_cmp(&(modulus(y) - 1.0).abs()))?;
+    let mb = *b.nontrivial().min_by(|x, y| {
+        (modulus(x) - 1.0)
+            .abs()
+            .total_cmp(&(modulus(y) - 1.0).abs())
+    })?;
     let ma = *a.nontrivial().min_by(|x, y| {
         let d = |m: &(f64, f64)| (m.0 - mb.0).hypot(m.1 - mb.1);
         d(x).total_cmp(&d(y))
@@ -176,7 +178,12 @@ mod tests {
             m[2][2] = r * c;
             m
         };
-        let (k, frac) = crossing(&analyse(&rot(0.9)).unwrap(), &analyse(&rot(1.2)).unwrap(), false).unwrap();
+        let (k, frac) = crossing(
+            &analyse(&rot(0.9)).unwrap(),
+            &analyse(&rot(1.2)).unwrap(),
+            false,
+        )
+        .unwrap();
         assert_eq!(k, EventKind::NeimarkSacker);
         assert!((frac - 1.0 / 3.0).abs() < 1e-9);
         assert!(crossing(&a, &a, false).is_none());
@@ -188,6 +195,9 @@ mod tests {
         let l = |s: f64| 1.0 - (s - 0.3) * (s - 0.3);
         let dl = |s: f64| -2.0 * (s - 0.3);
         let (u, lam) = fold_location(l(0.0), l(1.0), dl(0.0), dl(1.0), 1.0);
-        assert!((u - 0.3).abs() < 1e-12 && (lam - 1.0).abs() < 1e-12, "{u} {lam}");
+        assert!(
+            (u - 0.3).abs() < 1e-12 && (lam - 1.0).abs() < 1e-12,
+            "{u} {lam}"
+        );
     }
 }

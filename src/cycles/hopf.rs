@@ -51,15 +51,13 @@ pub fn critical_pair<F: Field>(
     omega_near: Option<f64>,
 ) -> Option<(f64, f64)> {
     let ev = eigenvalues(&f.jac(x, lambda))?;
-    ev.into_iter()
-        .filter(|e| e.1 > 1e-9)
-        .min_by(|a, b| {
-            let key = |e: &(f64, f64)| match omega_near {
-                Some(w) => (e.1 - w).abs() + e.0.abs(),
-                None => e.0.abs(),
-            };
-            key(a).total_cmp(&key(b))
-        })
+    ev.into_iter().filter(|e| e.1 > 1e-9).min_by(|a, b| {
+        let key = |e: &(f64, f64)| match omega_near {
+            Some(w) => (e.1 - w).abs() + e.0.abs(),
+            None => e.0.abs(),
+        };
+        key(a).total_cmp(&key(b))
+    })
 }
 
 /// Refine a Hopf point near (x0, lambda0). None when no complex pair is found

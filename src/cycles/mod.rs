@@ -41,6 +41,10 @@ pub trait Field {
     fn out_of_bounds(&self, _lo: &[f64; 5], _hi: &[f64; 5]) -> bool {
         false
     }
+    /// Values of one state (its index) where the Jacobian jumps (table breakpoints).
+    fn kinks(&self) -> (usize, &[f64]) {
+        (0, &[])
+    }
 }
 
 /// Options of a family continuation.
@@ -50,9 +54,9 @@ pub struct CycleOptions {
     pub segments: usize,
     /// Least RK4 steps per segment (default 24).
     pub min_steps_per_segment: usize,
-    /// Largest RK4 step, seconds (default 0.02).
+    /// Largest RK4 step, seconds (default 0.01).
     pub h_max_s: f64,
-    /// First, smallest and largest arclength step (default 0.02, 1e-5, 0.5),
+    /// First, smallest and largest arclength step (default 0.02, 1e-5, 0.1),
     /// in the weighted norm: RMS of the states over the mesh points (their own
     /// units, rad and rad/s), plus `weight_period` * dT^2 and `weight_lambda` * dlambda^2.
     pub ds_init: f64,
@@ -77,10 +81,10 @@ impl Default for CycleOptions {
         CycleOptions {
             segments: 8,
             min_steps_per_segment: 24,
-            h_max_s: 0.02,
+            h_max_s: 0.01,
             ds_init: 0.02,
             ds_min: 1e-5,
-            ds_max: 0.5,
+            ds_max: 0.1,
             weight_period: 0.01,
             weight_lambda: 1.0,
             max_orbits: 100,
@@ -98,11 +102,17 @@ impl CycleOptions {
             if v.is_finite() && v > 0.0 {
                 Ok(())
             } else {
-                Err(Error::option(name, format!("must be positive and finite, got {v}")))
+                Err(Error::option(
+                    name,
+                    format!("must be positive and finite, got {v}"),
+                ))
             }
         };
         if !(2..=64).contains(&self.segments) {
-            return Err(Error::option("segments", format!("must be 2..=64, got {}", self.segments)));
+            return Err(Error::option(
+                "segments",
+                format!("must be 2..=64, got {}", self.segments),
+            ));
         }
         if !(1..=10_000).contains(&self.min_steps_per_segment) {
             return Err(Error::option("min_steps_per_segment", "must be 1..=10000"));
@@ -122,7 +132,10 @@ impl CycleOptions {
                 requested: self.max_orbits,
             });
         }
-        if self.lambda_min.is_nan() || self.lambda_max.is_nan() || self.lambda_min >= self.lambda_max {
+        if self.lambda_min.is_nan()
+            || self.lambda_max.is_nan()
+            || self.lambda_min >= self.lambda_max
+        {
             return Err(Error::option("control range", "need min < max"));
         }
         Ok(())
@@ -151,7 +164,9 @@ impl Orbit {
     }
     /// Largest peak-to-peak range over the states, half of it.
     pub fn amplitude(&self) -> f64 {
-        (0..5).map(|i| 0.5 * (self.max[i] - self.min[i])).fold(0.0, f64::max)
+        (0..5)
+            .map(|i| 0.5 * (self.max[i] - self.min[i]))
+            .fold(0.0, f64::max)
     }
 }
 
@@ -222,14 +237,24 @@ fn weights(o: &CycleOptions) -> DVector<f64> {
 
 fn mesh_for(o: &CycleOptions, period: f64) -> Mesh {
     let per_seg = period / o.segments as f64 / o.h_max_s;
-    let steps = if per_seg.is_finite() { per_seg.ceil().min(1e6) as usize } else { 1 };
+    let steps = if per_seg.is_finite() {
+        per_seg.ceil().min(1e6) as usize
+    } else {
+        1
+    };
     Mesh {
         segments: o.segments,
         steps: steps.max(o.min_steps_per_segment),
     }
 }
 
-fn orbit_of(x: &DVector<f64>, sys: &shoot::System, m: usize, iters: usize, tl: f64) -> Option<Orbit> {
+fn orbit_of(
+    x: &DVector<f64>,
+    sys: &shoot::System,
+    m: usize,
+    iters: usize,
+    tl: f64,
+) -> Option<Orbit> {
     let mono = shoot::monodromy(&sys.segs);
     let floquet = floquet::analyse(&mono)?;
     let start: [f64; 5] = std::array::from_fn(|k| x[k]);
@@ -290,7 +315,12 @@ pub fn family<F: Field>(f: &F, x0: &[f64; 5], lambda0: f64, o: &CycleOptions) ->
     }
     xprev[5 * m] = t0;
     xprev[5 * m + 1] = hp.lambda;
-    let tn = tau.iter().zip(w.iter()).map(|(v, wk)| wk * v * v).sum::<f64>().sqrt();
+    let tn = tau
+        .iter()
+        .zip(w.iter())
+        .map(|(v, wk)| wk * v * v)
+        .sum::<f64>()
+        .sqrt();
     tau /= tn;
     let mut phase = Phase {
         x_ref: hp.x,
@@ -345,7 +375,7 @@ pub fn family<F: Field>(f: &F, x0: &[f64; 5], lambda0: f64, o: &CycleOptions) ->
         if f.out_of_bounds(&orb.min, &orb.max) {
             break FamilyEnd::StateBounds;
         }
-        if orb.floquet.trivial_error > 1e-3 {
+        if orb.floquet.trivial_error > 1e-2 {
             warnings.push(format!(
                 "orbit {}: the trivial multiplier is {:.3e} from 1 (integration too coarse?)",
                 orbits.len(),
@@ -402,7 +432,7 @@ pub fn family<F: Field>(f: &F, x0: &[f64; 5], lambda0: f64, o: &CycleOptions) ->
             break FamilyEnd::ReturnedToHopf;
         }
         if iters <= 3 {
-            ds = (ds * 1.5).min(o.ds_max);
+            ds = (ds * 1.3).min(o.ds_max);
         } else if iters >= 6 {
             ds = (ds * 0.6).max(o.ds_min);
         }

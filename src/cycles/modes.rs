@@ -51,7 +51,8 @@ fn null_vector(m: &Matrix5<C>) -> Option<[C; 5]> {
 /// Participation shares of each state in the mode of eigenvalue `lam` of `a`.
 pub fn participation(a: &[[f64; 5]; 5], lam: (f64, f64)) -> Option<[f64; 5]> {
     let l = C::new(lam.0, lam.1);
-    let m = Matrix5::from_fn(|i, j| C::new(a[i][j], 0.0) - if i == j { l } else { C::new(0.0, 0.0) });
+    let m =
+        Matrix5::from_fn(|i, j| C::new(a[i][j], 0.0) - if i == j { l } else { C::new(0.0, 0.0) });
     let v = null_vector(&m)?;
     let w = null_vector(&m.adjoint())?;
     // w^H v-normalised products; only magnitudes matter
@@ -91,7 +92,11 @@ pub fn modes(a: &[[f64; 5]; 5], ev: &[(f64, f64)]) -> Vec<Mode> {
             let part = participation(a, lam).unwrap_or([f64::NAN; 5]);
             let mut idx: Vec<usize> = (0..5).filter(|&k| part[k] >= 0.15).collect();
             idx.sort_by(|&x, &y| part[y].total_cmp(&part[x]));
-            let name = if part[0].is_nan() { "coupled" } else { name_of(lam, &part) };
+            let name = if part[0].is_nan() {
+                "coupled"
+            } else {
+                name_of(lam, &part)
+            };
             Mode {
                 re_per_s: lam.0,
                 im_radps: lam.1,
@@ -140,9 +145,21 @@ mod tests {
         let ev = crate::pss::stability::eig5(&a).unwrap();
         let m = modes(&a, &ev);
         let names: Vec<&str> = m.iter().map(|x| x.name).collect();
-        assert_eq!(names.iter().filter(|n| **n == "short_period").count(), 2, "{m:?}");
-        assert_eq!(names.iter().filter(|n| **n == "dutch_roll").count(), 2, "{m:?}");
-        assert_eq!(names.iter().filter(|n| **n == "roll_subsidence").count(), 1, "{m:?}");
+        assert_eq!(
+            names.iter().filter(|n| **n == "short_period").count(),
+            2,
+            "{m:?}"
+        );
+        assert_eq!(
+            names.iter().filter(|n| **n == "dutch_roll").count(),
+            2,
+            "{m:?}"
+        );
+        assert_eq!(
+            names.iter().filter(|n| **n == "roll_subsidence").count(),
+            1,
+            "{m:?}"
+        );
         for x in &m {
             assert!((x.participation.iter().sum::<f64>() - 1.0).abs() < 1e-12);
         }
@@ -163,6 +180,10 @@ mod tests {
         ];
         let ev = crate::pss::stability::eig5(&a).unwrap();
         let m = modes(&a, &ev);
-        assert!(m.iter().any(|x| x.name == "coupled" && x.dominant.len() >= 2), "{m:?}");
+        assert!(
+            m.iter()
+                .any(|x| x.name == "coupled" && x.dominant.len() >= 2),
+            "{m:?}"
+        );
     }
 }

@@ -59,7 +59,13 @@ fn matmul(a: &Mat5, b: &Mat5) -> Mat5 {
 
 /// Right-hand side of the augmented (state, Y, z) system.
 #[inline]
-fn aug<F: Field>(f: &F, x: &[f64; 5], y: &Mat5, z: &[f64; 5], l: f64) -> ([f64; 5], Mat5, [f64; 5]) {
+fn aug<F: Field>(
+    f: &F,
+    x: &[f64; 5],
+    y: &Mat5,
+    z: &[f64; 5],
+    l: f64,
+) -> ([f64; 5], Mat5, [f64; 5]) {
     let fx = f.rhs(x, l);
     let j = f.jac(x, l);
     let fl = f.d_lambda(x, l);
@@ -75,8 +81,67 @@ fn axpy25(x: &Mat5, h: f64, k: &Mat5) -> Mat5 {
     std::array::from_fn(|i| std::array::from_fn(|j| x[i][j] + h * k[i][j]))
 }
 
+/// One RK4 step of the augmented system.
+fn rk4<F: Field>(
+    f: &F,
+    x: &[f64; 5],
+    y: &Mat5,
+    z: &[f64; 5],
+    l: f64,
+    h: f64,
+) -> ([f64; 5], Mat5, [f64; 5]) {
+    let (k1x, k1y, k1z) = aug(f, x, y, z, l);
+    let (k2x, k2y, k2z) = aug(
+        f,
+        &axpy5(x, h / 2.0, &k1x),
+        &axpy25(y, h / 2.0, &k1y),
+        &axpy5(z, h / 2.0, &k1z),
+        l,
+    );
+    let (k3x, k3y, k3z) = aug(
+        f,
+        &axpy5(x, h / 2.0, &k2x),
+        &axpy25(y, h / 2.0, &k2y),
+        &axpy5(z, h / 2.0, &k2z),
+        l,
+    );
+    let (k4x, k4y, k4z) = aug(
+        f,
+        &axpy5(x, h, &k3x),
+        &axpy25(y, h, &k3y),
+        &axpy5(z, h, &k3z),
+        l,
+    );
+    let xn =
+        std::array::from_fn(|i| x[i] + h / 6.0 * (k1x[i] + 2.0 * k2x[i] + 2.0 * k3x[i] + k4x[i]));
+    let zn =
+        std::array::from_fn(|i| z[i] + h / 6.0 * (k1z[i] + 2.0 * k2z[i] + 2.0 * k3z[i] + k4z[i]));
+    let yn = std::array::from_fn(|i| {
+        std::array::from_fn(|j| {
+            y[i][j] + h / 6.0 * (k1y[i][j] + 2.0 * k2y[i][j] + 2.0 * k3y[i][j] + k4y[i][j])
+        })
+    });
+    (xn, yn, zn)
+}
+
+/// The first kink of `kinks` strictly between a and b, nearest to a.
+fn kink_between(kinks: &[f64], a: f64, b: f64) -> Option<f64> {
+    let (lo, hi) = if a < b { (a, b) } else { (b, a) };
+    let mut best: Option<f64> = None;
+    for &k in kinks {
+        if k > lo && k < hi && best.is_none_or(|x| (k - a).abs() < (x - a).abs()) {
+            best = Some(k);
+        }
+    }
+    best
+}
+
 /// Integrate one segment of duration `t` from `x0` with `n` RK4 steps, with the
-/// variational equations. None when a value becomes non-finite.
+/// variational equations. A step over a kink of the field (a table breakpoint
+/// in the state [`Field::kinks`] names) is split where the linear interpolant
+/// of that state meets it, so that RK4 keeps its order there (the Jacobian
+/// jumps, f does not: the flow stays C1 and the split costs no saltation term).
+/// None when a value becomes non-finite or the kinks need more than 4 n steps.
 pub fn flow<F: Field>(f: &F, x0: &[f64; 5], lambda: f64, t: f64, n: usize) -> Option<Segment> {
     let n = n.max(1);
     let h = t / n as f64;
@@ -84,35 +149,29 @@ pub fn flow<F: Field>(f: &F, x0: &[f64; 5], lambda: f64, t: f64, n: usize) -> Op
     let mut y: Mat5 = std::array::from_fn(|i| std::array::from_fn(|j| f64::from(u8::from(i == j))));
     let mut z = [0.0; 5];
     let (mut lo, mut hi) = (x, x);
-    for _ in 0..n {
-        let (k1x, k1y, k1z) = aug(f, &x, &y, &z, lambda);
-        let (k2x, k2y, k2z) = aug(
-            f,
-            &axpy5(&x, h / 2.0, &k1x),
-            &axpy25(&y, h / 2.0, &k1y),
-            &axpy5(&z, h / 2.0, &k1z),
-            lambda,
-        );
-        let (k3x, k3y, k3z) = aug(
-            f,
-            &axpy5(&x, h / 2.0, &k2x),
-            &axpy25(&y, h / 2.0, &k2y),
-            &axpy5(&z, h / 2.0, &k2z),
-            lambda,
-        );
-        let (k4x, k4y, k4z) = aug(
-            f,
-            &axpy5(&x, h, &k3x),
-            &axpy25(&y, h, &k3y),
-            &axpy5(&z, h, &k3z),
-            lambda,
-        );
-        for i in 0..5 {
-            x[i] += h / 6.0 * (k1x[i] + 2.0 * k2x[i] + 2.0 * k3x[i] + k4x[i]);
-            z[i] += h / 6.0 * (k1z[i] + 2.0 * k2z[i] + 2.0 * k3z[i] + k4z[i]);
-            for j in 0..5 {
-                y[i][j] += h / 6.0 * (k1y[i][j] + 2.0 * k2y[i][j] + 2.0 * k3y[i][j] + k4y[i][j]);
+    let (ks, kinks) = f.kinks();
+    let ks = ks.min(4);
+    let mut done = 0.0;
+    let mut steps = 0usize;
+    while done < t {
+        steps += 1;
+        if steps > 4 * n + 8 {
+            return None;
+        }
+        let hs = h.min(t - done);
+        let last = hs == t - done;
+        let (mut xn, mut yn, mut zn) = rk4(f, &x, &y, &z, lambda, hs);
+        let mut taken = hs;
+        if let Some(k) = kink_between(kinks, x[ks], xn[ks]) {
+            let th = (k - x[ks]) / (xn[ks] - x[ks]);
+            if th > 1e-3 && th < 1.0 - 1e-3 {
+                taken = th * hs;
+                (xn, yn, zn) = rk4(f, &x, &y, &z, lambda, taken);
             }
+        }
+        (x, y, z) = (xn, yn, zn);
+        done = if last && taken == hs { t } else { done + taken };
+        for i in 0..5 {
             lo[i] = lo[i].min(x[i]);
             hi[i] = hi[i].max(x[i]);
         }
@@ -154,7 +213,13 @@ pub struct System {
 }
 
 /// Evaluate the shooting system at `xv`.
-pub fn system<F: Field>(f: &F, mesh: &Mesh, xv: &DVector<f64>, ph: &Phase, cl: &Closure) -> Option<System> {
+pub fn system<F: Field>(
+    f: &F,
+    mesh: &Mesh,
+    xv: &DVector<f64>,
+    ph: &Phase,
+    cl: &Closure,
+) -> Option<System> {
     let m = mesh.segments;
     let n = mesh.len();
     let t = xv[5 * m];
@@ -255,7 +320,12 @@ pub fn tangent(sys: &System, prev_tau: &DVector<f64>, w: &DVector<f64>) -> Optio
     let mut rhs = DVector::zeros(n);
     rhs[n - 1] = 1.0;
     let t = a.lu().solve(&rhs)?;
-    let norm = t.iter().zip(w.iter()).map(|(v, wk)| wk * v * v).sum::<f64>().sqrt();
+    let norm = t
+        .iter()
+        .zip(w.iter())
+        .map(|(v, wk)| wk * v * v)
+        .sum::<f64>()
+        .sqrt();
     if !(norm.is_finite() && norm > 0.0) {
         return None;
     }
@@ -278,7 +348,13 @@ pub fn eigenvalues(a: &Mat5) -> Option<Vec<(f64, f64)>> {
         return None;
     }
     let schur = m.try_schur(f64::EPSILON, 10_000)?;
-    Some(schur.complex_eigenvalues().iter().map(|c| (c.re, c.im)).collect())
+    Some(
+        schur
+            .complex_eigenvalues()
+            .iter()
+            .map(|c| (c.re, c.im))
+            .collect(),
+    )
 }
 
 #[cfg(test)]
@@ -321,13 +397,23 @@ mod tests {
             let (mut xp, mut xm) = (x0, x0);
             xp[j] += h;
             xm[j] -= h;
-            let (a, b) = (flow(&Lin, &xp, l, t, n).unwrap(), flow(&Lin, &xm, l, t, n).unwrap());
+            let (a, b) = (
+                flow(&Lin, &xp, l, t, n).unwrap(),
+                flow(&Lin, &xm, l, t, n).unwrap(),
+            );
             for i in 0..5 {
                 let fd = (a.x[i] - b.x[i]) / (2.0 * h);
-                assert!((fd - s.y[i][j]).abs() < 1e-8, "Y[{i}][{j}] {} vs {fd}", s.y[i][j]);
+                assert!(
+                    (fd - s.y[i][j]).abs() < 1e-8,
+                    "Y[{i}][{j}] {} vs {fd}",
+                    s.y[i][j]
+                );
             }
         }
-        let (a, b) = (flow(&Lin, &x0, l + h, t, n).unwrap(), flow(&Lin, &x0, l - h, t, n).unwrap());
+        let (a, b) = (
+            flow(&Lin, &x0, l + h, t, n).unwrap(),
+            flow(&Lin, &x0, l - h, t, n).unwrap(),
+        );
         for i in 0..5 {
             let fd = (a.x[i] - b.x[i]) / (2.0 * h);
             assert!((fd - s.z[i]).abs() < 1e-8, "z[{i}] {} vs {fd}", s.z[i]);

@@ -151,11 +151,24 @@ fn supercritical_normal_form_reproduces_radius_period_and_multipliers() {
         let rho = nf.rho_of(&orb.start);
         assert!((rho - mu).abs() < 1e-8, "r^2 {rho} vs mu {mu}");
         let t = 2.0 * std::f64::consts::PI / (nf.omega + nf.b * mu);
-        assert!((orb.period_s - t).abs() < 1e-8 * t, "T {} vs {t}", orb.period_s);
-        assert!(orb.floquet.trivial_error < 1e-8, "{}", orb.floquet.trivial_error);
+        assert!(
+            (orb.period_s - t).abs() < 1e-8 * t,
+            "T {} vs {t}",
+            orb.period_s
+        );
+        assert!(
+            orb.floquet.trivial_error < 1e-8,
+            "{}",
+            orb.floquet.trivial_error
+        );
         assert!(orb.stable());
         // the radial multiplier exp(-2 mu T) and the three decaying states
-        let mut want = vec![(-2.0 * mu * t).exp(), (-t).exp(), (-2.0 * t).exp(), (-0.5 * t).exp()];
+        let mut want = vec![
+            (-2.0 * mu * t).exp(),
+            (-t).exp(),
+            (-2.0 * t).exp(),
+            (-0.5 * t).exp(),
+        ];
         want.sort_by(|a, b| b.total_cmp(a));
         for (g, w) in nontrivial(orb).iter().zip(&want) {
             assert!((g - w).abs() < 1e-6 * w.max(1e-3), "multiplier {g} vs {w}");
@@ -177,22 +190,39 @@ fn subcritical_normal_form_turns_at_the_fold_of_cycles_and_gains_stability() {
     let fam = family(&nf, &nf.c, -0.01, &o).unwrap();
     assert_eq!(fam.criticality, Criticality::Subcritical);
     assert_eq!(fam.end, FamilyEnd::ControlLimit, "{:?}", fam.warnings);
-    let folds: Vec<_> = fam.events.iter().filter(|e| e.kind == EventKind::Fold).collect();
+    let folds: Vec<_> = fam
+        .events
+        .iter()
+        .filter(|e| e.kind == EventKind::Fold)
+        .collect();
     assert_eq!(folds.len(), 1, "{:?}", fam.events);
     assert_eq!(fam.events.len(), 1, "only the fold: {:?}", fam.events);
-    assert!((folds[0].lambda + 0.25).abs() < 1e-4, "fold at {}", folds[0].lambda);
+    assert!(
+        (folds[0].lambda + 0.25).abs() < 1e-4,
+        "fold at {}",
+        folds[0].lambda
+    );
     for orb in &fam.orbits {
         let rho = nf.rho_of(&orb.start);
         let d = (1.0 + 4.0 * orb.lambda).sqrt();
-        let want = if rho < 0.5 { (1.0 - d) / 2.0 } else { (1.0 + d) / 2.0 };
-        assert!((rho - want).abs() < 1e-7, "r^2 {rho} vs {want} at {}", orb.lambda);
+        let want = if rho < 0.5 {
+            (1.0 - d) / 2.0
+        } else {
+            (1.0 + d) / 2.0
+        };
+        assert!(
+            (rho - want).abs() < 1e-7,
+            "r^2 {rho} vs {want} at {}",
+            orb.lambda
+        );
         if (rho - 0.5).abs() > 0.02 {
             assert_eq!(orb.stable(), rho > 0.5, "rho {rho}");
             let t = orb.period_s;
             let radial = (2.0 * rho * (1.0 - 2.0 * rho) * t).exp();
             let got = nontrivial(orb);
             assert!(
-                got.iter().any(|g| (g - radial).abs() < 1e-5 * radial.max(1e-3)),
+                got.iter()
+                    .any(|g| (g - radial).abs() < 1e-5 * radial.max(1e-3)),
                 "{got:?} lacks {radial}"
             );
         }
@@ -203,7 +233,12 @@ fn subcritical_normal_form_turns_at_the_fold_of_cycles_and_gains_stability() {
 fn a_family_between_two_hopf_points_returns_to_the_second() {
     let nf = NormalForm::new(Kind::TwoHopf);
     let fam = family(&nf, &nf.c, 0.02, &fine()).unwrap();
-    assert_eq!(fam.end, FamilyEnd::ReturnedToHopf, "{} orbits", fam.orbits.len());
+    assert_eq!(
+        fam.end,
+        FamilyEnd::ReturnedToHopf,
+        "{} orbits",
+        fam.orbits.len()
+    );
     let last = fam.orbits.last().unwrap();
     assert!((last.lambda - 1.0).abs() < 0.02, "ends at {}", last.lambda);
     for orb in &fam.orbits {
@@ -219,7 +254,10 @@ fn options_are_checked() {
         segments: 1,
         ..Default::default()
     };
-    assert_eq!(family(&nf, &nf.c, 0.0, &bad).unwrap_err().kind(), "InvalidOption");
+    assert_eq!(
+        family(&nf, &nf.c, 0.0, &bad).unwrap_err().kind(),
+        "InvalidOption"
+    );
     let bad = CycleOptions {
         h_max_s: f64::NAN,
         ..Default::default()

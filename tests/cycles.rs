@@ -1,0 +1,355 @@
+//! Limit cycles of a real aircraft checked against brute-force time
+//! integration with the project's Dormand-Prince integrator: the paper
+//! fighter at de = -6 deg (qr term kept) has a Hopf point on the basic curve
+//! near da = 25 deg; its orbit family is continued and each checked orbit must be
+//! periodic under DOPRI5, a stable orbit must attract a nearby start, and an
+//! unstable one must repel it at the rate its largest multiplier predicts.
+
+use jumpcalc::branch::{sweep, StabilityChangeKind, SweepOptions, Swept};
+use jumpcalc::cycles::aircraft::{field_of_sweep, sweep_cycles};
+use jumpcalc::cycles::{family, CycleOptions, Field, Orbit};
+use jumpcalc::model::{Controls, ModelOptions, DEG};
+use jumpcalc::sim::dopri::{integrate, DopriOptions};
+
+fn setup() -> (jumpcalc::Aircraft, ModelOptions, Controls, SweepOptions) {
+    let ac = jumpcalc::parse_aircraft(jumpcalc::presets::preset("paper-fighter").expect("preset"))
+        .expect("parses");
+    // with the qr term the PSS are the equilibria of the integrated rates and the
+    // sweep's stability matrix is their Jacobian, so both place the Hopf point alike
+    let mo = ModelOptions {
+        qr_term: true,
+        ..Default::default()
+    };
+    let base = Controls::from_deg(-6.0, 0.0, 0.0);
+    let so = SweepOptions {
+        swept: Swept::Aileron,
+        from_deg: 0.0,
+        to_deg: 30.0,
+        step_deg: 0.5,
+        ..Default::default()
+    };
+    (ac, mo, base, so)
+}
+
+fn dopri() -> DopriOptions {
+    DopriOptions {
+        rtol: 1e-11,
+        atol: 1e-13,
+        ..Default::default()
+    }
+}
+
+fn flow(f: &impl Field, x0: [f64; 5], lambda: f64, t: f64) -> [f64; 5] {
+    let sol = integrate(|_, x| f.rhs(x, lambda), 0.0, x0, t, 0.0, dopri());
+    assert_eq!(sol.status.name(), "finished");
+    *sol.y.last().unwrap()
+}
+
+fn dist(a: &[f64; 5], b: &[f64; 5]) -> f64 {
+    (0..5).map(|i| (a[i] - b[i]).powi(2)).sum::<f64>().sqrt()
+}
+
+#[test]
+fn hopf_family_of_the_paper_fighter_agrees_with_time_integration() {
+    let (ac, mo, base, so) = setup();
+    let r = sweep(&ac.model, &mo, &base, &so).unwrap();
+    let hopf = r
+        .critical
+        .stability_changes
+        .iter()
+        .find(|s| s.kind == StabilityChangeKind::Hopf && s.curve == 1)
+        .unwrap_or_else(|| {
+            panic!(
+                "no Hopf point on curve 1: {:?}",
+                r.critical.stability_changes
+            )
+        });
+    assert!(
+        (hopf.control_deg - 25.0).abs() < 1.0,
+        "{}",
+        hopf.control_deg
+    );
+    let field = field_of_sweep(&ac.model, &mo, &base, &so);
+    let co = CycleOptions {
+        lambda_min: so.from_deg * DEG,
+        lambda_max: so.to_deg * DEG,
+        max_orbits: 60,
+        ..Default::default()
+    };
+    let s = &hopf.state;
+    let x = [
+        s.r_radps,
+        s.q_radps,
+        s.alpha_deg * DEG,
+        s.beta_deg * DEG,
+        s.p_radps,
+    ];
+    let fam = family(&field, &x, hopf.control_deg * DEG, &co).unwrap();
+    eprintln!(
+        "Hopf {:.5} deg w {:.4}: {:?}, {} orbits, end {:?}, events {:?}",
+        fam.hopf.lambda / DEG,
+        fam.hopf.omega,
+        fam.criticality,
+        fam.orbits.len(),
+        fam.end,
+        fam.events
+    );
+    assert!((fam.hopf.lambda / DEG - hopf.control_deg).abs() < 1e-3);
+    assert!(fam.orbits.len() >= 5);
+    // near the Hopf point the period is 2 pi / omega of the critical pair
+    let first = &fam.orbits[0];
+    let t0 = 2.0 * std::f64::consts::PI / fam.hopf.omega;
+    assert!(
+        (first.period_s - t0).abs() < 0.02 * t0,
+        "{} vs {t0}",
+        first.period_s
+    );
+    for (k, o) in fam.orbits.iter().enumerate() {
+        eprintln!(
+            "  o{k} da {:.4} T {:.4} amp {:.4} p {:.3}..{:.3} stable {} it {} triv {:.1e} mu {:?}",
+            o.lambda / DEG,
+            o.period_s,
+            o.amplitude(),
+            o.min[4],
+            o.max[4],
+            o.stable(),
+            o.newton_iterations,
+            o.floquet.trivial_error,
+            o.floquet.multipliers
+        );
+    }
+    for (k, o) in fam.orbits.iter().enumerate() {
+        assert!(
+            o.floquet.trivial_error < 3e-3,
+            "orbit {k}: {}",
+            o.floquet.trivial_error
+        );
+    }
+    // every fifth orbit: periodic under DOPRI5, and attracting or repelling as predicted
+    for (k, o) in fam.orbits.iter().enumerate().step_by(5) {
+        check_orbit(&field, o, k);
+    }
+}
+
+fn check_orbit(field: &impl Field, o: &Orbit, k: usize) {
+    let scale = o.amplitude().max(1e-6);
+    let back = flow(field, o.start, o.lambda, o.period_s);
+    let miss = dist(&back, &o.start);
+    eprintln!(
+        "orbit {k}: da {:.4} T {:.4} amp {scale:.3e} stable {} |mu|max {:.4} DOPRI return miss {miss:.2e}",
+        o.lambda / DEG,
+        o.period_s,
+        o.stable(),
+        o.floquet.multipliers[0].0.hypot(o.floquet.multipliers[0].1)
+    );
+    assert!(
+        miss < 1e-5 * (1.0 + scale),
+        "orbit {k}: returns {miss:.3e} away"
+    );
+    // a point on the orbit stays on it for many periods (stable) ...
+    let eps = 1e-3 * scale;
+    let mut y = o.start;
+    y[4] += eps;
+    let d0 = eps;
+    if o.stable() {
+        let mut x = o.start;
+        let mut yy = y;
+        for _ in 0..10 {
+            x = flow(field, x, o.lambda, o.period_s);
+            yy = flow(field, yy, o.lambda, o.period_s);
+        }
+        assert!(
+            dist(&x, &o.start) < 1e-4 * (1.0 + scale),
+            "orbit {k} drifts"
+        );
+        // the nearby start is attracted (its stroboscopic distance shrinks)
+        let d10 = dist(&yy, &o.start);
+        let mu2 = o
+            .floquet
+            .nontrivial()
+            .map(|m| m.0.hypot(m.1))
+            .fold(0.0, f64::max);
+        eprintln!("  perturbation {d0:.2e} -> {d10:.2e} in 10 periods, mu2 {mu2:.4}");
+        assert!(
+            d10 < d0 * (mu2.powi(10) * 3.0 + 1e-3) + 1e-6 * scale,
+            "not attracted"
+        );
+    } else {
+        // unstable: the growth per period follows the largest multiplier
+        let mu = o.floquet.multipliers[0].0.hypot(o.floquet.multipliers[0].1);
+        let n = ((10.0f64).ln() / mu.ln()).clamp(1.0, 8.0).round() as i32;
+        let mut yy = y;
+        for _ in 0..n {
+            yy = flow(field, yy, o.lambda, o.period_s);
+        }
+        let dn = dist(&yy, &o.start);
+        let rate = (dn / d0).powf(1.0 / f64::from(n));
+        eprintln!("  perturbation {d0:.2e} -> {dn:.2e} in {n} periods: {rate:.4} per period vs mu {mu:.4}");
+        assert!(
+            rate > 1.0 && (rate / mu - 1.0).abs() < 0.25,
+            "rate {rate} vs {mu}"
+        );
+    }
+}
+
+#[test]
+fn sweep_cycles_reports_every_hopf_point_in_user_units() {
+    let (ac, mo, base, so) = setup();
+    let r = sweep(&ac.model, &mo, &base, &so).unwrap();
+    let rep = sweep_cycles(&ac.model, &mo, &base, &so, &r, &CycleOptions::default()).unwrap();
+    let n_hopf = r
+        .critical
+        .stability_changes
+        .iter()
+        .filter(|s| s.kind == StabilityChangeKind::Hopf)
+        .count();
+    assert_eq!(rep.families.len() + rep.warnings.len(), n_hopf);
+    let f = &rep.families[0];
+    assert!((f.hopf_control_deg - 25.0).abs() < 1.0);
+    for o in &f.orbits {
+        assert!(o.control_deg >= -1e-9 && o.control_deg <= 30.0 + 1e-9);
+        assert!(o.p_min_radps <= o.p_max_radps && o.alpha_min_deg <= o.alpha_max_deg);
+        assert_eq!(o.multipliers.len(), 5);
+    }
+    let t = std::time::Instant::now();
+    let _ = sweep_cycles(&ac.model, &mo, &base, &so, &r, &CycleOptions::default()).unwrap();
+    eprintln!("families of the sweep in {:?}", t.elapsed());
+}
+
+#[path = "support/cli.rs"]
+mod cli_support;
+
+#[test]
+fn trim_of_the_paper_fighter_has_the_classical_modes() {
+    let (ac, _, _, _) = setup();
+    let mo = ModelOptions::default();
+    let u = Controls::from_deg(0.0, 0.0, 0.0);
+    let set = jumpcalc::pss::find_all(&ac.model, &mo, &u, &Default::default()).unwrap();
+    let trim = set
+        .states
+        .iter()
+        .min_by(|a, b| a.state.p.abs().total_cmp(&b.state.p.abs()))
+        .unwrap();
+    assert!(trim.state.p.abs() < 1e-9 && trim.state.beta.abs() < 1e-9);
+    let m = jumpcalc::cycles::modes::pss_modes(&ac.model, &mo, &trim.state, &u);
+    let count = |n: &str| m.iter().filter(|x| x.name == n).count();
+    eprintln!("{m:?}");
+    assert_eq!(count("short_period"), 2, "{m:?}");
+    assert_eq!(count("dutch_roll"), 2, "{m:?}");
+    assert_eq!(count("roll_subsidence"), 1, "{m:?}");
+    let roll = m.iter().find(|x| x.name == "roll_subsidence").unwrap();
+    assert!(roll.re_per_s < -0.5 && roll.dominant[0] == "p");
+}
+
+#[test]
+fn cli_sweep_cycles_and_pss_modes() {
+    let (code, out, err) = cli_support::jumpcalc(&[
+        "sweep",
+        "--aircraft",
+        "paper-fighter",
+        "--de",
+        "-6",
+        "--da",
+        "20:30:0.5",
+        "--qr",
+        "--cycles",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let fams = v["cycles"]["families"].as_array().unwrap();
+    assert!(!fams.is_empty());
+    let f = &fams[0];
+    assert_eq!(f["criticality"], "supercritical");
+    let o = &f["orbits"][0];
+    for k in [
+        "control_deg",
+        "period_s",
+        "p_min_radps",
+        "alpha_max_deg",
+        "beta_min_deg",
+        "stable",
+    ] {
+        assert!(o.get(k).is_some(), "missing {k}");
+    }
+    assert_eq!(o["multipliers"].as_array().unwrap().len(), 5);
+    assert!(v["sweep"]["curves"].as_array().is_some());
+    let (code, text, _) = cli_support::jumpcalc(&[
+        "sweep",
+        "--aircraft",
+        "paper-fighter",
+        "--de",
+        "-6",
+        "--da",
+        "20:30:0.5",
+        "--qr",
+        "--cycles",
+    ]);
+    assert_eq!(code, 0);
+    assert!(
+        text.contains("LIMIT CYCLES from the Hopf point on curve"),
+        "{text}"
+    );
+    let (code, out, err) = cli_support::jumpcalc(&[
+        "pss",
+        "--aircraft",
+        "paper-fighter",
+        "--de",
+        "0",
+        "--da",
+        "0",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let names: Vec<&str> = v["states"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .flat_map(|s| s["modes"].as_array().unwrap().iter())
+        .filter_map(|m| m["name"].as_str())
+        .collect();
+    assert!(
+        names.contains(&"dutch_roll") && names.contains(&"roll_subsidence"),
+        "{names:?}"
+    );
+}
+
+#[test]
+fn field_jacobian_matches_finite_differences_on_the_preset() {
+    let (ac, mo, base, so) = setup();
+    let field = field_of_sweep(&ac.model, &mo, &base, &so);
+    let mut worst = 0.0f64;
+    for k in 0..200 {
+        let t = f64::from(k) / 200.0;
+        let x = [
+            0.1 * t,
+            -0.05 + 0.1 * t,
+            (-10.0137 + 40.0 * t) * DEG,
+            2.0 * DEG * t,
+            1.0 + t,
+        ];
+        let l = 25.0 * DEG;
+        let a = field.jac(&x, l);
+        let h = 1e-7;
+        for j in 0..5 {
+            let (mut xp, mut xm) = (x, x);
+            xp[j] += h;
+            xm[j] -= h;
+            let (fp, fm) = (field.rhs(&xp, l), field.rhs(&xm, l));
+            for i in 0..5 {
+                let fd = (fp[i] - fm[i]) / (2.0 * h);
+                let e = (fd - a[i][j]).abs() / (1.0 + fd.abs());
+                if e > worst {
+                    worst = e;
+                    eprintln!(
+                        "alpha {:.3} deg d{i}/d{j}: {} vs fd {fd}",
+                        x[2] / DEG,
+                        a[i][j]
+                    );
+                }
+            }
+        }
+    }
+    assert!(worst < 1e-4, "worst relative Jacobian error {worst}");
+}

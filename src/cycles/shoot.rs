@@ -44,7 +44,7 @@ pub struct Mesh {
 
 impl Mesh {
     /// Unknown count 5 M + 2.
-    pub fn len(&self) -> usize {
+    pub fn unknowns(&self) -> usize {
         5 * self.segments + 2
     }
 }
@@ -129,7 +129,7 @@ fn kink_between(kinks: &[f64], a: f64, b: f64) -> Option<f64> {
     let (lo, hi) = if a < b { (a, b) } else { (b, a) };
     let mut best: Option<f64> = None;
     for &k in kinks {
-        if k > lo && k < hi && best.is_none_or(|x| (k - a).abs() < (x - a).abs()) {
+        if k > lo && k < hi && best.map_or(true, |x| (k - a).abs() < (x - a).abs()) {
             best = Some(k);
         }
     }
@@ -221,7 +221,7 @@ pub fn system<F: Field>(
     cl: &Closure,
 ) -> Option<System> {
     let m = mesh.segments;
-    let n = mesh.len();
+    let n = mesh.unknowns();
     let t = xv[5 * m];
     let l = xv[5 * m + 1];
     if !(t.is_finite() && t > 0.0) {

@@ -70,8 +70,10 @@ pub struct CycleOptions {
     /// Control range, rad: the family ends where it leaves it.
     pub lambda_min: f64,
     pub lambda_max: f64,
-    /// The family ends when the period exceeds this, seconds (default 200).
+    /// The family ends when the period exceeds this, seconds (default 200),
+    /// or `max_period_factor` times the Hopf period 2 pi / omega (default 5).
     pub max_period_s: f64,
+    pub max_period_factor: f64,
     /// Newton tolerance on the update (default 1e-10).
     pub newton_tol: f64,
 }
@@ -91,6 +93,7 @@ impl Default for CycleOptions {
             lambda_min: -f64::INFINITY,
             lambda_max: f64::INFINITY,
             max_period_s: 200.0,
+            max_period_factor: 5.0,
             newton_tol: 1e-10,
         }
     }
@@ -124,6 +127,7 @@ impl CycleOptions {
         pos("weight_period", self.weight_period)?;
         pos("weight_lambda", self.weight_lambda)?;
         pos("max_period_s", self.max_period_s)?;
+        pos("max_period_factor", self.max_period_factor)?;
         pos("newton_tol", self.newton_tol)?;
         if self.max_orbits == 0 || self.max_orbits > 10_000 {
             return Err(Error::LimitExceeded {
@@ -331,6 +335,8 @@ pub fn family<F: Field>(f: &F, x0: &[f64; 5], lambda0: f64, o: &CycleOptions) ->
     let mut events = Vec::new();
     let mut warnings = Vec::new();
     let mut peak_amp = 0.0f64;
+    let (mut bad_trivial, mut worst_trivial) = (0usize, 0.0f64);
+    let period_limit = o.max_period_s.min(o.max_period_factor * t0);
     let end = loop {
         if orbits.len() >= o.max_orbits {
             break FamilyEnd::MaxOrbits;
@@ -376,11 +382,8 @@ pub fn family<F: Field>(f: &F, x0: &[f64; 5], lambda0: f64, o: &CycleOptions) ->
             break FamilyEnd::StateBounds;
         }
         if orb.floquet.trivial_error > 1e-2 {
-            warnings.push(format!(
-                "orbit {}: the trivial multiplier is {:.3e} from 1 (integration too coarse?)",
-                orbits.len(),
-                orb.floquet.trivial_error
-            ));
+            bad_trivial += 1;
+            worst_trivial = worst_trivial.max(orb.floquet.trivial_error);
         }
         if let Some(prev) = orbits.last() {
             let fold = prev.tangent_lambda * orb.tangent_lambda < 0.0;
@@ -424,7 +427,7 @@ pub fn family<F: Field>(f: &F, x0: &[f64; 5], lambda0: f64, o: &CycleOptions) ->
         orbits.push(orb);
         xprev = c.x;
         tau = tnew;
-        if period > o.max_period_s {
+        if period > period_limit {
             break FamilyEnd::PeriodUnbounded;
         }
         peak_amp = peak_amp.max(amp);
@@ -437,6 +440,12 @@ pub fn family<F: Field>(f: &F, x0: &[f64; 5], lambda0: f64, o: &CycleOptions) ->
             ds = (ds * 0.6).max(o.ds_min);
         }
     };
+    if bad_trivial > 0 {
+        warnings.push(format!(
+            "{bad_trivial} orbits have their trivial multiplier more than 1e-2 from 1 (worst {worst_trivial:.3e}): \
+             their multipliers and stability are unreliable (fixed-step integration across table breakpoints)"
+        ));
+    }
     let criticality = match orbits.first() {
         Some(first) => {
             let sigma = hp.dsigma_dlambda * (first.lambda - hp.lambda);

@@ -252,16 +252,26 @@ fn mesh_for(o: &CycleOptions, period: f64) -> Mesh {
     }
 }
 
-fn orbit_of(
+fn orbit_of<F: Field>(
+    f: &F,
+    mesh: &Mesh,
     x: &DVector<f64>,
     sys: &shoot::System,
-    m: usize,
     iters: usize,
     tl: f64,
 ) -> Option<Orbit> {
-    let mono = shoot::monodromy(&sys.segs);
-    let floquet = floquet::analyse(&mono)?;
+    let m = mesh.segments;
     let start: [f64; 5] = std::array::from_fn(|k| x[k]);
+    let mono = shoot::monodromy(&sys.segs);
+    let mut floquet = floquet::analyse(&mono)?;
+    if floquet.trivial_error > 1e-4 {
+        // the variational monodromy is poor across table breakpoints: differences instead
+        let fd = shoot::fd_monodromy(f, mesh, &start, x[5 * m], x[5 * m + 1])?;
+        let alt = floquet::analyse(&fd)?;
+        if alt.trivial_error < floquet.trivial_error {
+            floquet = alt;
+        }
+    }
     let (mut lo, mut hi) = (start, start);
     for s in &sys.segs {
         for k in 0..5 {
@@ -364,7 +374,7 @@ pub fn family<F: Field>(f: &F, x0: &[f64; 5], lambda0: f64, o: &CycleOptions) ->
             }
             continue;
         };
-        let Some(orb) = orbit_of(&c.x, &c.sys, m, c.iterations, tnew[n - 1]) else {
+        let Some(orb) = orbit_of(f, &mesh, &c.x, &c.sys, c.iterations, tnew[n - 1]) else {
             break FamilyEnd::StepTooSmall;
         };
         if orbits.is_empty() && orb.amplitude() < 1e-3 * ds {
@@ -442,7 +452,7 @@ pub fn family<F: Field>(f: &F, x0: &[f64; 5], lambda0: f64, o: &CycleOptions) ->
     };
     if bad_trivial > 0 {
         warnings.push(format!(
-            "{bad_trivial} orbits have their trivial multiplier more than 1e-2 from 1 (worst {worst_trivial:.3e}): \
+            "{bad_trivial} orbits have their trivial multiplier more than 1e-2 from 1 (worst {worst_trivial:.3e}, after finite differences): \
              their multipliers and stability are unreliable (fixed-step integration across table breakpoints)"
         ));
     }

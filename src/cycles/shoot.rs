@@ -341,6 +341,39 @@ pub fn monodromy(segs: &[Segment]) -> Mat5 {
     p
 }
 
+/// Monodromy matrix by central differences of the discrete map (the M segments
+/// from `x0` in turn). Where RK4 steps cross table breakpoints the variational
+/// equations are only O(h) accurate derivatives of the discrete map (their
+/// trivial multiplier misses 1 by up to 0.1 on the F-16), while the map itself
+/// is smooth enough for differences to give it to about 1e-5.
+pub fn fd_monodromy<F: Field>(
+    f: &F,
+    mesh: &Mesh,
+    x0: &[f64; 5],
+    period: f64,
+    lambda: f64,
+) -> Option<Mat5> {
+    let run = |x: [f64; 5]| -> Option<[f64; 5]> {
+        let mut x = x;
+        for _ in 0..mesh.segments {
+            x = flow(f, &x, lambda, period / mesh.segments as f64, mesh.steps)?.x;
+        }
+        Some(x)
+    };
+    let mut m = [[0.0; 5]; 5];
+    for j in 0..5 {
+        let d = 1e-7 * (1.0 + x0[j].abs());
+        let (mut a, mut b) = (*x0, *x0);
+        a[j] += d;
+        b[j] -= d;
+        let (ya, yb) = (run(a)?, run(b)?);
+        for i in 0..5 {
+            m[i][j] = (ya[i] - yb[i]) / (2.0 * d);
+        }
+    }
+    Some(m)
+}
+
 /// Eigenvalues (re, im) of a 5x5 matrix by nalgebra's real Schur form.
 pub fn eigenvalues(a: &Mat5) -> Option<Vec<(f64, f64)>> {
     let m = Matrix5::from_fn(|i, j| a[i][j]);

@@ -353,3 +353,43 @@ fn field_jacobian_matches_finite_differences_on_the_preset() {
     }
     assert!(worst < 1e-4, "worst relative Jacobian error {worst}");
 }
+
+#[test]
+fn f16_subcritical_hopf_turns_at_a_fold_of_cycles_and_gains_stability() {
+    let ac = jumpcalc::parse_aircraft(jumpcalc::presets::preset("f16").expect("preset")).unwrap();
+    let mo = ModelOptions {
+        qr_term: true,
+        ..Default::default()
+    };
+    let base = Controls::from_deg(0.0, 0.0, 0.0);
+    let so = SweepOptions {
+        from_deg: 22.0,
+        to_deg: 30.0,
+        ..Default::default()
+    };
+    let r = sweep(&ac.model, &mo, &base, &so).unwrap();
+    let rep = sweep_cycles(&ac.model, &mo, &base, &so, &r, &CycleOptions::default()).unwrap();
+    let f = rep
+        .families
+        .iter()
+        .find(|f| (f.hopf_control_deg - 24.01).abs() < 0.05)
+        .unwrap_or_else(|| panic!("no family from the Hopf point near 24 deg: {rep:?}"));
+    assert_eq!(f.criticality, jumpcalc::cycles::Criticality::Subcritical);
+    let folds: Vec<_> = f
+        .events
+        .iter()
+        .filter(|e| e.kind == jumpcalc::cycles::floquet::EventKind::Fold)
+        .collect();
+    assert_eq!(folds.len(), 1, "{:?}", f.events);
+    assert!(folds[0].control_deg < f.hopf_control_deg);
+    // unstable before the fold, stable after it; the trivial multiplier is 1
+    assert!(!f.orbits[0].stable);
+    assert!(f.orbits.last().unwrap().stable);
+    for o in &f.orbits {
+        assert!(
+            o.trivial_multiplier_error < 1e-3,
+            "{}",
+            o.trivial_multiplier_error
+        );
+    }
+}

@@ -254,7 +254,10 @@ pub fn sweep_cycles(
     r: &SweepResult,
     co: &CycleOptions,
 ) -> crate::Result<CyclesReport> {
-    let field = field_of_sweep(model, mopts, base, so);
+    // the piecewise-linear fast form of the curves: the same numbers, one interval search per alpha
+    let fast = crate::model::FastCoeffs::new(model);
+    let mut field = field_of_sweep(model, mopts, base, so);
+    field.src = CoeffSource::new(model, &fast);
     let co = CycleOptions {
         lambda_min: co.lambda_min.max(so.from_deg * DEG),
         lambda_max: co.lambda_max.min(so.to_deg * DEG),

@@ -16,6 +16,7 @@
 //! separate pieces (use `NaN` to break a branch), empty or degenerate data
 //! get a unit range, and sizes and counts are bounded.
 
+pub mod cycles;
 mod legend;
 mod shape;
 
@@ -85,6 +86,16 @@ pub enum LineStyle {
     Dotted,
 }
 
+/// A marker drawn at every point of a series (limit-cycle envelopes).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Marker {
+    /// A filled disc (stable orbits).
+    Filled,
+    /// A white disc with the series' colour as its outline (unstable orbits).
+    Open,
+}
+
 /// One curve.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -101,6 +112,9 @@ pub struct Series {
     /// Short text drawn next to the curve (e.g. a curve number "3").
     #[serde(default)]
     pub label: Option<String>,
+    /// A marker at each point, drawn over the line (default none).
+    #[serde(default)]
+    pub marker: Option<Marker>,
 }
 
 /// A horizontal reference line (e.g. a commanded value or zero).
@@ -791,6 +805,22 @@ fn draw(
                 LineStyle::Dotted => Shape::line(path, colour, 3, Dash::Dotted { every: 6 }),
             });
         }
+        if let Some(m) = s.marker {
+            for &(x, y) in visible.iter().flatten() {
+                shapes.push(match m {
+                    Marker::Filled => Shape::Dot {
+                        at: at(x, y),
+                        r: 3,
+                        colour,
+                    },
+                    Marker::Open => Shape::Ring {
+                        at: at(x, y),
+                        r: 3,
+                        colour,
+                    },
+                });
+            }
+        }
         if let Some(label) = &s.label {
             // Along the longest visible piece, where no other label is.
             if let Some(piece) = visible.iter().max_by_key(|p| p.len()) {
@@ -884,6 +914,7 @@ mod tests {
             style: LineStyle::Solid,
             colour: None,
             label: Some("C1".into()),
+            marker: None,
         });
         s.series.push(Series {
             name: "unstable branch".into(),
@@ -897,6 +928,7 @@ mod tests {
             style: LineStyle::Dashed,
             colour: Some(1),
             label: None,
+            marker: None,
         });
         s.series.push(Series {
             name: "dotted".into(),
@@ -904,6 +936,7 @@ mod tests {
             style: LineStyle::Dotted,
             colour: None,
             label: None,
+            marker: None,
         });
         s.ref_lines.push(RefLine {
             y: 0.0,
@@ -959,6 +992,7 @@ mod tests {
             style: LineStyle::Solid,
             colour: None,
             label: None,
+            marker: None,
         });
         s.series.push(Series {
             name: String::new(),
@@ -966,6 +1000,7 @@ mod tests {
             style: LineStyle::Solid,
             colour: None,
             label: None,
+            marker: None,
         });
         let svg = line_plot_svg(&s).expect("plot");
         assert!(svg.contains('\u{2026}'), "title shortened");
@@ -1025,6 +1060,7 @@ mod tests {
             style: LineStyle::Solid,
             colour: None,
             label: Some("</text>".into()),
+            marker: None,
         });
         let svg = line_plot_svg(&s).expect("plot");
         assert!(
@@ -1045,6 +1081,7 @@ mod tests {
                 style,
                 colour: None,
                 label: None,
+                marker: None,
             }];
             let svg = line_plot_svg(&s).expect("plot");
             out.push((
@@ -1071,6 +1108,7 @@ mod tests {
             style: LineStyle::Dotted,
             colour: Some(usize::MAX),
             label: Some("x".into()),
+            marker: None,
         });
         s.ref_lines.push(RefLine {
             y: f64::NAN,
@@ -1109,6 +1147,7 @@ mod tests {
                 style: LineStyle::Solid,
                 colour: None,
                 label: None,
+                marker: None,
             })
             .collect();
         assert_eq!(

@@ -38,6 +38,12 @@ pub(super) enum Shape {
         r: u32,
         colour: RGBColor,
     },
+    /// A circle outlined in `colour`, filled white (an open marker).
+    Ring {
+        at: (i32, i32),
+        r: u32,
+        colour: RGBColor,
+    },
     /// An axis-aligned box between two corners: filled (with an opacity) or outlined.
     Rect {
         a: (i32, i32),
@@ -116,6 +122,15 @@ impl Shape {
                 let _ = writeln!(
                     out,
                     "<circle cx=\"{}\" cy=\"{}\" r=\"{r}\" fill=\"{}\"/>",
+                    at.0,
+                    at.1,
+                    hex(*colour)
+                );
+            }
+            Shape::Ring { at, r, colour } => {
+                let _ = writeln!(
+                    out,
+                    "<circle cx=\"{}\" cy=\"{}\" r=\"{r}\" fill=\"#FFFFFF\" stroke=\"{}\" stroke-width=\"1.5\"/>",
                     at.0,
                     at.1,
                     hex(*colour)

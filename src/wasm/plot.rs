@@ -31,7 +31,7 @@ fn decode(spec: JsValue) -> Result<PlotSpec, JsValue> {
         &spec,
         "plot",
         "series",
-        &["name", "points", "style", "colour", "label"],
+        &["name", "points", "style", "colour", "label", "marker"],
     )?;
     check_array_keys(&spec, "plot", "ref_lines", &["y", "label"])?;
     check_array_keys(&spec, "plot", "cells", &["x", "y", "w", "h", "shade"])?;
@@ -92,7 +92,7 @@ fn take_typed_points(spec: &JsValue) -> Result<(JsValue, Vec<Option<Points>>), J
 
 /// Draw a line plot (a `PlotSpec` object: title, x_label, y_label, width,
 /// height, series [{name, points: [[x, y], ...] or a Float64Array
-/// [x0, y0, x1, y1, ...], style, colour, label}],
+/// [x0, y0, x1, y1, ...], style, colour, label, marker ("filled" or "open")}],
 /// ref_lines [{y, label}], x_range, y_range, cells [{x, y, w, h, shade}],
 /// shade_names [{shade, name}]) as an SVG string.
 #[wasm_bindgen(js_name = plotSvg)]

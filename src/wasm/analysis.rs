@@ -69,6 +69,9 @@ pub(super) struct AnalysisArgs {
     pub fold_curves: Option<bool>,
     #[serde(default)]
     pub hopf_curves: Option<bool>,
+    // cycles
+    #[serde(default)]
+    pub max_orbits: Option<usize>,
 }
 
 const PSS_KEYS: &[&str] = &[
@@ -85,6 +88,7 @@ const PSS_KEYS: &[&str] = &[
 ];
 const SWEEP_KEYS: &[&str] = &["swept", "from_deg", "to_deg", "step_deg"];
 const SENSITIVITY_KEYS: &[&str] = &["jump", "fd_relative_step"];
+const CYCLE_KEYS: &[&str] = &["max_orbits"];
 const ENVELOPE_KEYS: &[&str] = &[
     "pair",
     "c1",
@@ -205,6 +209,31 @@ impl JsAircraft {
         to_js(&SweepReport::new(&u, &r))
     }
 
+    /// The limit-cycle families of a sweep (docs/cycles.md): the `sweep`
+    /// settings plus `max_orbits` (orbits per family, default 100) -> `{ sweep,
+    /// cycles: { families: [{ curve, hopf_control_deg, hopf_frequency_radps,
+    /// criticality, end, orbits: [{ control_deg, period_s, p_min_radps, ...,
+    /// stable, multipliers }], events, warnings }], warnings } }`, the JSON of
+    /// `jumpcalc sweep --cycles --json`.
+    pub fn cycles(&self, args: JsValue) -> Result<JsValue, JsValue> {
+        let a = self.args("cycles", args, &[SWEEP_KEYS, CYCLE_KEYS])?;
+        let (mo, po, u) = self.options(&a, true)?;
+        let so = Self::sweep_options(&a, po);
+        let mut co = crate::cycles::CycleOptions::default();
+        if let Some(n) = a.max_orbits {
+            co.max_orbits = n;
+        }
+        co.validate().map_err(|e| js_error(&e))?;
+        let m = &self.inner.model;
+        let r = crate::branch::sweep(m, &mo, &u, &so).map_err(|e| js_error(&e))?;
+        let c = crate::cycles::aircraft::sweep_cycles(m, &mo, &u, &so, &r, &co)
+            .map_err(|e| js_error(&e))?;
+        to_js(&CyclesResult {
+            sweep: SweepReport::new(&u, &r),
+            cycles: c,
+        })
+    }
+
     /// A critical-control map over two controls (docs/envelope.md): the PSS
     /// settings (the fixed third control among de_deg / da_deg / dr_deg) plus
     /// `pair` ("da_de", "da_dr", "de_dr"), `c1` and `c2` ({ from_deg, to_deg,
@@ -272,6 +301,12 @@ impl JsAircraft {
             b: SweepReport::new(&u, &rb),
         })
     }
+}
+
+#[derive(Serialize)]
+struct CyclesResult {
+    sweep: SweepReport,
+    cycles: crate::cycles::aircraft::CyclesReport,
 }
 
 #[derive(Serialize)]

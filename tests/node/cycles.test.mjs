@@ -1,0 +1,47 @@
+// Node tests of Aircraft.cycles, the limit-cycle families of a sweep: the
+// same case as tests/cycles.rs (paper fighter, de = -6 deg, qr term kept,
+// a Hopf point on the basic curve near da = 25 deg), through the binding.
+import { test, before } from "node:test";
+import assert from "node:assert/strict";
+import { loadWasm, throwsKind } from "./support.mjs";
+
+let jc;
+let paper;
+
+before(async () => {
+  jc = await loadWasm();
+  paper = jc.Aircraft.preset("paper-fighter");
+});
+
+const CASE = { de_deg: -6, qr_term: true, swept: "aileron", from_deg: 0, to_deg: 30, step_deg: 0.5 };
+
+test("cycles: a family from every Hopf point of the sweep, orbits in user units", () => {
+  const r = paper.cycles(CASE);
+  const hopf = r.sweep.critical.stability_changes.filter((s) => s.kind === "hopf");
+  assert.ok(hopf.length >= 1, "a Hopf point in the sweep");
+  assert.equal(r.cycles.families.length + r.cycles.warnings.length, hopf.length);
+  const f = r.cycles.families[0];
+  assert.ok(Math.abs(f.hopf_control_deg - 25) < 1, `Hopf at ${f.hopf_control_deg}`);
+  assert.ok(f.orbits.length >= 5, `${f.orbits.length} orbits`);
+  assert.ok(["supercritical", "subcritical", "undetermined"].includes(f.criticality), f.criticality);
+  // the first orbit starts at the Hopf point with the period 2 pi / omega
+  const t0 = (2 * Math.PI) / f.hopf_frequency_radps;
+  assert.ok(Math.abs(f.orbits[0].period_s - t0) < 0.05 * t0, `T ${f.orbits[0].period_s} vs ${t0}`);
+  for (const o of f.orbits) {
+    assert.ok(o.control_deg >= -1e-9 && o.control_deg <= 30 + 1e-9, `control ${o.control_deg}`);
+    assert.ok(o.p_min_radps <= o.p_max_radps && o.alpha_min_deg <= o.alpha_max_deg && o.beta_min_deg <= o.beta_max_deg);
+    assert.equal(o.multipliers.length, 5);
+    assert.equal(typeof o.stable, "boolean");
+    assert.ok(o.trivial_multiplier_error < 1e-2, `|mu_1 - 1| ${o.trivial_multiplier_error}`);
+  }
+  // the same sweep as Aircraft.sweep
+  assert.deepEqual(r.sweep.critical, paper.sweep(CASE).critical);
+});
+
+test("cycles: max_orbits bounds the family; bad options throw Errors named by kind", () => {
+  const r = paper.cycles({ ...CASE, max_orbits: 3 });
+  for (const f of r.cycles.families) assert.ok(f.orbits.length <= 3, `${f.orbits.length} orbits`);
+  throwsKind(() => paper.cycles({ ...CASE, max_orbits: 0 }), "LimitExceeded");
+  throwsKind(() => paper.cycles({ ...CASE, cycle: true }), "UnknownField");
+  throwsKind(() => paper.cycles({ ...CASE, de_deg: undefined }), "InvalidOption");
+});

@@ -213,8 +213,10 @@ impl JsAircraft {
     /// settings plus `max_orbits` (orbits per family, default 100) -> `{ sweep,
     /// cycles: { families: [{ curve, hopf_control_deg, hopf_frequency_radps,
     /// criticality, end, orbits: [{ control_deg, period_s, p_min_radps, ...,
-    /// stable, multipliers }], events, warnings }], warnings } }`, the JSON of
-    /// `jumpcalc sweep --cycles --json`.
+    /// stable, multipliers }], events, warnings }], warnings }, envelopes: {
+    /// p_radps, alpha_deg, beta_deg } }`: `sweep` and `cycles` are the JSON of
+    /// `jumpcalc sweep --cycles --json`, `envelopes` the plot series (for
+    /// `plot`) of the orbits' max and min on each of the diagram's plots.
     pub fn cycles(&self, args: JsValue) -> Result<JsValue, JsValue> {
         let a = self.args("cycles", args, &[SWEEP_KEYS, CYCLE_KEYS])?;
         let (mo, po, u) = self.options(&a, true)?;
@@ -228,8 +230,14 @@ impl JsAircraft {
         let r = crate::branch::sweep(m, &mo, &u, &so).map_err(|e| js_error(&e))?;
         let c = crate::cycles::aircraft::sweep_cycles(m, &mo, &u, &so, &r, &co)
             .map_err(|e| js_error(&e))?;
+        use crate::plot::cycles::{cycle_series, CycleVar};
         to_js(&CyclesResult {
             sweep: SweepReport::new(&u, &r),
+            envelopes: Envelopes {
+                p_radps: cycle_series(&c, CycleVar::P),
+                alpha_deg: cycle_series(&c, CycleVar::Alpha),
+                beta_deg: cycle_series(&c, CycleVar::Beta),
+            },
             cycles: c,
         })
     }
@@ -307,6 +315,16 @@ impl JsAircraft {
 struct CyclesResult {
     sweep: SweepReport,
     cycles: crate::cycles::aircraft::CyclesReport,
+    envelopes: Envelopes,
+}
+
+/// Plot series of the orbit envelopes for the branch diagram's three plots
+/// (src/plot/cycles.rs), keyed like the sweep points' fields.
+#[derive(Serialize)]
+struct Envelopes {
+    p_radps: Vec<crate::plot::Series>,
+    alpha_deg: Vec<crate::plot::Series>,
+    beta_deg: Vec<crate::plot::Series>,
 }
 
 #[derive(Serialize)]

@@ -45,3 +45,22 @@ test("cycles: max_orbits bounds the family; bad options throw Errors named by ki
   throwsKind(() => paper.cycles({ ...CASE, cycle: true }), "UnknownField");
   throwsKind(() => paper.cycles({ ...CASE, de_deg: undefined }), "InvalidOption");
 });
+
+test("cycles: envelope series for the three plots draw with markers and the legend", () => {
+  const r = paper.cycles(CASE);
+  const f = r.cycles.families[0];
+  for (const key of ["p_radps", "alpha_deg", "beta_deg"]) {
+    const s = r.envelopes[key];
+    const drawn = s.filter((x) => x.points.length > 0);
+    const n = drawn.reduce((k, x) => k + x.points.length, 0);
+    // every orbit on the max and the min series, plus one joint per change of stability
+    assert.ok(n >= 2 * f.orbits.length, `${key}: ${n} points for ${f.orbits.length} orbits`);
+    assert.ok(drawn.every((x) => (x.marker === "filled") === (x.style === "solid")), key);
+    const legend = s.filter((x) => x.name).map((x) => x.name);
+    assert.ok(legend.every((t) => /^limit cycle \((un)?stable\)$/.test(t)), legend.join());
+    const svg = jc.plotSvg({ title: "", x_label: "da", y_label: key, series: s });
+    assert.ok(svg.includes("limit cycle ("), "legend drawn");
+  }
+  const top = r.envelopes.p_radps.find((x) => x.points.length > 0);
+  assert.ok(Math.abs(top.points[0][1] - f.orbits[0].p_max_radps) < 1e-12);
+});

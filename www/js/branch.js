@@ -4,6 +4,7 @@
 import { $, el, setStatus, errorParts, fmt, shorten, num, numTag, afterPaint } from "./dom.js";
 import { PlotView, warmPlots } from "./plots.js";
 import { plotExports, sweepCsv, criticalCsv, json } from "./exports.js";
+import { sweepMethod, splitResult, cycleSeries, renderCycles } from "./cycles.js";
 
 const STYLE_OF = { stable: "solid", oscillatory: "dashed", divergent: "dotted" };
 const LEGEND_OF = { stable: "stable", oscillatory: "oscillatory (unstable)", divergent: "divergent (unstable)" };
@@ -129,7 +130,7 @@ export class BranchPanel {
     $("sw-dr").addEventListener("input", live);
     $("sw-da").addEventListener("input", live);
     $("sw-swept").addEventListener("change", () => this.fixedInputs());
-    for (const id of ["sw-swept", "sw-qr", "sw-gravity"]) $(id).addEventListener("change", () => this.run());
+    for (const id of ["sw-swept", "sw-qr", "sw-gravity", "sw-cycles"]) $(id).addEventListener("change", () => this.run());
     $("sweep-form").addEventListener("submit", (e) => {
       e.preventDefault();
       this.run();
@@ -236,8 +237,9 @@ export class BranchPanel {
     if (this.first) warmPlots(); // while the worker computes (plots.js)
     const t0 = performance.now();
     let report;
+    let cycles;
     try {
-      report = await this.app.live.latest("sweep", "sweep", args);
+      ({ report, cycles } = splitResult(await this.app.live.latest("sweep", sweepMethod(), args)));
     } catch (err) {
       if (err.name === "Superseded") return;
       $("sw-cancel").disabled = true;
@@ -251,6 +253,7 @@ export class BranchPanel {
     $("sw-cancel").disabled = true;
     if (this.first) performance.mark("jumpcalc:first-sweep-computed");
     this.report = report;
+    this.cycles = cycles; // limit cycles (cycles.js), or null
     this.args = args;
     this.pinned = null;
     this.draw();
@@ -315,7 +318,7 @@ export class BranchPanel {
     const extra = `${a.dr_deg && c !== "dr" ? `, \u03b4r = ${a.dr_deg} deg` : ""}${a.qr_term ? ", qr term kept" : ""}`;
     VARS.forEach((v, i) => {
       const pc = this.paperCurves && this.paperCurves.tag === sweepTag(a) ? this.paperCurves.map : null;
-      const series = branchSeries(r, v.key, { paperCurves: pc });
+      const series = branchSeries(r, v.key, { paperCurves: pc }).concat(cycleSeries(this.cycles, v.key));
       const t = this.trajectory;
       if (t && t.control === c && !this.foreignTrajectory(t)) {
         series.push({ name: `simulated trajectory (${t.what})`, points: t.points(v.key), style: "solid", colour: TRAJECTORY_COLOUR });
@@ -411,6 +414,7 @@ export class BranchPanel {
     }
     for (const w of report.warnings) items.push(`Warning: ${w}`);
     $("branch-critical").replaceChildren(...items.map((t) => el("li", { textContent: t })));
+    renderCycles(this.cycles, sym);
   }
 
   clear() {

@@ -71,6 +71,7 @@ function casesJob(ac, args, progress) {
 export const JOBS = {
   findAll: (ac, args) => ac.findAll(args),
   sweep: (ac, args) => ac.sweep(args),
+  cycles: (ac, args) => ac.cycles(args), // { sweep, cycles, envelopes } (cycles.js)
   simulate: (ac, args) => ac.simulate(args),
   sensitivity: (ac, args) => ac.sensitivity(args),
   envelope: envelopeJob,

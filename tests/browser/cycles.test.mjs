@@ -1,0 +1,70 @@
+// Headless-Chromium test of issue 23 on the page: the "limit cycles" box of
+// the branch panel runs the worker's cycles job, the diagram's three plots
+// draw the orbit envelopes (stable solid with filled markers, unstable dashed
+// with open ones; src/plot/cycles.rs), and a list names each family. The case
+// is tests/cycles.rs's: paper fighter, de = -6 deg, qr term kept, a Hopf
+// point on the basic curve near da = 25 deg.
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { serve, launch, openReady, sameOrigin, assertClean, screenshot } from "./harness.mjs";
+
+let server;
+let browser;
+let allowed;
+
+before(async () => {
+  server = await serve();
+  browser = await launch();
+  allowed = sameOrigin(server.url.replace(/\/$/, ""));
+});
+
+after(async () => {
+  if (browser) await browser.close();
+  if (server) await server.stop();
+});
+
+const PLOTS = ["branch-plot", "branch-plot-alpha", "branch-plot-beta"];
+const svgOf = (page, id) => page.evaluate((i) => window.jumpcalc.svgOf(i), id);
+
+/** Wait for a new completed branch diagram after `action`. */
+async function newSweep(page, action) {
+  await page.evaluate(() => (window.__lastReport = window.jumpcalc.app.branch.report));
+  await action();
+  await page.waitForFunction(
+    () => window.jumpcalc.app.branch.report !== window.__lastReport && document.getElementById("branch-status").dataset.state === "ok",
+    null,
+    { timeout: 90000 },
+  );
+}
+
+test("limit cycles: the switch draws the orbit envelopes and lists the family; off removes them", async () => {
+  const { page, problems } = await openReady(browser.context, server.url, allowed);
+  await newSweep(page, () => page.fill("#sw-de", "-6"));
+  if (!(await page.isChecked("#sw-qr"))) await newSweep(page, () => page.check("#sw-qr"));
+  for (const id of PLOTS) assert.doesNotMatch(await svgOf(page, id), /limit cycle/, `${id} before`);
+  assert.equal(await page.isVisible("#branch-cycles"), false);
+
+  await newSweep(page, () => page.check("#sw-cycles"));
+  await page.waitForFunction(() => Number(document.body.dataset.cycles) >= 1, null, { timeout: 90000 });
+  for (const id of PLOTS) {
+    const svg = await svgOf(page, id);
+    assert.match(svg, /limit cycle \((un)?stable\)/, `${id}: legend`);
+    // envelope markers in the cycles' colour (indigo #332288): open (unstable) or filled (stable)
+    const open = (svg.match(/fill="#FFFFFF" stroke="#332288"/g) || []).length;
+    const filled = (svg.match(/<circle [^>]*fill="#332288"\/>/g) || []).length;
+    assert.ok(open + filled >= 10, `${id}: ${open} open + ${filled} filled markers`);
+  }
+  assert.equal(await page.isVisible("#branch-cycles"), true);
+  const text = await page.textContent("#branch-cycles");
+  const m = text.match(/Limit cycles from the Hopf point on curve \d+ at \u03b4a = (\d+\.\d+) deg \((supercritical|subcritical|undetermined)\): \d+ orbits, period [\d.]+ to [\d.]+ s/);
+  assert.ok(m, text);
+  assert.ok(Math.abs(Number(m[1]) - 25) < 1, `Hopf at ${m[1]}`);
+  assert.match(text, /the family [a-z]/);
+  await screenshot(page, "limit-cycles");
+
+  await newSweep(page, () => page.uncheck("#sw-cycles"));
+  for (const id of PLOTS) assert.doesNotMatch(await svgOf(page, id), /limit cycle/, `${id} after`);
+  assert.equal(await page.isVisible("#branch-cycles"), false);
+  assertClean(problems);
+  await page.close();
+});

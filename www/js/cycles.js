@@ -1,0 +1,98 @@
+// Limit cycles on the branch diagram (issue 23, docs/cycles.md): with the
+// "limit cycles" box ticked the live sweep runs the worker's `cycles` job
+// (Aircraft.cycles: the sweep plus the orbit family of every Hopf point),
+// the plots get the orbit envelopes (series drawn in Rust, src/plot/cycles.rs)
+// and a list says what each family does.
+import { $, el, fmt } from "./dom.js";
+
+/** Whether the "limit cycles" box is ticked. */
+export function cyclesOn() {
+  const box = document.getElementById("sw-cycles");
+  return Boolean(box && box.checked);
+}
+
+/** The worker job of a branch diagram: "cycles" when the box is ticked, else "sweep". */
+export function sweepMethod() {
+  return cyclesOn() ? "cycles" : "sweep";
+}
+
+/**
+ * The sweep report and the cycles (or null) of a job's result: "cycles"
+ * returns { sweep, cycles, envelopes }, "sweep" the report itself.
+ */
+export function splitResult(result) {
+  if (result && result.sweep && result.cycles) {
+    return { report: result.sweep, cycles: { ...result.cycles, envelopes: result.envelopes } };
+  }
+  return { report: result, cycles: null };
+}
+
+/** The envelope series of one plot (key = "p_radps", "alpha_deg" or "beta_deg"). */
+export function cycleSeries(cycles, key) {
+  return (cycles && cycles.envelopes && cycles.envelopes[key]) || [];
+}
+
+const EVENT_NAME = {
+  fold: "fold of cycles",
+  period_doubling: "period doubling",
+  neimark_sacker: "torus (Neimark-Sacker) bifurcation",
+  branch_point: "branch point of cycles",
+};
+const END_NAME = {
+  control_limit: "leaves the swept range",
+  state_bounds: "leaves the state bounds",
+  period_unbounded: "period grows without bound (homoclinic approach)",
+  returned_to_hopf: "returns to another Hopf point",
+  max_orbits: "orbit limit reached",
+  step_too_small: "continuation stalled",
+};
+
+/** Where along the control the orbits of one stability are: "a to b deg" pieces. */
+function spans(orbits, stable) {
+  const out = [];
+  let run = null;
+  for (const o of orbits) {
+    if (o.stable === stable) {
+      if (!run) out.push((run = { lo: o.control_deg, hi: o.control_deg }));
+      run.lo = Math.min(run.lo, o.control_deg);
+      run.hi = Math.max(run.hi, o.control_deg);
+    } else run = null;
+  }
+  return out.map((r) => `${fmt(r.lo)} to ${fmt(r.hi)}`);
+}
+
+/** One line of text per family (and per warning), `sym` the swept control's symbol (e.g. "δa"). */
+export function cyclesText(cycles, sym) {
+  if (!cycles) return [];
+  const lines = [];
+  if (cycles.families.length === 0 && cycles.warnings.length === 0) lines.push("Limit cycles: no Hopf point in this range.");
+  for (const f of cycles.families) {
+    const n = f.orbits.length;
+    const periods = f.orbits.map((o) => o.period_s);
+    const tLo = Math.min(...periods);
+    const tHi = Math.max(...periods);
+    const st = spans(f.orbits, true);
+    const un = spans(f.orbits, false);
+    const parts = [
+      `Limit cycles from the Hopf point on curve ${f.curve} at ${sym} = ${fmt(f.hopf_control_deg)} deg (${f.criticality}): ${n} orbit${n === 1 ? "" : "s"}`,
+      n ? `, period ${fmt(tLo, 3)} to ${fmt(tHi, 3)} s` : "",
+      st.length ? `; stable for ${sym} ${st.join(", ")} deg` : "; no stable orbit",
+      un.length ? `; unstable for ${sym} ${un.join(", ")} deg` : "",
+      f.events.length ? `; ${f.events.map((e) => `${EVENT_NAME[e.kind] ?? e.kind} at ${sym} = ${fmt(e.control_deg)} deg`).join(", ")}` : "; no bifurcation of cycles",
+      `; the family ${END_NAME[f.end] ?? f.end}.`,
+    ];
+    lines.push(parts.join(""));
+    for (const w of f.warnings) lines.push(`Limit-cycle warning: ${w}`);
+  }
+  for (const w of cycles.warnings) lines.push(`Limit-cycle warning: ${w}`);
+  return lines;
+}
+
+/** Fill the list under the diagram (#branch-cycles); hidden when the box is off. */
+export function renderCycles(cycles, sym) {
+  const box = $("branch-cycles");
+  const lines = cyclesText(cycles, sym);
+  box.hidden = lines.length === 0;
+  box.replaceChildren(...lines.map((t) => el("li", { textContent: t })));
+  document.body.dataset.cycles = cycles ? String(cycles.families.length) : "";
+}

@@ -23,6 +23,21 @@ after(async () => {
   if (server) await server.stop();
 });
 
+/** Where data point (x, y) of the branch view in `panelId` is on the screen (as page.test.mjs). */
+function screenOf(page, panelId, x, y) {
+  return page.evaluate(
+    ([id, x, y]) => {
+      const view = [...window.jumpcalc.app.branch.views].find((v) => v.container.id === id);
+      const f = view.frame;
+      const r = view.picture.getBoundingClientRect();
+      const px = f.left + ((x - f.x_min) / (f.x_max - f.x_min)) * (f.right - f.left);
+      const py = f.bottom - ((y - f.y_min) / (f.y_max - f.y_min)) * (f.bottom - f.top);
+      return { x: r.left + (px * r.width) / f.width, y: r.top + (py * r.height) / f.height };
+    },
+    [panelId, x, y],
+  );
+}
+
 const PLOTS = ["branch-plot", "branch-plot-alpha", "branch-plot-beta"];
 const svgOf = (page, id) => page.evaluate((i) => window.jumpcalc.svgOf(i), id);
 
@@ -60,7 +75,19 @@ test("limit cycles: the switch draws the orbit envelopes and lists the family; o
   assert.ok(m, text);
   assert.ok(Math.abs(Number(m[1]) - 25) < 1, `Hopf at ${m[1]}`);
   assert.match(text, /the family [a-z]/);
+  // pointing at the largest orbit's top of p gives its period and multipliers
+  const o = await page.evaluate(() => {
+    const f = window.jumpcalc.app.branch.cycles.families[0];
+    return f.orbits.reduce((a, b) => (b.p_max_radps - b.p_min_radps > a.p_max_radps - a.p_min_radps ? b : a));
+  });
+  const at = await screenOf(page, "branch-plot", o.control_deg, o.p_max_radps);
+  await page.mouse.move(at.x, at.y);
+  await page.waitForFunction(() => /Limit cycle from the Hopf point/.test(document.getElementById("branch-readout").textContent));
+  const readout = await page.textContent("#branch-readout");
+  assert.match(readout, new RegExp(`period ${o.period_s.toFixed(3)} s`), readout);
+  assert.match(readout, /Floquet multipliers: [-\d.]+/, readout);
   await screenshot(page, "limit-cycles");
+  await page.mouse.move(5, 5);
 
   await newSweep(page, () => page.uncheck("#sw-cycles"));
   for (const id of PLOTS) assert.doesNotMatch(await svgOf(page, id), /limit cycle/, `${id} after`);

@@ -4,7 +4,7 @@
 import { $, el, setStatus, errorParts, fmt, shorten, num, numTag, afterPaint } from "./dom.js";
 import { PlotView, warmPlots } from "./plots.js";
 import { plotExports, sweepCsv, criticalCsv, json } from "./exports.js";
-import { sweepMethod, splitResult, cycleSeries, renderCycles } from "./cycles.js";
+import { sweepMethod, splitResult, cycleSeries, renderCycles, nearestOrbit, orbitReadout } from "./cycles.js";
 
 const STYLE_OF = { stable: "solid", oscillatory: "dashed", divergent: "dotted" };
 const LEGEND_OF = { stable: "stable", oscillatory: "oscillatory (unstable)", divergent: "divergent (unstable)" };
@@ -108,7 +108,7 @@ export class BranchPanel {
       [
         { label: "curves CSV", make: () => this.report && { suffix: "-curves.csv", text: sweepCsv(this.report), type: "text/csv" } },
         { label: "critical inputs CSV", make: () => this.report && { suffix: "-critical.csv", text: criticalCsv(this.report), type: "text/csv" } },
-        { label: "JSON", make: () => this.report && { suffix: ".json", text: json({ settings: this.args, result: this.report }), type: "application/json" } },
+        { label: "JSON", make: () => this.report && { suffix: ".json", text: json({ settings: this.args, result: this.report, ...(this.cycles ? { cycles: this.cycles } : {}) }), type: "application/json" } },
       ],
     );
     // Posted at once, not at the next frame: Lane.latest() already runs only
@@ -354,6 +354,8 @@ export class BranchPanel {
         if (!best || d < best.d) best = { d, curve, p };
       }
     }
+    const orbit = nearestOrbit(this.cycles, v.key, view, e);
+    if (orbit && (!best || orbit.d < best.d)) best = orbit;
     return best && best.d < 25 ? best : null;
   }
 
@@ -379,6 +381,7 @@ export class BranchPanel {
     const p = hit.p;
     const c = this.report.swept_control;
     box.hidden = false;
+    if (hit.orbit) return box.replaceChildren(...orbitReadout(hit, `\u03b4${c.slice(1)}`));
     box.replaceChildren(
       el("strong", { textContent: `Curve ${hit.curve.number}${hit.curve.basic ? " (basic)" : ""} at \u03b4${c.slice(1)} = ${fmt(p.control_deg)} deg: ` }),
       `p = ${fmt(p.p_radps, 3)}, q = ${fmt(p.q_radps, 3)}, r = ${fmt(p.r_radps, 3)} rad/s; \u03b1 = ${fmt(p.alpha_deg)} deg, \u03b2 = ${fmt(p.beta_deg)} deg; ${p.stability}` +

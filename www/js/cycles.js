@@ -96,3 +96,42 @@ export function renderCycles(cycles, sym) {
   box.replaceChildren(...lines.map((t) => el("li", { textContent: t })));
   document.body.dataset.cycles = cycles ? String(cycles.families.length) : "";
 }
+
+/**
+ * The orbit whose envelope point (max or min of `key`) is nearest the
+ * pointer in `view`'s pixels: { d, family, orbit, p } with `p` the hit
+ * side's max or min of every plotted state (for the markers), or null.
+ */
+export function nearestOrbit(cycles, key, view, e) {
+  if (!cycles) return null;
+  const base = key.replace(/_(radps|deg)$/, "");
+  let best = null;
+  for (const family of cycles.families) {
+    for (const orbit of family.orbits) {
+      for (const side of ["max", "min"]) {
+        const q = view.toPixels(orbit.control_deg, orbit[`${base}_${side}_${key.endsWith("radps") ? "radps" : "deg"}`]);
+        const d = Math.hypot(q.px - e.px, q.py - e.py);
+        if (!best || d < best.d) best = { d, family, orbit, side };
+      }
+    }
+  }
+  if (!best) return null;
+  const o = best.orbit;
+  const s = best.side;
+  best.p = { control_deg: o.control_deg, p_radps: o[`p_${s}_radps`], alpha_deg: o[`alpha_${s}_deg`], beta_deg: o[`beta_${s}_deg`] };
+  return best;
+}
+
+/** The readout of an orbit hit by nearestOrbit, `sym` the swept control's symbol. */
+export function orbitReadout(hit, sym) {
+  const o = hit.orbit;
+  const mu = o.multipliers
+    .map((m) => (Math.abs(m.im) < 1e-9 ? fmt(m.re, 4) : `${fmt(m.re, 4)} ${m.im < 0 ? "\u2212" : "+"} ${fmt(Math.abs(m.im), 4)}i`))
+    .join(", ");
+  return [
+    el("strong", { textContent: `Limit cycle from the Hopf point at ${sym} = ${fmt(hit.family.hopf_control_deg)} deg, orbit at ${sym} = ${fmt(o.control_deg)} deg: ` }),
+    `period ${fmt(o.period_s, 3)} s; p ${fmt(o.p_min_radps, 3)} to ${fmt(o.p_max_radps, 3)} rad/s, \u03b1 ${fmt(o.alpha_min_deg)} to ${fmt(o.alpha_max_deg)} deg, ` +
+      `\u03b2 ${fmt(o.beta_min_deg)} to ${fmt(o.beta_max_deg)} deg; ${o.stable ? "stable" : `unstable (${o.unstable_multipliers} multiplier${o.unstable_multipliers === 1 ? "" : "s"} outside the unit circle)`}. ` +
+      `Floquet multipliers: ${mu}.`,
+  ];
+}

@@ -79,7 +79,10 @@ fn assert_symmetric_roll(tag: &str, m: &Model, o: &ModelOptions, range: (f64, f6
 }
 
 #[test]
-#[cfg_attr(debug_assertions, ignore = "release only: scripts/test.sh runs this file with --release")]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "release only: scripts/test.sh runs this file with --release"
+)]
 fn symmetric_jet_at_zero_elevator_has_its_symmetric_roll() {
     let ac = jet();
     let bo = brute_opts(ac.alpha_range_deg);
@@ -126,7 +129,10 @@ fn kinked(v: f64, s_left: f64, s_right: f64) -> Curve {
 }
 
 #[test]
-#[cfg_attr(debug_assertions, ignore = "release only: scripts/test.sh runs this file with --release")]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "release only: scripts/test.sh runs this file with --release"
+)]
 fn symmetric_roll_on_a_table_breakpoint_at_alpha_zero() {
     let ac = jet();
     let mut m = ac.model.clone();
@@ -169,7 +175,10 @@ fn symmetric_roll_on_a_table_breakpoint_at_alpha_zero() {
 }
 
 #[test]
-#[cfg_attr(debug_assertions, ignore = "release only: scripts/test.sh runs this file with --release")]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "release only: scripts/test.sh runs this file with --release"
+)]
 fn zero_controls_symmetric_trims() {
     let mut t = Tally::default();
     // the symmetric jet: the trim alpha = 0, p = 0 (and nothing may be lost
@@ -235,7 +244,10 @@ fn zero_controls_symmetric_trims() {
 /// near-double root. On the side where the pair exists, both its members
 /// must be in the set (and everything the brute force finds on both sides).
 #[test]
-#[cfg_attr(debug_assertions, ignore = "release only: scripts/test.sh runs this file with --release")]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "release only: scripts/test.sh runs this file with --release"
+)]
 fn settings_next_to_folds() {
     let mut t = Tally::default();
     let mut folds = 0;
@@ -310,7 +322,10 @@ fn with_inertia(m: &Model, ix: f64, iy: f64, iz: f64) -> Model {
 /// (Jx < 0, the F-4N of the shared JSBSim files), Ix > Iy (Jz < 0, a flying
 /// boat) and Ix > Iz (Jy < 0), on both presets' aerodynamics.
 #[test]
-#[cfg_attr(debug_assertions, ignore = "release only: scripts/test.sh runs this file with --release")]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "release only: scripts/test.sh runs this file with --release"
+)]
 fn negative_coupling_factors() {
     let mut t = Tally::default();
     let sets = [
@@ -359,7 +374,10 @@ const PF_DA: [f64; 6] = [0.0, 0.5, 5.0, 15.0, 20.0, 30.0];
 /// (theta0 = 3.43 deg), the brute force exhaustive (Newton from every point
 /// of a 1 deg x 0.2 rad/s grid as well).
 #[test]
-#[cfg_attr(debug_assertions, ignore = "release only: scripts/test.sh runs this file with --release")]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "release only: scripts/test.sh runs this file with --release"
+)]
 fn brute_force_full_sweep() {
     let mut t = Tally::default();
     let f16 = preset("f16");
@@ -413,7 +431,10 @@ fn brute_force_full_sweep() {
 /// presets at three elevators each, brute force vs solver. It found the
 /// misses of the solvers of ae5ba30 and 136019e (see `tests/pss.rs`).
 #[test]
-#[cfg_attr(debug_assertions, ignore = "release only: scripts/test.sh runs this file with --release")]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "release only: scripts/test.sh runs this file with --release"
+)]
 fn dense_aileron_sweep() {
     let mut t = Tally::default();
     for (name, des) in [("paper-fighter", PF_DE), ("f16", F16_DE)] {
@@ -446,7 +467,10 @@ fn dense_aileron_sweep() {
 /// count (the dense aileron sweep above checks those sets against the brute
 /// force at the same elevators).
 #[test]
-#[cfg_attr(debug_assertions, ignore = "release only: scripts/test.sh runs this file with --release")]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "release only: scripts/test.sh runs this file with --release"
+)]
 fn paper_cases_find_all_sets_equal_the_traced_counts() {
     let ac = preset("paper-fighter");
     let mut seeds = 0;

@@ -123,6 +123,7 @@ fn diagram(e: &Entry, file: &Value, de: f64) -> (String, String) {
             },
             colour: Some(if c.basic { 0 } else { 1 }),
             label: Some(c.number.to_string()),
+            marker: None,
         });
     }
     let svg = line_plot_svg(&spec).unwrap();

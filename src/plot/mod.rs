@@ -56,7 +56,7 @@ pub const PALETTE: [(u8, u8, u8); 16] = [
 pub const MIN_SIDE: u32 = 120;
 pub const MAX_SIDE: u32 = 4000;
 /// Bounds on the work one plot may ask for.
-pub const MAX_SERIES: usize = 64;
+pub const MAX_SERIES: usize = 256; // a sweep's curves plus the limit-cycle envelopes (two per stability run)
 pub const MAX_POINTS: usize = 200_000;
 pub const MAX_REF_LINES: usize = 32;
 pub const MAX_CELLS: usize = 250_000;

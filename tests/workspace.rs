@@ -149,7 +149,7 @@ const BAD: &[(&str, &str, &str)] = &[
     (
         "unknown_preset",
         "InvalidValue",
-        "`aircraft.name`: unknown preset `f-22` (known: paper-fighter, f16)",
+        "`aircraft.name`: unknown preset `f-22` (known: paper-fighter, f16, f104-jsbsim, x15-jsbsim)",
     ),
     (
         "source_missing_kind",

@@ -1140,7 +1140,7 @@ mod tests {
             Err("InvalidOption")
         );
         s.x_range = None;
-        s.series = (0..100)
+        s.series = (0..=MAX_SERIES)
             .map(|_| Series {
                 name: String::new(),
                 points: vec![],

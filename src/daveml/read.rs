@@ -746,7 +746,6 @@ impl<'a, 'i> Reader<'a, 'i> {
 
     /// Evaluation order by depth-first search; a cycle is an error naming it.
     fn order(&self) -> Result<Vec<usize>> {
-        let n = self.vars.len();
         let deps: Vec<Vec<usize>> = self
             .vars
             .iter()
@@ -766,46 +765,15 @@ impl<'a, 'i> Reader<'a, 'i> {
                 out
             })
             .collect();
-        // 0 = unvisited, 1 = on the stack, 2 = done; iterative DFS
-        let mut state = vec![0u8; n];
-        let mut order = Vec::with_capacity(n);
-        for start in 0..n {
-            if state[start] != 0 {
-                continue;
+        crate::import::order::dependency_order(&deps).map_err(|cycle| {
+            let w = cycle.last().copied().unwrap_or(0);
+            let names: Vec<&str> = cycle.iter().map(|x| self.vars[*x].id.as_str()).collect();
+            Error::Xml {
+                file_kind: xml::KIND,
+                element: "variableDef".into(),
+                line: self.vars[w].line,
+                message: format!("dependency cycle: {}", names.join(" -> ")),
             }
-            let mut stack: Vec<(usize, usize)> = vec![(start, 0)];
-            state[start] = 1;
-            while let Some(&mut (v, ref mut k)) = stack.last_mut() {
-                if let Some(&w) = deps[v].get(*k) {
-                    *k += 1;
-                    match state[w] {
-                        0 => {
-                            state[w] = 1;
-                            stack.push((w, 0));
-                        }
-                        1 => {
-                            let pos = stack.iter().position(|(x, _)| *x == w).unwrap_or(0);
-                            let cycle: Vec<&str> = stack[pos..]
-                                .iter()
-                                .map(|(x, _)| self.vars[*x].id.as_str())
-                                .chain(std::iter::once(self.vars[w].id.as_str()))
-                                .collect();
-                            return Err(Error::Xml {
-                                file_kind: xml::KIND,
-                                element: "variableDef".into(),
-                                line: self.vars[w].line,
-                                message: format!("dependency cycle: {}", cycle.join(" -> ")),
-                            });
-                        }
-                        _ => {}
-                    }
-                } else {
-                    state[v] = 2;
-                    order.push(v);
-                    stack.pop();
-                }
-            }
-        }
-        Ok(order)
+        })
     }
 }

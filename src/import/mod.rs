@@ -8,6 +8,7 @@
 
 pub mod atmosphere;
 pub mod file;
+pub mod order;
 mod reduce;
 
 pub use file::{

@@ -268,7 +268,6 @@ pub fn parse(text: &str, file: &str) -> Result<JsbsimFile> {
 
 /// Depth-first topological order of the functions; a cycle is an error.
 fn eval_order(funcs: &[Function]) -> Result<Vec<usize>> {
-    let n = funcs.len();
     let deps: Vec<Vec<usize>> = funcs
         .iter()
         .map(|f| {
@@ -281,44 +280,20 @@ fn eval_order(funcs: &[Function]) -> Result<Vec<usize>> {
             d
         })
         .collect();
-    // 0 = new, 1 = on the stack, 2 = done
-    let mut state = vec![0u8; n];
-    let mut order = Vec::with_capacity(n);
-    for start in 0..n {
-        if state[start] != 0 {
-            continue;
+    crate::import::order::dependency_order(&deps).map_err(|cycle| {
+        // the cycle is w, ..., v, w: v needs w, which is on the path to v
+        let w = cycle.last().copied().unwrap_or(0);
+        let v = cycle.len().checked_sub(2).map_or(w, |i| cycle[i]);
+        crate::Error::Xml {
+            file_kind: "JSBSim",
+            element: "function".into(),
+            line: funcs[w].line,
+            message: format!(
+                "functions `{}` and `{}` depend on each other",
+                funcs[v].name, funcs[w].name
+            ),
         }
-        let mut stack = vec![(start, 0usize)];
-        state[start] = 1;
-        while let Some(&mut (v, ref mut k)) = stack.last_mut() {
-            if let Some(&w) = deps[v].get(*k) {
-                *k += 1;
-                match state[w] {
-                    0 => {
-                        state[w] = 1;
-                        stack.push((w, 0));
-                    }
-                    1 => {
-                        return Err(crate::Error::Xml {
-                            file_kind: "JSBSim",
-                            element: "function".into(),
-                            line: funcs[w].line,
-                            message: format!(
-                                "functions `{}` and `{}` depend on each other",
-                                funcs[v].name, funcs[w].name
-                            ),
-                        })
-                    }
-                    _ => {}
-                }
-            } else {
-                state[v] = 2;
-                order.push(v);
-                stack.pop();
-            }
-        }
-    }
-    Ok(order)
+    })
 }
 
 /// Tw2b (wind to body) as FGAuxiliary builds it.

@@ -6,22 +6,14 @@
 // point on the basic curve near da = 25 deg.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { serve, launch, openReady, sameOrigin, assertClean, screenshot } from "./harness.mjs";
+import { openReady, sameOrigin, assertClean, screenshot, startServed, stopServed } from "./harness.mjs";
 
 let server;
 let browser;
 let allowed;
 
-before(async () => {
-  server = await serve();
-  browser = await launch();
-  allowed = sameOrigin(server.url.replace(/\/$/, ""));
-});
-
-after(async () => {
-  if (browser) await browser.close();
-  if (server) await server.stop();
-});
+before(async () => ({ server, browser, allowed } = await startServed()));
+after(() => stopServed({ server, browser }));
 
 /** Where data point (x, y) of the branch view in `panelId` is on the screen (as page.test.mjs). */
 function screenOf(page, panelId, x, y) {

@@ -200,3 +200,20 @@ export async function openReady(context, url, allowed) {
   await waitForValue(page, "document.body.dataset.sweep && document.body.dataset.sim", 60000);
   return { page, problems };
 }
+
+/**
+ * The usual set-up of a test file: the page served from www/ and a fresh
+ * browser; resolves to { server, browser, allowed } (`allowed` = the
+ * server's own origin). Use in `before`, and `stopServed` in `after`.
+ */
+export async function startServed(dir = WWW) {
+  const server = await serve(dir);
+  const browser = await launch();
+  return { server, browser, allowed: sameOrigin(server.url.replace(/\/$/, "")) };
+}
+
+/** Close what `startServed` opened (either may be missing if it failed). */
+export async function stopServed({ server, browser }) {
+  if (browser) await browser.close();
+  if (server) await server.stop();
+}

@@ -5,22 +5,14 @@ import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { readFile } from "node:fs/promises";
 import path from "node:path";
-import { ROOT, serve, launch, openReady, sameOrigin, assertClean, plotSvgText } from "./harness.mjs";
+import { ROOT, openReady, sameOrigin, assertClean, plotSvgText, startServed, stopServed } from "./harness.mjs";
 
 let server;
 let browser;
 let allowed;
 
-before(async () => {
-  server = await serve();
-  browser = await launch();
-  allowed = sameOrigin(server.url.replace(/\/$/, ""));
-});
-
-after(async () => {
-  if (browser) await browser.close();
-  if (server) await server.stop();
-});
+before(async () => ({ server, browser, allowed } = await startServed()));
+after(() => stopServed({ server, browser }));
 
 const waitState = (page, id, state, timeout = 60000) =>
   page.waitForFunction(([i, s]) => document.getElementById(i).dataset.state === s, [id, state], { timeout });

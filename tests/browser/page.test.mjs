@@ -9,22 +9,14 @@ import assert from "node:assert/strict";
 import { readFile, mkdir } from "node:fs/promises";
 import { execFileSync } from "node:child_process";
 import path from "node:path";
-import { ROOT, SCREENSHOTS, serve, launch, waitForValue, sameOrigin, assertClean } from "./harness.mjs";
+import { ROOT, SCREENSHOTS, waitForValue, sameOrigin, assertClean, startServed, stopServed } from "./harness.mjs";
 
 let server;
 let browser;
 let allowed;
 
-before(async () => {
-  server = await serve();
-  browser = await launch();
-  allowed = sameOrigin(server.url.replace(/\/$/, ""));
-});
-
-after(async () => {
-  if (browser) await browser.close();
-  if (server) await server.stop();
-});
+before(async () => ({ server, browser, allowed } = await startServed()));
+after(() => stopServed({ server, browser }));
 
 /** A page of `url` at a viewport of w x h, recording problems like harness.openPage; started, with diagram and time history drawn. */
 async function openAt(url, w = 1400, h = 900, { colorScheme } = {}) {

@@ -86,7 +86,10 @@ export class Workspace {
     // A permalink pasted into this tab changes only the fragment: no reload, so apply it here.
     window.addEventListener("hashchange", () => {
       const q = location.hash.replace(/^#/, "");
-      if (q !== this.written) this.openLink(q);
+      if (q === this.written) return;
+      // the pasted link wins over a URL write still pending from the previous state
+      clearTimeout(this.timer);
+      this.openLink(q);
     });
     const input = $("ws-open");
     input.addEventListener("change", async () => {

@@ -156,9 +156,10 @@ test("the time history's trajectory is drawn only on a diagram of its own settin
   assert.equal(await page.evaluate(() => document.body.dataset.trajectoryShown), "1");
 
   // an embed of the branch panel never shows it
-  await page.waitForFunction(() => location.hash.length > 1);
-  const hash = new URL(page.url()).hash;
-  const embed = await openAt(`${server.url}${hash}&embed=1`, 800, 600);
+  // the URL follows the state (debounced); back at the default state the link is empty
+  await page.waitForFunction(() => typeof document.body.dataset.permalink === "string" && !document.body.dataset.permalink.includes("de=-2"));
+  const q = await page.evaluate(() => document.body.dataset.permalink);
+  const embed = await openAt(`${server.url}#${q ? `${q}&` : ""}embed=1`, 800, 600);
   await embed.page.waitForFunction(() => document.body.dataset.trajectoryShown !== undefined);
   assert.equal(await embed.page.evaluate(() => document.body.dataset.trajectoryShown), "0");
   assert.doesNotMatch(await embed.page.evaluate(() => window.jumpcalc.svgOf("branch-plot")), /simulated trajectory/);

@@ -486,6 +486,27 @@ fn cli_import_writes_an_aircraft_file_and_refuses_hostile_files() {
         err.contains("MissingField") && err.contains("--s-ft2"),
         "{err}"
     );
+    // --alt-ft is --h-ft by another name: the same error as above; both at once are refused
+    let out = std::process::Command::new(exe)
+        .arg("import")
+        .arg(&f16)
+        .args(["--v-fps", "500", "--alt-ft", "10000", "--set", "xcg=0.35"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("MissingField") && err.contains("--s-ft2"),
+        "{err}"
+    );
+    let out = std::process::Command::new(exe)
+        .arg("import")
+        .arg(&f16)
+        .args(["--v-fps", "500", "--h-ft", "1", "--alt-ft", "2"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(err.contains("--alt-ft"), "{err}");
     // a missing model input: names it and the option
     let out = std::process::Command::new(exe)
         .arg("import")

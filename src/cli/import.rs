@@ -53,7 +53,16 @@ pub fn import_options(args: &Args) -> Result<ImportOptions> {
     }
     Ok(ImportOptions {
         v_fps: args.number("v-fps")?,
-        h_ft: args.number("h-ft")?,
+        // --alt-ft is the name issue 22 uses; --h-ft the one of every other height option
+        h_ft: match (args.number("h-ft")?, args.number("alt-ft")?) {
+            (Some(_), Some(_)) => {
+                return Err(Error::option(
+                    "--alt-ft",
+                    "is another name for --h-ft: give one of them",
+                ))
+            }
+            (h, alt) => h.or(alt),
+        },
         qbar_psf: args.number("qbar-psf")?,
         mach: args.number("mach")?,
         s_ft2: args.number("s-ft2")?,

@@ -30,7 +30,7 @@ USAGE:
   jumpcalc cases    [--aircraft A] [--case one-g|negative-g|positive-g] [--json]
                     (the paper's three cases: each statement, the computed result, a verdict)
   jumpcalc presets
-  jumpcalc import MODEL.dml|MODEL.xml (--v-fps V | --mach M) (--h-ft H | --qbar-psf Q) [mass, geometry]
+  jumpcalc import MODEL.dml|MODEL.xml (--v-fps V | --mach M) (--h-ft H | --alt-ft H | --qbar-psf Q) [mass, geometry]
                   [--de0-deg DEG|trim] [--out aircraft.json] [--json]
   Model files (DAVE-ML .dml; .xml by its root element) work as --aircraft on every command
   with the same options: --v-fps --h-ft --qbar-psf --mach, --weight-lb | --mass-slug, --g-fps2,

@@ -174,7 +174,14 @@ async function exportNames(page, barId) {
   const names = [];
   const buttons = await page.locator(`#${barId} button`).all();
   for (const b of buttons) {
-    const [dl] = await Promise.all([page.waitForEvent("download"), b.click()]);
+    // A PNG is encoded after the click (image decode, canvas, toBlob); in about one run in
+    // five here that first attempt produced no download at all, cause not found (no page
+    // error). One retry, reported, so the names are still checked and the flake stays visible.
+    let dl = await Promise.all([page.waitForEvent("download", { timeout: 10000 }), b.click()]).then(([d]) => d, () => null);
+    if (!dl) {
+      console.log(`# ${barId} "${await b.textContent()}": no download on the first click; retried`);
+      [dl] = await Promise.all([page.waitForEvent("download"), b.click()]);
+    }
     names.push(dl.suggestedFilename());
   }
   return names;

@@ -5,8 +5,9 @@
 //! allowed: every brute-force PSS the solver lacks is a failure.
 //!
 //! Run (release; about 1-2 min on two idle cores, the counts are printed):
-//! `cargo test --release --test dense_completeness -- --nocapture` (in a debug
-//! build every test here is ignored: it would take far longer than the release build).
+//! `cargo test --release --test dense_completeness -- --nocapture`. A debug
+//! build compiles this file to nothing (it would take far longer than the
+//! release build); scripts/test.sh runs it in its release stage.
 //!
 //! Cases:
 //! - a symmetric aircraft (tests/fixtures/aircraft/symmetric-jet.json:
@@ -25,6 +26,8 @@
 //! guesses the symmetric jet at de = 0 gave no PSS at all for every aileron
 //! (the guesses came only from the roots of (10), which is identically zero
 //! at alpha = 0 there).
+
+#![cfg(not(debug_assertions))]
 
 mod support;
 #[path = "support/tally.rs"]
@@ -79,10 +82,6 @@ fn assert_symmetric_roll(tag: &str, m: &Model, o: &ModelOptions, range: (f64, f6
 }
 
 #[test]
-#[cfg_attr(
-    debug_assertions,
-    ignore = "release only: scripts/test.sh runs this file with --release"
-)]
 fn symmetric_jet_at_zero_elevator_has_its_symmetric_roll() {
     let ac = jet();
     let bo = brute_opts(ac.alpha_range_deg);
@@ -129,10 +128,6 @@ fn kinked(v: f64, s_left: f64, s_right: f64) -> Curve {
 }
 
 #[test]
-#[cfg_attr(
-    debug_assertions,
-    ignore = "release only: scripts/test.sh runs this file with --release"
-)]
 fn symmetric_roll_on_a_table_breakpoint_at_alpha_zero() {
     let ac = jet();
     let mut m = ac.model.clone();
@@ -175,10 +170,6 @@ fn symmetric_roll_on_a_table_breakpoint_at_alpha_zero() {
 }
 
 #[test]
-#[cfg_attr(
-    debug_assertions,
-    ignore = "release only: scripts/test.sh runs this file with --release"
-)]
 fn zero_controls_symmetric_trims() {
     let mut t = Tally::default();
     // the symmetric jet: the trim alpha = 0, p = 0 (and nothing may be lost
@@ -244,10 +235,6 @@ fn zero_controls_symmetric_trims() {
 /// near-double root. On the side where the pair exists, both its members
 /// must be in the set (and everything the brute force finds on both sides).
 #[test]
-#[cfg_attr(
-    debug_assertions,
-    ignore = "release only: scripts/test.sh runs this file with --release"
-)]
 fn settings_next_to_folds() {
     let mut t = Tally::default();
     let mut folds = 0;
@@ -322,10 +309,6 @@ fn with_inertia(m: &Model, ix: f64, iy: f64, iz: f64) -> Model {
 /// (Jx < 0, the F-4N of the shared JSBSim files), Ix > Iy (Jz < 0, a flying
 /// boat) and Ix > Iz (Jy < 0), on both presets' aerodynamics.
 #[test]
-#[cfg_attr(
-    debug_assertions,
-    ignore = "release only: scripts/test.sh runs this file with --release"
-)]
 fn negative_coupling_factors() {
     let mut t = Tally::default();
     let sets = [
@@ -374,10 +357,6 @@ const PF_DA: [f64; 6] = [0.0, 0.5, 5.0, 15.0, 20.0, 30.0];
 /// (theta0 = 3.43 deg), the brute force exhaustive (Newton from every point
 /// of a 1 deg x 0.2 rad/s grid as well).
 #[test]
-#[cfg_attr(
-    debug_assertions,
-    ignore = "release only: scripts/test.sh runs this file with --release"
-)]
 fn brute_force_full_sweep() {
     let mut t = Tally::default();
     let f16 = preset("f16");
@@ -431,10 +410,6 @@ fn brute_force_full_sweep() {
 /// presets at three elevators each, brute force vs solver. It found the
 /// misses of the solvers of ae5ba30 and 136019e (see `tests/pss.rs`).
 #[test]
-#[cfg_attr(
-    debug_assertions,
-    ignore = "release only: scripts/test.sh runs this file with --release"
-)]
 fn dense_aileron_sweep() {
     let mut t = Tally::default();
     for (name, des) in [("paper-fighter", PF_DE), ("f16", F16_DE)] {
@@ -467,10 +442,6 @@ fn dense_aileron_sweep() {
 /// count (the dense aileron sweep above checks those sets against the brute
 /// force at the same elevators).
 #[test]
-#[cfg_attr(
-    debug_assertions,
-    ignore = "release only: scripts/test.sh runs this file with --release"
-)]
 fn paper_cases_find_all_sets_equal_the_traced_counts() {
     let ac = preset("paper-fighter");
     let mut seeds = 0;

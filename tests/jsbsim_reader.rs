@@ -322,8 +322,13 @@ fn inspect_and_import_through_the_shared_dispatch() {
     let red = import_model("tiny.xml", TINY, &opts).unwrap().unwrap();
     let (alpha, de) = red.trim_deg.unwrap();
     // 1-g trim: CL = 0.1 + 4 alpha carries the weight (CD's share is small).
-    let qs =
-        0.5 * jumpcalc::import::atmosphere::standard(10_000.0).unwrap().0 * 500.0 * 500.0 * 200.0;
+    let qs = 0.5
+        * jumpcalc::atmosphere::standard(10_000.0)
+            .unwrap()
+            .rho_slugft3
+        * 500.0
+        * 500.0
+        * 200.0;
     let cl_needed = 15_000.0 / qs;
     assert!(
         (alpha.to_radians() - (cl_needed - 0.1) / 4.0).abs() < 0.01,

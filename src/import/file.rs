@@ -157,7 +157,7 @@ impl ImportOptions {
         // Without v_fps, Mach and altitude give it: V = M a(h).
         let v = match (self.v_fps, self.mach, self.h_ft) {
             (Some(v), _, _) => v,
-            (None, Some(m), Some(h)) => m * super::atmosphere::standard(h)?.1,
+            (None, Some(m), Some(h)) => m * crate::atmosphere::standard(h)?.sound_fps,
             _ => {
                 return Err(Error::MissingField {
                     field: "v_fps (true airspeed of the flight condition; CLI --v-fps, or --mach with --h-ft)".into(),
@@ -200,7 +200,7 @@ impl ImportOptions {
             }
             (_, _, Some(m)) => c.mach = Some(m),
             (Some(v), None, None) => {
-                c.mach = Some(v / crate::jsbsim::atmosphere::standard(h)?.sound_fps)
+                c.mach = Some(v / crate::atmosphere::at(h, &crate::atmosphere::JSBSIM)?.sound_fps)
             }
             (None, _, None) => {
                 return Err(Error::MissingField {

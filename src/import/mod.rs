@@ -6,7 +6,6 @@
 //! PSS model (central differences at beta = 0 on the model's own alpha
 //! breakpoints, see [`reduce`]) is written once, here, for every reader.
 
-pub mod atmosphere;
 pub mod file;
 pub mod order;
 mod reduce;

@@ -9,7 +9,7 @@
 //! what the central differences measure. Everything the reduction assumes is
 //! written into the file's `notes` and the aircraft's notes.
 
-use super::{atmosphere, AeroModel, AeroState, BodyCoeffs, MassGeometry, ModelInfo};
+use super::{AeroModel, AeroState, BodyCoeffs, MassGeometry, ModelInfo};
 use crate::model::DEG;
 use crate::{Aircraft, Error, Result};
 use serde_json::{json, Map, Value};
@@ -251,12 +251,13 @@ pub fn reduce(model: &dyn AeroModel, opts: &ReduceOptions) -> Result<Reduced> {
     let v = need(Some(cond.v_fps), "V_fps", "true airspeed")?;
     let mut notes: Vec<String> = Vec::new();
     let atm = match cond.h_ft {
-        Some(h) => Some(atmosphere::standard(h)?),
+        Some(h) => Some(crate::atmosphere::standard(h)?),
         None => None,
     };
     let qbar = match (cond.qbar_psf, atm) {
         (Some(q), _) => need(Some(q), "qbar_psf", "dynamic pressure")?,
-        (None, Some((rho, _))) => {
+        (None, Some(atm)) => {
+            let rho = atm.rho_slugft3;
             notes.push(format!(
                 "qbar = 0.5 rho V^2 = {:.6} psf from the 1976 standard atmosphere at {} ft (rho {:.6e} slug/ft^3)",
                 0.5 * rho * v * v,
@@ -273,7 +274,7 @@ pub fn reduce(model: &dyn AeroModel, opts: &ReduceOptions) -> Result<Reduced> {
     };
     let mach = match (cond.mach, atm) {
         (Some(m), _) => m,
-        (None, Some((_, a))) => v / a,
+        (None, Some(atm)) => v / atm.sound_fps,
         (None, None) => {
             notes.push("Mach number taken as 0 (no altitude given)".into());
             0.0

@@ -3,10 +3,10 @@
 //! stated default (overridable), and forces and moments become body-axis
 //! coefficients about the cg.
 
-use super::atmosphere;
 use super::mass::MassState;
 use super::props::{derived, input_default, FlightState};
 use super::JsbsimFile;
+use crate::atmosphere;
 use crate::import::{AeroModel, AeroState, BodyCoeffs, MassGeometry, ModelInfo};
 use crate::{Error, Result};
 
@@ -43,7 +43,7 @@ pub struct Air {
 
 impl Condition {
     pub fn air(&self) -> Result<Air> {
-        let atm = atmosphere::standard(self.altitude_ft)?;
+        let atm = atmosphere::at(self.altitude_ft, &atmosphere::JSBSIM)?;
         match (self.mach, self.v_fps, self.qbar_psf) {
             (Some(m), None, None) => {
                 if !(m > 0.0 && m < 30.0) {

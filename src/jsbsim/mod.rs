@@ -8,7 +8,6 @@
 //! [`crate::Error::Xml`] naming the element and its line; nothing is dropped.
 
 pub mod aero;
-pub mod atmosphere;
 pub mod func;
 pub mod mass;
 pub mod props;

@@ -138,6 +138,33 @@ test("the hover and pinned markers sit on the point on every plot (within 2 px)"
   await page.close();
 });
 
+test("pointing at a curve and leaving it moves no plot, and the export bars sit right under the plots", async () => {
+  const { page, problems } = await openAt(server.url);
+  const tops = () =>
+    page.evaluate(() => ["branch-plot-alpha", "branch-plot-beta", "branch-exports"].map((id) => document.getElementById(id).getBoundingClientRect().top));
+  const before = await tops();
+  const at10 = await basicPointAt(page, 10);
+  const pos = await screenOf(page, "branch-plot", at10.control_deg, at10.p_radps);
+  await page.mouse.move(pos.x, pos.y);
+  await page.waitForFunction(() => !document.getElementById("branch-readout").hidden);
+  assert.deepEqual(await tops(), before, "showing the readout moved a plot");
+  await page.mouse.move(5, 5);
+  await page.waitForFunction(() => document.getElementById("branch-readout").hidden);
+  assert.deepEqual(await tops(), before, "hiding the readout moved a plot");
+  // each export bar follows its last plot, before any status, list or verdict whose text changes
+  const order = await page.evaluate(() =>
+    ["branch-plot-beta:branch-exports", "history-plot-4:history-exports", "map-plot:map-exports", "sens-plot:sens-exports", "cmp-plot:cmp-exports"].map((pair) => {
+      const [plot, bar] = pair.split(":");
+      const last = document.getElementById(plot);
+      const next = (last.closest("details") || last.closest(".plot-row") || last).nextElementSibling;
+      return `${pair} ${next && next.id}`;
+    }),
+  );
+  for (const o of order) assert.equal(o.split(" ")[1], o.split(":")[1].split(" ")[0], o);
+  assertClean(problems);
+  await page.close();
+});
+
 test("the time history's trajectory is drawn only on a diagram of its own settings, never in an embed", async () => {
   const { page, problems } = await openAt(server.url);
   // default: the run (de = 4, aileron step) belongs on the default diagram (de = 4, aileron swept)
@@ -174,9 +201,11 @@ async function exportNames(page, barId) {
   const names = [];
   const buttons = await page.locator(`#${barId} button`).all();
   for (const b of buttons) {
-    // A PNG is encoded after the click (image decode, canvas, toBlob); in about one run in
-    // five here that first attempt produced no download at all, cause not found (no page
-    // error). One retry, reported, so the names are still checked and the flake stays visible.
+    // The history panel's first PNG once gave no download in about one run in five (no page
+    // error). The likely cause: its export bar sat under the verdict and the status line,
+    // whose text changes as the runs finish, so the bar could move between Playwright's hit
+    // check and the click. The bars now follow the plots (tested above); the one retry
+    // stays, reported, so that a recurrence shows in the log.
     let dl = await Promise.all([page.waitForEvent("download", { timeout: 10000 }), b.click()]).then(([d]) => d, () => null);
     if (!dl) {
       console.log(`# ${barId} "${await b.textContent()}": no download on the first click; retried`);

@@ -49,3 +49,26 @@ test("a JSBSim file opened in the page: its mass prefilled, import, a hostile fi
   assertClean(problems);
   await page.close();
 });
+
+test("a JSBSim file's flight condition as Mach and altitude (no V): V = M a(h) from the standard atmosphere", async () => {
+  const { page, problems } = await openReady(browser.context, server.url, allowed);
+  const xml = await readFile(path.join(ROOT, "tests/fixtures/jsbsim_tiny.xml"));
+  await page.setInputFiles("#file", { name: "tiny.xml", mimeType: "application/xml", buffer: xml });
+  await page.waitForFunction(() => document.getElementById("model-form") && !document.getElementById("model-form").hidden);
+  await page.fill("#model-mach", "0.5");
+  await page.fill("#model-h_ft", "10000");
+  await page.fill("#model-de0_deg", "0");
+  await page.fill("#model-name", "Tiny at Mach 0.5");
+  await page.click("#model-import");
+  await page.waitForFunction(() => document.getElementById("ac-name").textContent === "Tiny at Mach 0.5");
+  const [dl] = await Promise.all([page.waitForEvent("download"), page.click("#model-save-button")]);
+  const chunks = [];
+  for await (const c of await dl.createReadStream()) chunks.push(c);
+  const saved = JSON.parse(Buffer.concat(chunks).toString("utf8"));
+  const v = JSON.stringify(saved).match(/"V_fps":([0-9.e+-]+)/);
+  assert.ok(v, "the saved aircraft has V_fps");
+  // a(10,000 ft) = 1077.40 ft/s in the 1976 standard atmosphere
+  assert.ok(Math.abs(Number(v[1]) - 0.5 * 1077.40) < 0.05, `V = ${v[1]} ft/s`);
+  assertClean(problems);
+  await page.close();
+});

@@ -11,7 +11,8 @@ import { jc } from "./wasm.js";
 
 /** [option name, label, placeholder]; the names are ImportOptions' (and the CLI's, `-` for `_`). */
 const FIELDS = [
-  ["v_fps", "V (ft/s)", "required"],
+  ["v_fps", "V (ft/s)", "or Mach"],
+  ["mach", "Mach", "or V"],
   ["h_ft", "Altitude (ft)", "or q\u0304"],
   ["qbar_psf", "q\u0304 (lb/ft\u00b2)", "or altitude"],
   ["weight_lb", "Weight (lb)", "required"],

@@ -7,6 +7,7 @@
 //! wasm-bindgen is `wasm`, compiled for `wasm32` only.
 
 pub mod aircraft;
+pub mod api;
 pub mod branch;
 pub mod cases;
 pub mod cycles;

@@ -139,6 +139,26 @@ macro_rules! request {
         }
 
         impl $name {
+            /// This request with the shared fields of `p` and the rest default.
+            #[allow(clippy::needless_update)] // PssRequest has no other fields
+            pub fn from_pss(p: $crate::api::PssRequest) -> Self {
+                $name {
+                    de_deg: p.de_deg,
+                    da_deg: p.da_deg,
+                    dr_deg: p.dr_deg,
+                    qr_term: p.qr_term,
+                    kinematics: p.kinematics,
+                    gravity: p.gravity,
+                    theta0_deg: p.theta0_deg,
+                    alpha_range_deg: p.alpha_range_deg,
+                    alpha_step_deg: p.alpha_step_deg,
+                    p_max_radps: p.p_max_radps,
+                    paper_matrix: p.paper_matrix,
+                    slight_growth_per_s: p.slight_growth_per_s,
+                    ..Default::default()
+                }
+            }
+
             /// The shared fields (controls, model options, PSS search).
             pub fn pss(&self) -> $crate::api::PssRequest {
                 $crate::api::PssRequest {

@@ -82,19 +82,20 @@ impl Args {
         }
     }
 
-    pub fn number_or(&self, name: &str, default: f64) -> Result<f64> {
-        Ok(self.number(name)?.unwrap_or(default))
-    }
-
-    /// Error for any option given but never asked for (typos must not pass silently).
+    /// Error for any option given but never asked for (typos must not pass
+    /// silently): an `UnknownField`, as the binding reports an unknown key,
+    /// listing the options this command asked for.
     pub fn finish(&self) -> Result<()> {
         let used = self.used.borrow();
         for k in self.values.keys().chain(self.flags.iter()) {
             if !used.iter().any(|u| u == k) {
-                return Err(Error::option(
-                    format!("--{k}"),
-                    "unknown option for this command",
-                ));
+                let mut known: Vec<String> = used.iter().map(|u| format!("--{u}")).collect();
+                known.sort();
+                known.dedup();
+                return Err(Error::UnknownField {
+                    field: format!("--{k}"),
+                    expected: known.join(", "),
+                });
             }
         }
         Ok(())

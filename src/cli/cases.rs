@@ -3,6 +3,7 @@
 
 use super::args::Args;
 use super::common::load_aircraft;
+use jumpcalc::api::CasesRequest;
 use jumpcalc::cases::{self, CaseReport, CasesReport, Tally, Verdict};
 use jumpcalc::{Error, Result};
 use std::fmt::Write;
@@ -33,19 +34,21 @@ pub fn run(argv: &[String]) -> Result<String> {
     }
     let args = Args::parse(argv, FLAGS)?;
     let ac = load_aircraft(&args)?;
-    let which = args.get("case").map(str::to_string);
+    let req = CasesRequest {
+        case: args.get("case").map(str::to_string),
+    };
     let json = args.flag("json");
     args.finish()?;
-    let report = match which {
-        Some(id) => {
-            let r = cases::evaluate(&cases::by_id(&id)?, &ac)?;
+    let report = match req.resolve()?.as_slice() {
+        [case] if req.case.is_some() => {
+            let r = cases::evaluate(case, &ac)?;
             CasesReport {
                 aircraft: r.aircraft.clone(),
                 tally: r.tally,
                 cases: vec![r],
             }
         }
-        None => cases::evaluate_all(&ac)?,
+        _ => cases::evaluate_all(&ac)?,
     };
     if json {
         return to_json(&report);

@@ -1,13 +1,15 @@
 //! `jumpcalc envelope`, `jumpcalc sensitivity`, `jumpcalc compare`.
 
-use super::args::{parse_number, parse_range, Args};
-use super::common::{load_aircraft, load_aircraft_from, model_options, pss_options};
-use jumpcalc::branch::{SweepOptions, Swept};
+use super::args::{parse_number, Args};
+use super::common::{
+    controls, count, load_aircraft, load_aircraft_from, pss_request, range_numbers,
+};
+use jumpcalc::api::{CompareRequest, EnvelopeRequest, PssRequest, SensitivityRequest};
+use jumpcalc::branch::Swept;
 use jumpcalc::envelope::{
     compare as compare_models, envelope, envelope_json, scale_parameter, sensitivity as sens,
-    CompareOptions, ControlPair, EnvelopeOptions, Range, SensitivityOptions,
+    ControlPair, Range,
 };
-use jumpcalc::model::Controls;
 use jumpcalc::{Error, Result};
 use std::fmt::Write;
 
@@ -28,37 +30,19 @@ fn to_json<T: serde::Serialize>(v: &T) -> Result<String> {
         .map_err(|e| Error::option("output", format!("cannot serialise: {e}")))
 }
 
-/// --de/--da/--dr: each either a number or FROM:TO:STEP. Returns the fixed
-/// values (de, da, dr) and the ranges by index.
-#[allow(clippy::type_complexity)] // one private return tuple; a named type would be used once
-fn controls_and_ranges(args: &Args) -> Result<([f64; 3], Vec<(usize, (f64, f64, f64))>)> {
-    let mut fixed = [0.0f64; 3];
-    let mut ranges = Vec::new();
-    for (i, name) in ["de", "da", "dr"].iter().enumerate() {
-        let Some(v) = args.get(name) else { continue };
-        if v.contains(':') {
-            let (a, b, h) = parse_range(name, v)?;
-            let (a, b) = if a < b { (a, b) } else { (b, a) };
-            ranges.push((i, (a, b, h)));
-        } else {
-            fixed[i] = parse_number(name, v)?;
-        }
-    }
-    Ok((fixed, ranges))
-}
-
 /// `jumpcalc envelope --da FROM:TO:STEP --de FROM:TO:STEP [--dr DEG]` (any two as ranges).
 pub fn run(argv: &[String]) -> Result<String> {
     let args = Args::parse(argv, FLAGS)?;
     let ac = load_aircraft(&args)?;
-    let mo = model_options(&args, &ac)?;
-    let po = pss_options(&args, &ac)?;
+    let mut req = EnvelopeRequest::from_pss(pss_request(&args, &ac)?);
     let json = args.flag("json");
-    let (fixed, ranges) = controls_and_ranges(&args)?;
-    let max_steps = args.number("max-steps")?;
+    let (fixed, ranges) = controls(&args)?;
+    [req.de_deg, req.da_deg, req.dr_deg] = fixed;
+    req.max_steps = count(&args, "max-steps", "max_steps")?;
     let no_grid = args.flag("no-grid");
-    let no_folds = args.flag("no-folds");
-    let no_hopf = args.flag("no-hopf");
+    req.grid_counts = Some(!no_grid);
+    req.fold_curves = Some(!args.flag("no-folds"));
+    req.hopf_curves = Some(!args.flag("no-hopf"));
     args.finish()?;
     let idx: Vec<usize> = ranges.iter().map(|r| r.0).collect();
     // indices: 0 de, 1 da, 2 dr
@@ -72,35 +56,27 @@ pub fn run(argv: &[String]) -> Result<String> {
                 "exactly two of them must be ranges FROM:TO:STEP (the third a number, default 0)",
             )),
         };
-    let get = |i: usize| ranges.iter().find(|r| r.0 == i).map(|r| r.1);
     let (i1, i2) = match pair {
         ControlPair::DaDe => (1, 0),
         ControlPair::DaDr => (1, 2),
         ControlPair::DeDr => (0, 2),
     };
-    let (Some(r1), Some(r2)) = (get(i1), get(i2)) else {
-        return Err(Error::option("--da/--de/--dr", "two ranges needed"));
+    let get = |i: usize, prefix: &str| -> Result<Range> {
+        let Some((_, parts)) = ranges.iter().find(|r| r.0 == i) else {
+            return Err(Error::option("--da/--de/--dr", "two ranges needed"));
+        };
+        let (a, b, h) = range_numbers(prefix, parts, true)?;
+        Ok(Range::new(a, b, h))
     };
-    let mut eo = EnvelopeOptions::new(
-        pair,
-        Range::new(r1.0, r1.1, r1.2),
-        Range::new(r2.0, r2.1, r2.2),
-        po,
+    let (c1, c2) = (get(i1, "c1.")?, get(i2, "c2.")?);
+    req.pair = Some(pair);
+    (req.c1, req.c2) = (Some(c1), Some(c2));
+    let p = req.resolve(&ac)?;
+    let (r1, r2) = (
+        (c1.from_deg, c1.to_deg, c1.step_deg),
+        (c2.from_deg, c2.to_deg, c2.step_deg),
     );
-    eo.grid_counts = !no_grid;
-    eo.fold_curves = !no_folds;
-    eo.hopf_curves = !no_hopf;
-    if let Some(m) = max_steps {
-        if !((1.0..=1e6).contains(&m) && m.fract() == 0.0) {
-            return Err(Error::option(
-                "--max-steps",
-                "must be an integer in 1..=1000000",
-            ));
-        }
-        eo.max_steps = m as usize;
-    }
-    let base = Controls::from_deg(fixed[0], fixed[1], fixed[2]);
-    let env = envelope(&ac.model, &mo, &base, &eo)?;
+    let env = envelope(&ac.model, &p.model, &p.controls, &p.options)?;
     if json {
         return to_json(&envelope_json(&env)?);
     }
@@ -195,54 +171,56 @@ pub fn run(argv: &[String]) -> Result<String> {
     Ok(s)
 }
 
-/// The sweep options shared by `sensitivity` and `compare`: one control is a
-/// range (default da 0:30:0.5), --de required.
-fn sweep_setup(args: &Args) -> Result<(SweepOptions, Controls)> {
-    let (fixed, ranges) = controls_and_ranges(args)?;
-    if args.get("de").is_none() {
-        return Err(Error::option("--de", "is required"));
-    }
+/// The sweep fields shared by `sensitivity` and `compare`: one control may be
+/// a range (default da 0:30:0.5), --de required.
+fn sweep_fields(args: &Args, ac: &jumpcalc::Aircraft) -> Result<(PssRequest, Option<SweepRange>)> {
+    let mut req = pss_request(args, ac)?;
+    let (fixed, ranges) = controls(args)?;
+    [req.de_deg, req.da_deg, req.dr_deg] = fixed;
     if ranges.len() > 1 {
         return Err(Error::option(
             "--da/--de/--dr",
             "only one control may be a range",
         ));
     }
-    let (which, (a, b, h)) = ranges.first().copied().unwrap_or((1, (0.0, 30.0, 0.5)));
-    let so = SweepOptions {
-        swept: [Swept::Elevator, Swept::Aileron, Swept::Rudder][which],
-        from_deg: a,
-        to_deg: b,
-        step_deg: h,
-        ..Default::default()
+    let range = match ranges.first() {
+        Some((i, parts)) => Some((
+            [Swept::Elevator, Swept::Aileron, Swept::Rudder][*i],
+            range_numbers("", parts, false)?,
+        )),
+        None => None,
     };
-    Ok((so, Controls::from_deg(fixed[0], fixed[1], fixed[2])))
+    Ok((req, range))
+}
+
+/// The swept control and its FROM, TO, STEP.
+type SweepRange = (Swept, (f64, f64, f64));
+
+/// Set the sweep fields of a request from [`sweep_fields`].
+macro_rules! set_sweep {
+    ($req:expr, $range:expr) => {
+        if let Some((swept, (a, b, h))) = $range {
+            $req.swept = Some(swept);
+            ($req.from_deg, $req.to_deg, $req.step_deg) = (Some(a), Some(b), Some(h));
+        }
+    };
 }
 
 /// `jumpcalc sensitivity --de DEG [--da FROM:TO:STEP] [--jump N] [--no-fd] [--json]`.
 pub fn sensitivity(argv: &[String]) -> Result<String> {
     let args = Args::parse(argv, FLAGS)?;
     let ac = load_aircraft(&args)?;
-    let mo = model_options(&args, &ac)?;
-    let po = pss_options(&args, &ac)?;
     let json = args.flag("json");
-    let (mut so, base) = sweep_setup(&args)?;
-    so.pss = po;
-    let jump = args.number("jump")?.unwrap_or(0.0);
-    if !((0.0..100.0).contains(&jump) && jump.fract() == 0.0) {
-        return Err(Error::option(
-            "--jump",
-            "must be a small non-negative integer",
-        ));
+    let (pss, range) = sweep_fields(&args, &ac)?;
+    let mut req = SensitivityRequest::from_pss(pss);
+    set_sweep!(req, range);
+    req.jump = count(&args, "jump", "jump")?;
+    if args.flag("no-fd") {
+        req.fd_relative_step = Some(0.0);
     }
-    let no_fd = args.flag("no-fd");
     args.finish()?;
-    let opts = SensitivityOptions {
-        sweep: so,
-        jump: jump as usize,
-        fd_relative_step: if no_fd { 0.0 } else { 1e-4 },
-    };
-    let r = sens(&ac.model, &mo, &base, &opts)?;
+    let p = req.resolve(&ac)?;
+    let r = sens(&ac.model, &p.model, &p.controls, &p.options)?;
     if json {
         return to_json(&r);
     }
@@ -286,11 +264,10 @@ pub fn sensitivity(argv: &[String]) -> Result<String> {
 pub fn compare(argv: &[String]) -> Result<String> {
     let args = Args::parse(argv, FLAGS)?;
     let ac = load_aircraft(&args)?;
-    let mo = model_options(&args, &ac)?;
-    let po = pss_options(&args, &ac)?;
     let json = args.flag("json");
-    let (mut so, base) = sweep_setup(&args)?;
-    so.pss = po;
+    let (pss, range) = sweep_fields(&args, &ac)?;
+    let mut req = CompareRequest::from_pss(pss);
+    set_sweep!(req, range);
     let other = args.get("aircraft2").map(str::to_string);
     let scale = args.get("scale").map(str::to_string);
     // a model file as the second aircraft takes the same condition and mass options
@@ -328,13 +305,8 @@ pub fn compare(argv: &[String]) -> Result<String> {
             ))
         }
     };
-    let r = compare_models(
-        &ac.model,
-        &b_model,
-        &mo,
-        &base,
-        &CompareOptions { sweep: so },
-    )?;
+    let p = req.resolve(&ac)?;
+    let r = compare_models(&ac.model, &b_model, &p.model, &p.controls, &p.options)?;
     if json {
         return to_json(&r);
     }

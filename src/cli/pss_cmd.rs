@@ -1,8 +1,8 @@
 //! `jumpcalc pss`, `jumpcalc sweep`, `jumpcalc check`.
 
 use super::args::Args;
-use super::common::{load_aircraft, model_options, pss_options};
-use jumpcalc::model::Controls;
+use super::common::{controls, load_aircraft, pss_request, range_numbers};
+use jumpcalc::api::SweepRequest;
 use jumpcalc::report::PssSetReport;
 use jumpcalc::{Error, Result};
 use std::fmt::Write;
@@ -26,19 +26,28 @@ fn to_json<T: serde::Serialize>(v: &T) -> Result<String> {
 pub fn pss(argv: &[String]) -> Result<String> {
     let args = Args::parse(argv, FLAGS)?;
     let ac = load_aircraft(&args)?;
-    let mo = model_options(&args, &ac)?;
-    let po = pss_options(&args, &ac)?;
-    let de = args
-        .number("de")?
-        .ok_or_else(|| Error::option("--de", "is required"))?;
-    let da = args
-        .number("da")?
-        .ok_or_else(|| Error::option("--da", "is required"))?;
-    let dr = args.number_or("dr", 0.0)?;
+    let mut req = pss_request(&args, &ac)?;
+    let (fixed, ranges) = controls(&args)?;
+    if let Some((i, _)) = ranges.first() {
+        return Err(Error::option(
+            format!("--{}", ["de", "da", "dr"][*i]),
+            "is a number here (a range is for `sweep`)",
+        ));
+    }
+    [req.de_deg, req.da_deg, req.dr_deg] = fixed;
+    if req.de_deg.is_some() && req.da_deg.is_none() {
+        return Err(Error::option("--da", "is required"));
+    }
     let json = args.flag("json");
     args.finish()?;
-    let u = Controls::from_deg(de, da, dr);
-    let set = jumpcalc::pss::find_all(&ac.model, &mo, &u, &po)?;
+    let p = req.resolve(&ac)?;
+    let (mo, u) = (p.model, p.controls);
+    let (de, da, dr) = (
+        req.de_deg.unwrap_or(0.0),
+        req.da_deg.unwrap_or(0.0),
+        req.dr_deg.unwrap_or(0.0),
+    );
+    let set = jumpcalc::pss::find_all(&ac.model, &mo, &u, &p.options)?;
     let rep = PssSetReport::new(&u, &set);
     // mode names of each PSS's eigenvalues (exact stability matrix), same order as rep.states
     let modes: Vec<_> = set
@@ -112,54 +121,37 @@ pub fn pss(argv: &[String]) -> Result<String> {
 }
 
 pub fn sweep(argv: &[String]) -> Result<String> {
-    use jumpcalc::branch::{SweepOptions, Swept};
+    use jumpcalc::branch::Swept;
     let args = Args::parse(argv, FLAGS)?;
     let ac = load_aircraft(&args)?;
-    let mo = model_options(&args, &ac)?;
-    let po = pss_options(&args, &ac)?;
+    let mut req = SweepRequest::from_pss(pss_request(&args, &ac)?);
     let json = args.flag("json");
-    let cycles = args.flag("cycles");
-    // exactly one control is a range FROM:TO:STEP
-    let mut fixed = [0.0f64; 3];
-    let mut swept = None;
-    for (i, name) in ["de", "da", "dr"].iter().enumerate() {
-        let Some(v) = args.get(name) else { continue };
-        if v.contains(':') {
-            if swept.is_some() {
-                return Err(Error::option(
-                    format!("--{name}"),
-                    "only one control may be swept",
-                ));
-            }
-            swept = Some((i, super::args::parse_range(name, v)?));
-        } else {
-            fixed[i] = super::args::parse_number(name, v)?;
-        }
+    req.cycles = args.flag("cycles");
+    // exactly one control is a range FROM:TO:STEP (default da 0:30:0.5)
+    let (fixed, ranges) = controls(&args)?;
+    if let Some((i, _)) = ranges.get(1) {
+        return Err(Error::option(
+            format!("--{}", ["de", "da", "dr"][*i]),
+            "only one control may be swept",
+        ));
     }
-    if args.get("de").is_none() {
-        return Err(Error::option("--de", "is required"));
+    [req.de_deg, req.da_deg, req.dr_deg] = fixed;
+    if let Some((i, parts)) = ranges.first() {
+        let (a, b, h) = range_numbers("", parts, true)?;
+        req.swept = Some([Swept::Elevator, Swept::Aileron, Swept::Rudder][*i]);
+        (req.from_deg, req.to_deg, req.step_deg) = (Some(a), Some(b), Some(h));
     }
-    let (which, (a, b, h)) = swept.unwrap_or((1, (0.0, 30.0, 0.5)));
     args.finish()?;
-    let (from, to) = if a < b { (a, b) } else { (b, a) };
-    let so = SweepOptions {
-        swept: [Swept::Elevator, Swept::Aileron, Swept::Rudder][which],
-        from_deg: from,
-        to_deg: to,
-        step_deg: h,
-        pss: po,
-        ..Default::default()
-    };
-    let base = Controls::from_deg(fixed[0], fixed[1], fixed[2]);
+    let p = req.resolve(&ac)?;
+    let (mo, base, (so, co)) = (p.model, p.controls, p.options);
+    let (from, to, h) = (so.from_deg, so.to_deg, so.step_deg);
     let r = jumpcalc::branch::sweep(&ac.model, &mo, &base, &so)?;
     let rep = jumpcalc::report::SweepReport::new(&base, &r);
-    let cyc = if cycles {
-        let co = jumpcalc::cycles::CycleOptions::default();
-        Some(jumpcalc::cycles::aircraft::sweep_cycles(
+    let cyc = match co {
+        Some(co) => Some(jumpcalc::cycles::aircraft::sweep_cycles(
             &ac.model, &mo, &base, &so, &r, &co,
-        )?)
-    } else {
-        None
+        )?),
+        None => None,
     };
     if json {
         return match &cyc {

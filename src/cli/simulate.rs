@@ -2,13 +2,12 @@
 //! checked against the PSS predictions (see docs/simulate.md).
 
 use super::args::Args;
-use super::common::{load_aircraft, model_options, pss_options};
-use jumpcalc::model::{Controls, Gravity, Kinematics, DEG};
+use super::common::{count, load_aircraft, name, number, number_text, pss_request};
+use jumpcalc::api::{SimulateRequest, StartState};
+use jumpcalc::model::{Gravity, Kinematics, DEG};
 use jumpcalc::report::{PssReport, PssSetReport};
-use jumpcalc::sim::verify::{verify, Verification, VerifyOptions};
-use jumpcalc::sim::{
-    simulate, Initial, Samples, Scenario, Schedule, SimOptions, SimResult, StepControl, Theta0,
-};
+use jumpcalc::sim::verify::{verify, Verification};
+use jumpcalc::sim::{simulate, Samples, SimResult};
 use jumpcalc::{Error, Result};
 use serde_json::json;
 use std::fmt::Write;
@@ -48,9 +47,9 @@ fn to_json<T: serde::Serialize>(v: &T) -> Result<String> {
         .map_err(|e| Error::option("output", format!("cannot serialise: {e}")))
 }
 
-fn parse_start(text: &str, theta_default_deg: f64) -> Result<[f64; 7]> {
-    // (r, q, alpha, beta, p, phi, theta)
-    let mut x = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, theta_default_deg * DEG];
+/// `--start "p=..,q=..,r=..,alpha=..,beta=..,phi=..,theta=.."` (rad/s and deg; missing = 0).
+fn parse_start(text: &str) -> Result<StartState> {
+    let mut x = StartState::default();
     for part in text.split(',').map(str::trim).filter(|s| !s.is_empty()) {
         let Some((k, v)) = part.split_once('=') else {
             return Err(Error::option(
@@ -58,23 +57,23 @@ fn parse_start(text: &str, theta_default_deg: f64) -> Result<[f64; 7]> {
                 format!("`{part}`: expected NAME=VALUE"),
             ));
         };
-        let v = super::args::parse_number("start", v)?;
-        let (i, scale) = match k.trim() {
-            "r" => (0, 1.0),
-            "q" => (1, 1.0),
-            "alpha" => (2, DEG),
-            "beta" => (3, DEG),
-            "p" => (4, 1.0),
-            "phi" => (5, DEG),
-            "theta" => (6, DEG),
+        let k = k.trim();
+        let v = |field: &str| number_text(&format!("start.{field}"), v);
+        match k {
+            "r" => x.r_radps = v("r_radps")?,
+            "q" => x.q_radps = v("q_radps")?,
+            "alpha" => x.alpha_deg = v("alpha_deg")?,
+            "beta" => x.beta_deg = v("beta_deg")?,
+            "p" => x.p_radps = v("p_radps")?,
+            "phi" => x.phi_deg = v("phi_deg")?,
+            "theta" => x.theta_deg = Some(v("theta_deg")?),
             other => {
                 return Err(Error::option(
                     "--start",
                     format!("unknown state `{other}` (use p, q, r, alpha, beta, phi, theta)"),
                 ))
             }
-        };
-        x[i] = v * scale;
+        }
     }
     Ok(x)
 }
@@ -85,74 +84,40 @@ pub fn run(argv: &[String]) -> Result<String> {
     }
     let args = Args::parse(argv, FLAGS)?;
     let ac = load_aircraft(&args)?;
-    let mo = model_options(&args, &ac)?;
-    let po = pss_options(&args, &ac)?;
-    let de = args
-        .number("de")?
-        .ok_or_else(|| Error::option("--de", "is required"))?;
-    let schedule = Schedule::parse(args.get("schedule").unwrap_or(""))?;
-    let theta0 = args.number("theta0")?;
-    let mut so = SimOptions::default();
-    so.t_end = args.number_or("t-end", so.t_end)?;
-    so.dt = args.number_or("dt", so.dt)?;
-    so.raw = args.flag("raw");
-    so.alpha_limit_deg = args.number_or("alpha-limit", so.alpha_limit_deg)?;
-    so.beta_limit_deg = args.number_or("beta-limit", so.beta_limit_deg)?;
-    let mut io = so.integrator;
-    io.rtol = args.number_or("rtol", io.rtol)?;
-    io.atol = args.number_or("atol", io.atol)?;
-    io.h_max = args.number_or("h-max", io.h_max)?;
-    if let Some(n) = args.number("max-steps")? {
-        if !((1.0..=1e9).contains(&n) && n.fract() == 0.0) {
-            return Err(Error::option("--max-steps", "must be an integer in 1..1e9"));
-        }
-        io.max_steps = n as usize;
-    }
-    if let Some(c) = args.get("control") {
-        io.control = match c {
-            "pi" => StepControl::Pi,
-            "standard" => StepControl::Standard,
-            _ => {
-                return Err(Error::option(
-                    "--control",
-                    format!("`{c}`: use pi or standard"),
-                ))
-            }
-        };
-    }
-    so.integrator = io;
-    let mut vo = VerifyOptions::default();
-    vo.window_s = args.number_or("window", vo.window_s)?;
-    vo.jump_distance = args.number_or("jump-distance", vo.jump_distance)?;
-    if !(vo.window_s > 0.0 && vo.jump_distance > 0.0) {
-        return Err(Error::option(
-            "--window/--jump-distance",
-            "must be positive",
-        ));
-    }
-    let initial = match args.get("start") {
-        Some(s) => Initial::State(parse_start(s, theta0.unwrap_or(0.0))?),
-        None => Initial::Trim(theta0.map_or(Theta0::Level, Theta0::Deg)),
-    };
+    let mut req = SimulateRequest::from_pss(pss_request(&args, &ac)?);
+    req.de_deg = number(&args, "de", "de_deg")?;
+    req.schedule = Some(args.get("schedule").unwrap_or("").to_string());
+    req.t_end_s = Some(number(&args, "t-end", "t_end_s")?.unwrap_or(30.0));
+    req.dt_s = number(&args, "dt", "dt_s")?;
+    req.raw = args.flag("raw");
+    req.alpha_limit_deg = number(&args, "alpha-limit", "alpha_limit_deg")?;
+    req.beta_limit_deg = number(&args, "beta-limit", "beta_limit_deg")?;
+    req.rtol = number(&args, "rtol", "rtol")?;
+    req.atol = number(&args, "atol", "atol")?;
+    req.h_max_s = number(&args, "h-max", "h_max_s")?;
+    req.max_steps = count(&args, "max-steps", "max_steps")?;
+    req.step_control = name(&args, "control", "step_control")?;
+    req.window_s = number(&args, "window", "window_s")?;
+    req.jump_distance = number(&args, "jump-distance", "jump_distance")?;
+    req.start = args.get("start").map(parse_start).transpose()?;
     let csv = args.flag("csv");
     let json = args.flag("json");
     args.finish()?;
     if csv && json {
         return Err(Error::option("--csv/--json", "choose one"));
     }
-    let sc = Scenario {
-        base: Controls::from_deg(de, 0.0, 0.0),
-        schedule,
-        initial,
-    };
-    let res = simulate(&ac, &mo, &sc, &po, &so)?;
+    req.verify = !csv;
+    let p = req.resolve(&ac)?;
+    let (mo, plan) = (p.model, p.options);
+    let res = simulate(&ac, &mo, &plan.scenario, &plan.pss, &plan.sim)?;
     if csv {
         return Ok(match &res.raw {
             Some(r) => merge(&res.samples, r).to_csv(),
             None => res.samples.to_csv(),
         });
     }
-    let ver = verify(&ac, &po, &res, &vo)?;
+    let vo = plan.verify.unwrap_or_default();
+    let ver = verify(&ac, &plan.pss, &res, &vo)?;
     if json {
         return to_json(&json_report(&ac.name, &res, &ver));
     }

@@ -120,3 +120,44 @@ fn every_malformed_file_is_refused_with_its_kind() {
     }
     assert!(n >= 40, "only {n} cases");
 }
+
+/// The command line reports a malformed request with the error of the request
+/// layer itself (`jumpcalc::api`), as the binding does.
+#[test]
+fn request_errors_are_the_api_layer_s() {
+    use jumpcalc::api::{PssRequest, SweepRequest};
+    let line = |e: jumpcalc::Error| format!("jumpcalc: {}: {e}\n", e.kind());
+    let cases: Vec<(Vec<&str>, jumpcalc::Error)> = vec![
+        (
+            vec!["pss", "--de", "100", "--da", "0"],
+            PssRequest {
+                de_deg: Some(100.0),
+                da_deg: Some(0.0),
+                ..Default::default()
+            }
+            .validate()
+            .unwrap_err(),
+        ),
+        (
+            vec!["sweep", "--de", "4", "--da", "0:30:0"],
+            SweepRequest {
+                de_deg: Some(4.0),
+                from_deg: Some(0.0),
+                to_deg: Some(30.0),
+                step_deg: Some(0.0),
+                ..Default::default()
+            }
+            .validate()
+            .unwrap_err(),
+        ),
+        (
+            vec!["sweep", "--da", "0:30:1"],
+            SweepRequest::default().validate().unwrap_err(),
+        ),
+    ];
+    for (args, e) in cases {
+        let (code, out, err) = jumpcalc(&args);
+        assert_eq!(code, 2, "{args:?}: {out}");
+        assert_eq!(err, line(e), "{args:?}");
+    }
+}

@@ -18,7 +18,7 @@ request! {
         /// (docs/cycles.md). Default false.
         #[serde(skip_serializing_if = "std::ops::Not::not")]
         cycles: bool = false,
-        /// Most orbits of one family (default 100, at most 10000).
+        /// Most orbits of one family (default 100, 1..=10000).
         #[serde(skip_serializing_if = "Option::is_none")]
         max_orbits: Option<usize> = None,
     }
@@ -97,12 +97,10 @@ impl SweepRequest {
         self.validate_at("")
     }
 
+    /// The field checks (`max_orbits` is checked by `resolve`, with the
+    /// cycle options: a `LimitExceeded`).
     pub fn validate_at(&self, prefix: &str) -> Result<()> {
-        self.validate_sweep(prefix)?;
-        if let Some(n) = self.max_orbits {
-            range::count(&path(prefix, "max_orbits"), n, 1, 10_000)?;
-        }
-        Ok(())
+        self.validate_sweep(prefix)
     }
 
     /// The sweep options; with `cycles`, also the cycle options.

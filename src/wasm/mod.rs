@@ -46,6 +46,44 @@ fn from_js<T: DeserializeOwned>(what: &str, value: JsValue) -> Result<T, JsValue
     serde_wasm_bindgen::from_value(value).map_err(|e| js_error(&Error::option(what, e.to_string())))
 }
 
+/// Decode an analysis request (`crate::api`): its keys checked against the
+/// request's own fields (an `UnknownField` naming the key), then decoded; a
+/// value of the wrong type or an unknown name is an `InvalidOption` naming
+/// its key, with serde's message, as the command line reports the same flag.
+fn request<T: DeserializeOwned>(what: &str, value: JsValue) -> Result<T, JsValue> {
+    check_keys(&value, what, crate::api::fields::<T>())?;
+    let e = match serde_wasm_bindgen::from_value(value.clone()) {
+        Ok(v) => return Ok(v),
+        Err(e) => e,
+    };
+    // which key: every field has a default, so an object with only the
+    // faulty key fails alone
+    if let Some(obj) = value.dyn_ref::<js_sys::Object>() {
+        for key in js_sys::Object::keys(obj).iter() {
+            let one = js_sys::Object::new();
+            let v = js_sys::Reflect::get(obj, &key)?;
+            js_sys::Reflect::set(&one, &key, &v)?;
+            if let Err(e) = serde_wasm_bindgen::from_value::<T>(one.into()) {
+                let key = key.as_string().unwrap_or_default();
+                return Err(js_error(&crate::api::range::decode_error(
+                    &key,
+                    serde_message(&e),
+                )));
+            }
+        }
+    }
+    Err(js_error(&Error::option(what, serde_message(&e))))
+}
+
+/// serde's message of a decode error (its JS `Error` shows as "Error: ...").
+fn serde_message(e: &serde_wasm_bindgen::Error) -> String {
+    let s = e.to_string();
+    match s.strip_prefix("Error: ") {
+        Some(m) => m.to_string(),
+        None => s,
+    }
+}
+
 /// serde-wasm-bindgen ignores `deny_unknown_fields`, so typos in option
 /// objects are caught here: every own key of `value` (when it is a plain
 /// object) must be in `allowed`.

@@ -1,60 +1,12 @@
 //! Time histories of the full equations (A1)-(A7) from the page.
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-use super::analysis::AnalysisArgs;
-use super::{check_keys, from_js, js_error, to_js, JsAircraft};
-use crate::model::Gravity;
+use super::{js_error, request, to_js, JsAircraft};
+use crate::api::SimulateRequest;
 use crate::report::{PssReport, PssSetReport};
-use crate::sim::schedule::{Action, Schedule, ScheduleItem, Surface};
-use crate::sim::{Initial, Scenario, SimOptions, Theta0};
 use crate::Error;
-
-/// A roll manoeuvre from the symmetric trim at `de_deg`: aileron
-/// `da_deg` applied at `t_step_s`, as a step or as a ramp of `ramp_s`.
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct SimArgs {
-    de_deg: f64,
-    /// Aileron of a single step at `t_step_s` (or a ramp over `ramp_s`); not
-    /// needed when `schedule` is given.
-    #[serde(default)]
-    da_deg: Option<f64>,
-    /// A full control schedule in the CLI syntax ("0:da=18;5:da=24", see
-    /// docs/simulate.md); replaces da_deg / dr_deg / t_step_s / ramp_s.
-    #[serde(default)]
-    schedule: Option<String>,
-    #[serde(default)]
-    dr_deg: f64,
-    #[serde(default = "default_t_step")]
-    t_step_s: f64,
-    #[serde(default)]
-    ramp_s: f64,
-    #[serde(default = "default_t_end")]
-    t_end_s: f64,
-    #[serde(default = "default_dt")]
-    dt_s: f64,
-    #[serde(default)]
-    qr_term: Option<bool>,
-    /// "varying" (theta, phi integrated: the paper's time histories),
-    /// "constant" (frozen, as the PSS assume) or "none"; default the file's.
-    #[serde(default)]
-    gravity: Option<Gravity>,
-    /// Also compare the end of the run with the PSS of the final controls
-    /// (continues the starting branch: can take many seconds).
-    #[serde(default)]
-    verify: bool,
-}
-fn default_t_step() -> f64 {
-    1.0
-}
-fn default_t_end() -> f64 {
-    20.0
-}
-fn default_dt() -> f64 {
-    0.05
-}
 
 /// Most samples a browser run may return (t_end / dt).
 pub const MAX_BROWSER_SAMPLES: usize = 20_000;
@@ -97,23 +49,11 @@ impl JsAircraft {
     /// trim, stats, verification: null | { outcome, outcome_label, jump_time_s,
     /// settled, settled_on_starting_branch, final_pss } }`.
     pub fn simulate(&self, args: JsValue) -> Result<JsValue, JsValue> {
-        check_keys(
-            &args,
-            "simulate",
-            &[
-                "de_deg", "da_deg", "dr_deg", "t_step_s", "ramp_s", "t_end_s", "dt_s", "qr_term",
-                "verify", "schedule", "gravity",
-            ],
-        )?;
-        let a: SimArgs = from_js("simulate", args)?;
+        let req: SimulateRequest = request("simulate", args)?;
         let err = |e: Error| js_error(&e);
-        let so = SimOptions {
-            t_end: a.t_end_s,
-            dt: a.dt_s,
-            ..Default::default()
-        };
-        so.validate().map_err(err)?;
-        let n = (a.t_end_s / a.dt_s).ceil();
+        let p = req.resolve(&self.inner).map_err(err)?;
+        let (mo, plan) = (p.model, p.options);
+        let n = (plan.sim.t_end / plan.sim.dt).ceil();
         if n > MAX_BROWSER_SAMPLES as f64 {
             return Err(err(Error::LimitExceeded {
                 what: "time-history samples (t_end_s / dt_s)",
@@ -121,73 +61,22 @@ impl JsAircraft {
                 requested: n.min(1e15) as usize,
             }));
         }
-        if !(a.ramp_s.is_finite() && a.ramp_s >= 0.0) {
-            return Err(err(Error::option(
-                "ramp_s",
-                format!("{}: must be >= 0", a.ramp_s),
-            )));
-        }
-        let action = |to: f64| {
-            if a.ramp_s > 0.0 {
-                Action::Ramp {
-                    from: None,
-                    to,
-                    duration: a.ramp_s,
-                }
-            } else {
-                Action::Set(to)
+        let res = crate::sim::simulate(&self.inner, &mo, &plan.scenario, &plan.pss, &plan.sim)
+            .map_err(err)?;
+        let verification = match &plan.verify {
+            Some(vo) => {
+                let ver =
+                    crate::sim::verify::verify(&self.inner, &plan.pss, &res, vo).map_err(err)?;
+                Some(VerifyReport {
+                    outcome: ver.outcome,
+                    outcome_label: ver.outcome.label(),
+                    jump_time_s: ver.jump_time_s,
+                    settled: ver.settled().map(PssReport::from),
+                    settled_on_starting_branch: ver.settled_on_starting_branch,
+                    final_pss: PssSetReport::new(&ver.final_controls, &ver.pss),
+                })
             }
-        };
-        let schedule = match (&a.schedule, a.da_deg) {
-            (Some(text), _) => Schedule::parse(text).map_err(err)?,
-            (None, Some(da)) => {
-                let mut items = vec![ScheduleItem {
-                    t: a.t_step_s,
-                    surface: Surface::Da,
-                    action: action(da),
-                }];
-                if a.dr_deg != 0.0 {
-                    items.push(ScheduleItem {
-                        t: a.t_step_s,
-                        surface: Surface::Dr,
-                        action: action(a.dr_deg),
-                    });
-                }
-                Schedule::new(items).map_err(err)?
-            }
-            (None, None) => {
-                return Err(err(Error::option(
-                    "simulate",
-                    "give da_deg (a step) or schedule (e.g. \"0:da=18;5:da=24\")",
-                )))
-            }
-        };
-        let base_args = AnalysisArgs {
-            de_deg: Some(a.de_deg),
-            qr_term: a.qr_term,
-            gravity: a.gravity,
-            ..Default::default()
-        };
-        let (mo, po, base) = self.options(&base_args, true)?;
-        let sc = Scenario {
-            base,
-            schedule,
-            initial: Initial::Trim(Theta0::Level),
-        };
-        let res = crate::sim::simulate(&self.inner, &mo, &sc, &po, &so).map_err(err)?;
-        let verification = if a.verify {
-            let ver = crate::sim::verify::verify(&self.inner, &po, &res, &Default::default())
-                .map_err(err)?;
-            Some(VerifyReport {
-                outcome: ver.outcome,
-                outcome_label: ver.outcome.label(),
-                jump_time_s: ver.jump_time_s,
-                settled: ver.settled().map(PssReport::from),
-                settled_on_starting_branch: ver.settled_on_starting_branch,
-                final_pss: PssSetReport::new(&ver.final_controls, &ver.pss),
-            })
-        } else {
-            None
+            None => None,
         };
         let report = to_js(&SimReport {
             status: res.status.name(),

@@ -50,7 +50,7 @@ test("map options are validated like the CLI's", () => {
     () => paper.envelope({ pair: "da_de", c1: { from_deg: 0, to_deg: 30, step_deg: 1e-4 }, c2: c }),
     "LimitExceeded",
   );
-  throwsKind(() => paper.envelope({ pair: "da_de", c1: { from_deg: 5, to_deg: 1, step_deg: 1 }, c2: c }), "InvalidOption");
+  throwsKind(() => paper.envelope({ pair: "da_de", c1: { from_deg: 5, to_deg: 1, step_deg: 1 }, c2: c }), "InvalidValue");
 });
 
 test("sensitivity of the critical aileron: ranked, and the implicit derivative agrees with finite differences", () => {
@@ -118,7 +118,7 @@ test("gravity and alpha range options reach the solver", () => {
   const narrow = paper.findAll({ de_deg: 4, da_deg: 18, alpha_range_deg: [-10, 10] });
   assert.ok(narrow.count < all.count, `${narrow.count} < ${all.count}`);
   for (const s of narrow.states) assert.ok(s.alpha_deg >= -10 - 1e-9 && s.alpha_deg <= 10 + 1e-9);
-  throwsKind(() => paper.findAll({ de_deg: 4, alpha_range_deg: [10, -10] }), "InvalidOption");
+  throwsKind(() => paper.findAll({ de_deg: 4, alpha_range_deg: [10, -10] }), "InvalidValue");
   throwsKind(() => paper.findAll({ de_deg: 4, gravity: "sideways" }), "InvalidOption");
   const run = paper.simulate({ de_deg: 4, da_deg: 20, t_end_s: 5, gravity: "constant" });
   assert.equal(run.status, "finished");

@@ -204,13 +204,13 @@ test("findAll/sweep reject bad options with named errors", () => {
   const a = jc.Aircraft.preset("paper-fighter");
   throwsKind(() => a.findAll({}), "InvalidOption"); // de_deg is required
   throwsKind(() => a.findAll({ de_deg: 0, da: 5 }), "UnknownField");
-  throwsKind(() => a.findAll({ de_deg: NaN }), "InvalidOption");
-  throwsKind(() => a.findAll({ de_deg: 1e300 }), "InvalidOption");
-  throwsKind(() => a.findAll({ de_deg: 0, alpha_step_deg: 0 }), "InvalidOption");
+  throwsKind(() => a.findAll({ de_deg: NaN }), "InvalidValue"); // out of range: the field and the value
+  throwsKind(() => a.findAll({ de_deg: 1e300 }), "InvalidValue");
+  throwsKind(() => a.findAll({ de_deg: 0, alpha_step_deg: 0 }), "InvalidValue");
   throwsKind(() => a.findAll({ de_deg: 0, swept: "aileron" }), "UnknownField");
-  throwsKind(() => a.sweep({ de_deg: 0, swept: "flaps" }), "InvalidOption");
-  throwsKind(() => a.sweep({ de_deg: 0, from_deg: 10, to_deg: 0 }), "InvalidOption");
-  throwsKind(() => a.sweep({ de_deg: 0, step_deg: -1 }), "InvalidOption");
+  throwsKind(() => a.sweep({ de_deg: 0, swept: "flaps" }), "InvalidOption"); // unknown name: a decode error
+  throwsKind(() => a.sweep({ de_deg: 0, from_deg: 10, to_deg: 0 }), "InvalidValue");
+  throwsKind(() => a.sweep({ de_deg: 0, step_deg: -1 }), "InvalidValue");
   throwsKind(() => a.sweep({ de_deg: 0, from_deg: 0, to_deg: 30, step_deg: 1e-9 }), "LimitExceeded");
   throwsKind(() => a.sweep("de=4"), "InvalidOption");
   // Still usable.
@@ -257,10 +257,10 @@ test("simulate rejects bad runs with named errors", () => {
   const a = jc.Aircraft.preset("paper-fighter");
   throwsKind(() => a.simulate({ de_deg: 0 }), "InvalidOption"); // da_deg required
   throwsKind(() => a.simulate({ de_deg: 0, da_deg: 10, t_end: 5 }), "UnknownField");
-  throwsKind(() => a.simulate({ de_deg: 0, da_deg: 10, dt_s: 0 }), "InvalidOption");
+  throwsKind(() => a.simulate({ de_deg: 0, da_deg: 10, dt_s: 0 }), "InvalidValue");
   throwsKind(() => a.simulate({ de_deg: 0, da_deg: 10, t_end_s: 1e6, dt_s: 0.001 }), "LimitExceeded");
   throwsKind(() => a.simulate({ de_deg: 0, da_deg: 1000 }), "InvalidValue");
-  throwsKind(() => a.simulate({ de_deg: 0, da_deg: 10, ramp_s: -1 }), "InvalidOption");
+  throwsKind(() => a.simulate({ de_deg: 0, da_deg: 10, ramp_s: -1 }), "InvalidValue");
   throwsKind(() => a.simulate({ de_deg: 0, da_deg: 10, t_step_s: NaN }), "InvalidValue");
   a.free();
 });

@@ -7,7 +7,7 @@
 
 use super::args::{parse_number, parse_range, Args};
 use jumpcalc::import::file::De0;
-use jumpcalc::import::{ImportOptions, Reduced};
+use jumpcalc::import::{ImportOptions, MassGeometry, Reduced};
 use jumpcalc::{Error, Result};
 
 /// `--NAME k=v,k=v` as pairs.
@@ -65,16 +65,18 @@ pub fn import_options(args: &Args) -> Result<ImportOptions> {
         },
         qbar_psf: args.number("qbar-psf")?,
         mach: args.number("mach")?,
-        s_ft2: args.number("s-ft2")?,
-        b_ft: args.number("b-ft")?,
-        cbar_ft: args.number("cbar-ft")?,
-        weight_lb: args.number("weight-lb")?,
+        mass: MassGeometry {
+            s_ft2: args.number("s-ft2")?,
+            b_ft: args.number("b-ft")?,
+            cbar_ft: args.number("cbar-ft")?,
+            weight_lb: args.number("weight-lb")?,
+            g_fps2: args.number("g-fps2")?,
+            ix_slugft2: args.number("ixx-slugft2")?,
+            iy_slugft2: args.number("iyy-slugft2")?,
+            iz_slugft2: args.number("izz-slugft2")?,
+            ixz_slugft2: args.number("ixz-slugft2")?,
+        },
         mass_slug: args.number("mass-slug")?,
-        g_fps2: args.number("g-fps2")?,
-        ix_slugft2: args.number("ixx-slugft2")?,
-        iy_slugft2: args.number("iyy-slugft2")?,
-        iz_slugft2: args.number("izz-slugft2")?,
-        ixz_slugft2: args.number("ixz-slugft2")?,
         de0_deg: match args.get("de0-deg") {
             None => None,
             Some("trim") => Some(De0::Word("trim".into())),

@@ -48,6 +48,11 @@ pub enum De0 {
 
 /// Everything the user gives an import. Every field is optional; what the
 /// model file lacks must be given (the error names the field and the CLI option).
+///
+/// The mass and geometry are one [`MassGeometry`], flattened: the keys stay
+/// flat (`S_ft2`, `weight_lb`, ...). serde documents `flatten` with
+/// `deny_unknown_fields` as unsupported; with a struct (not a map) flattened
+/// it refuses unknown keys, and the tests below pin that.
 #[derive(Debug, Clone, PartialEq, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ImportOptions {
@@ -55,21 +60,11 @@ pub struct ImportOptions {
     pub h_ft: Option<f64>,
     pub qbar_psf: Option<f64>,
     pub mach: Option<f64>,
-    #[serde(rename = "S_ft2")]
-    pub s_ft2: Option<f64>,
-    pub b_ft: Option<f64>,
-    pub cbar_ft: Option<f64>,
-    pub weight_lb: Option<f64>,
+    /// Geometry, weight and inertia (the aircraft file's names).
+    #[serde(flatten)]
+    pub mass: MassGeometry,
+    /// Mass instead of weight (weight = mass * g).
     pub mass_slug: Option<f64>,
-    pub g_fps2: Option<f64>,
-    #[serde(rename = "Ix_slugft2")]
-    pub ix_slugft2: Option<f64>,
-    #[serde(rename = "Iy_slugft2")]
-    pub iy_slugft2: Option<f64>,
-    #[serde(rename = "Iz_slugft2")]
-    pub iz_slugft2: Option<f64>,
-    #[serde(rename = "Ixz_slugft2")]
-    pub ixz_slugft2: Option<f64>,
     /// Elevator of the linearisation (deg) or "trim" (default).
     pub de0_deg: Option<De0>,
     pub theta0_deg: Option<f64>,
@@ -83,22 +78,13 @@ pub struct ImportOptions {
     pub set: BTreeMap<String, f64>,
 }
 
-/// The field names of [`ImportOptions`] (for key checks in the binding).
-pub const IMPORT_OPTION_FIELDS: &[&str] = &[
+/// The keys of [`ImportOptions`] besides those of [`MassGeometry`].
+const IMPORT_OWN_FIELDS: &[&str] = &[
     "v_fps",
     "h_ft",
     "qbar_psf",
     "mach",
-    "S_ft2",
-    "b_ft",
-    "cbar_ft",
-    "weight_lb",
     "mass_slug",
-    "g_fps2",
-    "Ix_slugft2",
-    "Iy_slugft2",
-    "Iz_slugft2",
-    "Ixz_slugft2",
     "de0_deg",
     "theta0_deg",
     "alpha_grid_deg",
@@ -106,6 +92,13 @@ pub const IMPORT_OPTION_FIELDS: &[&str] = &[
     "map",
     "set",
 ];
+
+/// Every key of [`ImportOptions`] (for key checks in the binding).
+pub fn import_option_fields() -> Vec<&'static str> {
+    let mut f = IMPORT_OWN_FIELDS.to_vec();
+    f.extend_from_slice(crate::api::fields::<MassGeometry>());
+    f
+}
 
 impl ImportOptions {
     /// Read from JSON text with precise errors.
@@ -120,17 +113,7 @@ impl ImportOptions {
 
     /// The reduction's options.
     pub fn reduce_options(&self) -> Result<ReduceOptions> {
-        let mut mass = MassGeometry {
-            s_ft2: self.s_ft2,
-            b_ft: self.b_ft,
-            cbar_ft: self.cbar_ft,
-            weight_lb: self.weight_lb,
-            g_fps2: self.g_fps2,
-            ix_slugft2: self.ix_slugft2,
-            iy_slugft2: self.iy_slugft2,
-            iz_slugft2: self.iz_slugft2,
-            ixz_slugft2: self.ixz_slugft2,
-        };
+        let mut mass = self.mass;
         if let Some(m) = self.mass_slug {
             if mass.weight_lb.is_some() {
                 return Err(Error::option(
@@ -138,7 +121,7 @@ impl ImportOptions {
                     "give mass_slug or weight_lb, not both",
                 ));
             }
-            mass.weight_lb = Some(m * self.g_fps2.unwrap_or(crate::aircraft::G_DEFAULT));
+            mass.weight_lb = Some(m * mass.g_fps2.unwrap_or(crate::aircraft::G_DEFAULT));
         }
         let elevator = match &self.de0_deg {
             None => Elevator::Trim,
@@ -188,7 +171,7 @@ impl ImportOptions {
         let h = self.h_ft.unwrap_or(0.0);
         let mut c = JsbsimCondition {
             altitude_ft: h,
-            weight_lbs: self.weight_lb,
+            weight_lbs: self.mass.weight_lb,
             file_name: file_name.to_string(),
             inputs: self.set.iter().map(|(k, v)| (k.clone(), *v)).collect(),
             ..JsbsimCondition::default()
@@ -322,4 +305,40 @@ pub fn inspect_model(file_name: &str, text: &str) -> Result<Inspection> {
         notes: info.notes,
         warnings: info.warnings,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_keys_stay_flat_and_unknown_ones_are_refused() {
+        let o = ImportOptions::from_json(
+            r#"{"v_fps": 500, "S_ft2": 300, "weight_lb": 2e4, "Ixz_slugft2": 9, "mass_slug": null, "set": {"x": 1}}"#,
+        )
+        .unwrap();
+        assert_eq!(o.v_fps, Some(500.0));
+        assert_eq!(o.mass.s_ft2, Some(300.0));
+        assert_eq!(o.mass.weight_lb, Some(2e4));
+        assert_eq!(o.mass.ixz_slugft2, Some(9.0));
+        assert_eq!(o.set.get("x"), Some(&1.0));
+        for bad in [
+            r#"{"v_fsp": 1}"#,
+            r#"{"mass": {"S_ft2": 1}}"#,
+            r#"{"S_ft2": 1, "s_ft2": 2}"#,
+        ] {
+            let e = ImportOptions::from_json(bad).unwrap_err();
+            assert!(e.to_string().contains("unknown field"), "{bad}: {e}");
+        }
+        // every listed key is one the struct takes (a null is "absent" for each)
+        for k in import_option_fields() {
+            let v = match k {
+                "map" | "set" => "{}",
+                _ => "null",
+            };
+            let text = format!("{{\"{k}\": {v}}}");
+            assert!(ImportOptions::from_json(&text).is_ok(), "{k}");
+        }
+        assert_eq!(import_option_fields().len(), 20);
+    }
 }

@@ -6,7 +6,7 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use super::{check_keys, from_js, js_error, to_js};
-use crate::import::{file::IMPORT_OPTION_FIELDS, ImportOptions};
+use crate::import::{file::import_option_fields, ImportOptions};
 
 /// True when `file_name` (and for `.xml` its root element) names a model file.
 #[wasm_bindgen(js_name = isModelFile)]
@@ -39,7 +39,7 @@ struct Imported<'a> {
 /// set: {varID: value} }`: `{ aircraftText, name, notes, warnings, trimDeg: [alpha, de] | null }`.
 #[wasm_bindgen(js_name = importModel)]
 pub fn import_model(text: &str, file_name: &str, options: JsValue) -> Result<JsValue, JsValue> {
-    check_keys(&options, "import options", IMPORT_OPTION_FIELDS)?;
+    check_keys(&options, "import options", &import_option_fields())?;
     let opts: ImportOptions = from_js("import options", options)?;
     let red = crate::import::import_model(file_name, text, &opts)
         .map_err(|e| js_error(&e))?

@@ -44,7 +44,10 @@ USAGE:
 
 A is a file path or a preset name (paper-fighter, f16). Angles and controls in degrees,
 rates in rad/s. Common options: --alpha-min DEG --alpha-max DEG --alpha-step DEG
---p-max RADPS --kinematics exact|small_angle --paper-matrix.
+--p-max RADPS --kinematics exact|small_angle --gravity varying|constant|none --theta0 DEG
+--paper-matrix --slight-growth PER_S.
+Each command is one request of src/api (the page sends the same ones): a bad value is
+reported with the request's field name, e.g. `de_deg` = 100 for --de 100.
 ";
 
 /// Run a command line (without the program name); returns stdout text.

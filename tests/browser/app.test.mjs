@@ -161,8 +161,8 @@ test("served page: preset switch, file open, drag-and-drop, bad files keep the a
   await page.click("#sw-run");
   await page.waitForFunction(() => document.getElementById("branch-status").dataset.state === "error");
   const bs = await page.textContent("#branch-status");
-  assert.match(bs, /InvalidOption/, bs);
-  assert.match(bs, /step/, bs);
+  assert.match(bs, /InvalidValue/, bs); // the request's range check (src/api/range.rs)
+  assert.match(bs, /step_deg/, bs);
   await page.fill("#sw-step", "0.5");
   await page.click("#sw-run");
   await page.waitForFunction(() => document.getElementById("branch-status").dataset.state === "ok");
@@ -171,7 +171,7 @@ test("served page: preset switch, file open, drag-and-drop, bad files keep the a
   await page.fill("#sim-end", "0");
   await page.click("#sim-run");
   await page.waitForFunction(() => document.getElementById("history-status").dataset.state === "error");
-  assert.match(await page.textContent("#history-status"), /Simulation failed: InvalidOption/);
+  assert.match(await page.textContent("#history-status"), /Simulation failed: InvalidValue/);
   await page.fill("#sim-end", "5");
   await page.click("#sim-run");
   await page.waitForFunction(() => /Run finished at t = 5\.00 s/.test(document.getElementById("history-status").textContent));

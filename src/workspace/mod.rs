@@ -1,0 +1,96 @@
+//! The page's whole state as a saved workspace (JSON) and as a permalink
+//! (URL query string). Contract, defaults, units and the query keys:
+//! `docs/workspace.md`.
+//!
+//! Both forms are validated like aircraft files: any text gives either a
+//! valid [`Workspace`] or an [`Error`] naming the field (JSON path, or query
+//! key and path) and the value. Every number is finite and within its bound,
+//! every string bounded in length; unknown JSON fields, duplicate JSON keys,
+//! unknown and repeated query keys are errors (a file or link from a newer
+//! version says what this one did not understand).
+//!
+//! The aircraft of a permalink is either a preset name or an opaque packed
+//! string (`acz`: the page deflates the file text and base64url-encodes it in
+//! JavaScript); Rust only checks its alphabet and length and never inflates it.
+//!
+//! Files: `aircraft` (where the aircraft comes from), `settings` (the
+//! sections of the page's state), `json` (the strict file reader and the
+//! writer), `query` (the permalink).
+
+mod aircraft;
+mod json;
+mod query;
+mod settings;
+
+pub use aircraft::AircraftRef;
+pub use query::QUERY_KEYS;
+pub use settings::{
+    CompareKind, CompareSettings, EnvelopeSettings, GravitySetting, Panel, SimSettings,
+    SweepSettings, ViewSettings,
+};
+
+use crate::Result;
+
+/// Value of the `format` field of a workspace file.
+pub const FORMAT: &str = "jumpcalc-workspace";
+/// The workspace format version this build reads and writes.
+pub const VERSION: u64 = 1;
+/// Largest workspace JSON text, bytes (an inline aircraft of 5 MiB, escaped).
+pub const MAX_JSON_BYTES: usize = 16 * 1024 * 1024;
+/// Largest inline aircraft text, bytes (the page's file limit).
+pub const MAX_INLINE_BYTES: usize = 5 * 1024 * 1024;
+/// Longest aircraft file name, characters.
+pub const MAX_FILE_NAME_CHARS: usize = 255;
+/// Longest packed (deflated, base64url) aircraft, characters.
+pub const MAX_PACKED_CHARS: usize = 64 * 1024;
+/// Longest schedule text, bytes.
+pub const MAX_SCHEDULE_BYTES: usize = 4096;
+/// Longest query string, bytes (a full packed aircraft plus every other key).
+pub const MAX_QUERY_BYTES: usize = 96 * 1024;
+/// Longest number in a query value, characters.
+pub const MAX_NUMBER_CHARS: usize = 64;
+/// Largest |deflection| and |alpha|, degrees.
+pub const MAX_ANGLE_DEG: f64 = 90.0;
+/// Most steps of a sweep ((to - from) / step).
+pub const MAX_SWEEP_STEPS: f64 = 2000.0;
+/// Longest simulated time, s (20 000 samples at the page's 0.05 s).
+pub const MAX_T_END_S: f64 = 1000.0;
+/// File name of an inline or packed aircraft when none is given.
+pub const DEFAULT_FILE_NAME: &str = "aircraft.json";
+/// The page's default schedule: aileron 25 deg from t = 1 s.
+pub const DEFAULT_SCHEDULE: &str = "1:da=25";
+
+/// The whole state of the page.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Workspace {
+    pub aircraft: AircraftRef,
+    pub sweep: SweepSettings,
+    pub sim: SimSettings,
+    pub envelope: EnvelopeSettings,
+    pub compare: CompareSettings,
+    pub view: ViewSettings,
+}
+
+impl Workspace {
+    /// Check every field (the parsers call this; fields are public, so a
+    /// hand-built workspace can be checked too). Errors name the JSON path.
+    pub fn validate(&self) -> Result<()> {
+        self.aircraft.validate()?;
+        self.sweep.validate()?;
+        self.sim.validate()?;
+        self.envelope.validate()?;
+        self.compare.validate()
+    }
+}
+
+/// First 40 characters of user text, for messages (never echo a megabyte).
+pub(crate) fn shorten(s: &str) -> String {
+    let mut out: String = s.chars().take(40).collect();
+    if s.chars().nth(40).is_some() {
+        out.push_str("...");
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests;

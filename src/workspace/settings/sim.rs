@@ -1,0 +1,80 @@
+//! Time-history settings.
+
+use serde::Serialize;
+
+use super::check::angle;
+use super::GravitySetting;
+use crate::model::ModelOptions;
+use crate::sim::Schedule;
+use crate::workspace::{shorten, DEFAULT_SCHEDULE, MAX_SCHEDULE_BYTES, MAX_T_END_S};
+use crate::{Error, Result};
+
+/// Time-history settings.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SimSettings {
+    /// Elevator of the starting trim, degrees.
+    pub de_deg: f64,
+    /// Control schedule in the CLI syntax (`docs/simulate.md`).
+    pub schedule: String,
+    pub t_end_s: f64,
+    pub qr_term: bool,
+    pub gravity: GravitySetting,
+}
+
+impl Default for SimSettings {
+    fn default() -> Self {
+        SimSettings {
+            de_deg: 4.0,
+            schedule: DEFAULT_SCHEDULE.to_string(),
+            t_end_s: 20.0,
+            qr_term: false,
+            gravity: GravitySetting::File,
+        }
+    }
+}
+
+impl SimSettings {
+    pub fn validate(&self) -> Result<()> {
+        angle("sim.de_deg", self.de_deg)?;
+        self.parsed_schedule()?;
+        let t = self.t_end_s;
+        if !(t.is_finite() && t > 0.0 && t <= MAX_T_END_S) {
+            return Err(Error::invalid(
+                "sim.t_end_s",
+                Some(t),
+                format!("must be positive and at most {MAX_T_END_S} s"),
+            ));
+        }
+        Ok(())
+    }
+
+    /// The schedule, parsed (errors name `sim.schedule` and its text).
+    pub fn parsed_schedule(&self) -> Result<Schedule> {
+        if self.schedule.len() > MAX_SCHEDULE_BYTES {
+            return Err(Error::invalid(
+                "sim.schedule",
+                None,
+                format!(
+                    "has {} bytes; the limit is {MAX_SCHEDULE_BYTES}",
+                    self.schedule.len()
+                ),
+            ));
+        }
+        Schedule::parse(&self.schedule).map_err(|e| {
+            Error::invalid(
+                "sim.schedule",
+                None,
+                format!("`{}`: {e}", shorten(&self.schedule)),
+            )
+        })
+    }
+
+    /// Model options: the aircraft file's defaults with this qr term and gravity.
+    pub fn model_options(&self, file: ModelOptions) -> ModelOptions {
+        ModelOptions {
+            qr_term: self.qr_term,
+            gravity: self.gravity.resolve(file.gravity),
+            ..file
+        }
+    }
+}

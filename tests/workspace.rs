@@ -541,6 +541,71 @@ fn hostile_queries_that_are_fine() {
     assert_eq!(w2, w);
 }
 
+/// A value other than the default for every query key: each alone reads to a
+/// workspace other than the default and writes back to the same text.
+const EVERY_KEY: &[(&str, &str)] = &[
+    ("ac", "ac=f16"),
+    ("acz", "acz=AAAA"),
+    ("acn", "acz=AAAA&acn=b.json"),
+    ("sw", "sw=elevator"),
+    ("de", "de=-2.8"),
+    ("da", "da=1.5"),
+    ("dr", "dr=-1"),
+    ("sr", "sr=-12:6:0.25"),
+    ("qr", "qr=1"),
+    ("g", "g=constant"),
+    ("al", "al=-10:40"),
+    ("sde", "sde=-10.8"),
+    ("ss", "ss=0:da%3D18%3B5:da%3D24"),
+    ("st", "st=12"),
+    ("sqr", "sqr=1"),
+    ("sg", "sg=none"),
+    ("ep", "ep=de_dr"),
+    ("e1", "e1=-5:5:0.5"),
+    ("e2", "e2=0:10:2"),
+    ("ef", "ef=2"),
+    ("egc", "egc=0"),
+    ("eqr", "eqr=1"),
+    ("eg", "eg=varying"),
+    ("ck", "ck=preset"),
+    ("cp", "cp=roll.beta"),
+    ("cf", "cf=0.8"),
+    ("cb", "cb=f16"),
+    ("v", "v=envelope"),
+    ("embed", "embed=1"),
+];
+
+#[test]
+fn every_query_key_round_trips() {
+    let keys: Vec<&str> = jumpcalc::workspace::query_keys().collect();
+    let listed: Vec<&str> = EVERY_KEY.iter().map(|k| k.0).collect();
+    assert_eq!(keys, listed, "the key table and this list disagree");
+    let d = Workspace::default();
+    for (k, q) in EVERY_KEY {
+        let w = Workspace::from_query(q).unwrap_or_else(|e| panic!("{q}: {e}"));
+        assert_ne!(w, d, "{k}: {q} gave the default");
+        assert_eq!(w.to_query().unwrap(), *q, "{k}");
+        assert_eq!(Workspace::from_query(&w.to_query().unwrap()).unwrap(), w);
+    }
+    // The example of docs/workspace.md.
+    let w = Workspace::from_query("?ac=f16&de=-2&sr=-12:6:0.25&v=envelope").unwrap();
+    assert_eq!(w.aircraft, AircraftRef::Preset { name: "f16".into() });
+    assert_eq!(
+        (
+            w.sweep.de_deg,
+            w.sweep.from_deg,
+            w.sweep.to_deg,
+            w.sweep.step_deg
+        ),
+        (-2.0, -12.0, 6.0, 0.25)
+    );
+    assert_eq!(w.view.panel, Panel::Envelope);
+    assert_eq!(
+        w.to_query().unwrap(),
+        "ac=f16&de=-2&sr=-12:6:0.25&v=envelope"
+    );
+}
+
 // ---------------------------------------------------------------- round trips
 
 /// Any finite value in [lo, hi], including awkward ones (-0, many digits, tiny).

@@ -300,7 +300,7 @@ fn range_from(v: Option<&Value>, path: &str, d: Range) -> Result<Range> {
 
 /// The workspace of a JSON tree; `format` and `version` are required when
 /// `header` is set (files) and checked when present otherwise (page objects).
-fn from_tree(v: &Value, header: bool) -> Result<Workspace> {
+pub(super) fn from_tree(v: &Value, header: bool) -> Result<Workspace> {
     // The header first: a newer file's new fields deserve "newer", not "unknown".
     let Value::Object(map) = v else {
         return Err(Error::invalid(

@@ -19,11 +19,12 @@
 
 mod aircraft;
 mod json;
+mod percent;
 mod query;
 mod settings;
 
 pub use aircraft::AircraftRef;
-pub use query::QUERY_KEYS;
+pub use query::query_keys;
 pub use settings::{
     CompareKind, CompareSettings, EnvelopeSettings, GravitySetting, Panel, SimSettings,
     SweepSettings, ViewSettings,

@@ -1,209 +1,308 @@
 //! The permalink: the workspace as a URL query string (only what differs
 //! from the defaults), and its reader.
+//!
+//! Both come from one table, [`KEYS`]: each query key with the JSON paths
+//! it stands for and how its value is written. The writer reads those paths
+//! in the workspace's JSON form and leaves out what equals the default
+//! workspace's; the reader turns the values back into a JSON object and hands
+//! it to the file's reader (`json::from_tree`), so a link is checked by
+//! exactly the rules of a file, and an error names the key and the path.
 
+use serde_json::{Map, Value};
+
+use super::json::from_tree;
+use super::percent::{fmt_bool, fmt_num, percent_decode, percent_encode, query_syntax};
 use super::settings::Named;
 use super::{
     shorten, AircraftRef, Workspace, DEFAULT_FILE_NAME, MAX_NUMBER_CHARS, MAX_QUERY_BYTES,
 };
-use crate::envelope::Range;
+use crate::branch::Swept;
+use crate::envelope::ControlPair;
 use crate::{Error, Result};
 
-/// Query keys, in the order `to_query` writes them (docs/workspace.md).
-pub const QUERY_KEYS: &[&str] = &[
-    "ac", "acz", "acn", "sw", "de", "da", "dr", "sr", "qr", "g", "al", "sde", "ss", "st", "sqr",
-    "sg", "ep", "e1", "e2", "ef", "egc", "eqr", "eg", "ck", "cp", "cf", "cb", "v", "embed",
+use super::settings::{CompareKind, GravitySetting, Panel};
+
+/// How a query value is read and written.
+#[derive(Clone, Copy)]
+pub(super) enum Kind {
+    /// A number.
+    Num,
+    /// One number per path, separated by `:` (the form, for messages).
+    Nums(&'static str),
+    /// `0` or `1` (`false`, `true` accepted).
+    Bool,
+    /// Text as it is.
+    Text,
+    /// The name of an enum value, checked here so that the message names the
+    /// key: `Ok` or the list of names.
+    Name(fn(&str) -> std::result::Result<(), String>),
+}
+
+/// One query key.
+pub(super) struct Key {
+    pub key: &'static str,
+    /// The JSON paths of its value(s).
+    pub paths: &'static [&'static str],
+    pub kind: Kind,
+    /// Its value where the default workspace has none (the file name of a
+    /// packed aircraft); elsewhere the default is `Workspace::default()`'s.
+    pub absent: Option<&'static str>,
+}
+
+const fn key(key: &'static str, paths: &'static [&'static str], kind: Kind) -> Key {
+    Key {
+        key,
+        paths,
+        kind,
+        absent: None,
+    }
+}
+
+fn name_of<T: Named>(s: &str) -> std::result::Result<(), String> {
+    match T::from_name(s) {
+        Some(_) => Ok(()),
+        None => Err(T::names()),
+    }
+}
+
+const RANGE: Kind = Kind::Nums("FROM:TO:STEP");
+const GRAVITY: Kind = Kind::Name(name_of::<GravitySetting>);
+
+/// Every query key, in the order `to_query` writes them (docs/workspace.md).
+pub(super) const KEYS: &[Key] = &[
+    key("ac", &["aircraft.name"], Kind::Text),
+    key("acz", &["aircraft.data"], Kind::Text),
+    Key {
+        absent: Some(DEFAULT_FILE_NAME),
+        ..key("acn", &["aircraft.file_name"], Kind::Text)
+    },
+    key("sw", &["sweep.swept"], Kind::Name(name_of::<Swept>)),
+    key("de", &["sweep.de_deg"], Kind::Num),
+    key("da", &["sweep.da_deg"], Kind::Num),
+    key("dr", &["sweep.dr_deg"], Kind::Num),
+    key(
+        "sr",
+        &["sweep.from_deg", "sweep.to_deg", "sweep.step_deg"],
+        RANGE,
+    ),
+    key("qr", &["sweep.qr_term"], Kind::Bool),
+    key("g", &["sweep.gravity"], GRAVITY),
+    key(
+        "al",
+        &["sweep.alpha_min_deg", "sweep.alpha_max_deg"],
+        Kind::Nums("MIN:MAX"),
+    ),
+    key("sde", &["sim.de_deg"], Kind::Num),
+    key("ss", &["sim.schedule"], Kind::Text),
+    key("st", &["sim.t_end_s"], Kind::Num),
+    key("sqr", &["sim.qr_term"], Kind::Bool),
+    key("sg", &["sim.gravity"], GRAVITY),
+    key("ep", &["envelope.pair"], Kind::Name(name_of::<ControlPair>)),
+    key(
+        "e1",
+        &[
+            "envelope.c1.from_deg",
+            "envelope.c1.to_deg",
+            "envelope.c1.step_deg",
+        ],
+        RANGE,
+    ),
+    key(
+        "e2",
+        &[
+            "envelope.c2.from_deg",
+            "envelope.c2.to_deg",
+            "envelope.c2.step_deg",
+        ],
+        RANGE,
+    ),
+    key("ef", &["envelope.fixed_deg"], Kind::Num),
+    key("egc", &["envelope.grid_counts"], Kind::Bool),
+    key("eqr", &["envelope.qr_term"], Kind::Bool),
+    key("eg", &["envelope.gravity"], GRAVITY),
+    key("ck", &["compare.kind"], Kind::Name(name_of::<CompareKind>)),
+    key("cp", &["compare.parameter"], Kind::Text),
+    key("cf", &["compare.factor"], Kind::Num),
+    key("cb", &["compare.preset"], Kind::Text),
+    key("v", &["view.panel"], Kind::Name(name_of::<Panel>)),
+    key("embed", &["view.embed"], Kind::Bool),
 ];
 
-/// The query key of a JSON path (for messages).
-pub(super) fn query_key_of(path: &str) -> Option<&'static str> {
-    const MAP: &[(&str, &str)] = &[
-        ("aircraft.name", "ac"),
-        ("aircraft.data", "acz"),
-        ("aircraft.file_name", "acn"),
-        ("sweep.swept", "sw"),
-        ("sweep.de_deg", "de"),
-        ("sweep.da_deg", "da"),
-        ("sweep.dr_deg", "dr"),
-        ("sweep.from_deg", "sr"),
-        ("sweep.to_deg", "sr"),
-        ("sweep.step_deg", "sr"),
-        ("sweep.qr_term", "qr"),
-        ("sweep.gravity", "g"),
-        ("sweep.alpha_min_deg", "al"),
-        ("sweep.alpha_max_deg", "al"),
-        ("sim.de_deg", "sde"),
-        ("sim.schedule", "ss"),
-        ("sim.t_end_s", "st"),
-        ("sim.qr_term", "sqr"),
-        ("sim.gravity", "sg"),
-        ("envelope.pair", "ep"),
-        ("envelope.c1", "e1"),
-        ("envelope.c2", "e2"),
-        ("envelope.fixed_deg", "ef"),
-        ("envelope.grid_counts", "egc"),
-        ("envelope.qr_term", "eqr"),
-        ("envelope.gravity", "eg"),
-        ("compare.kind", "ck"),
-        ("compare.parameter", "cp"),
-        ("compare.factor", "cf"),
-        ("compare.preset", "cb"),
-    ];
-    MAP.iter()
-        .find(|(p, _)| path == *p || path.strip_prefix(p).is_some_and(|r| r.starts_with('.')))
-        .map(|(_, k)| *k)
+/// The query keys, in the order `to_query` writes them.
+pub fn query_keys() -> impl Iterator<Item = &'static str> {
+    KEYS.iter().map(|k| k.key)
 }
 
-fn query_syntax(column: usize, message: String) -> Error {
-    Error::Syntax {
-        format: "query",
-        // One line; the column is the byte offset + 1.
-        line: 1,
-        column,
-        message,
-    }
+/// The query key of a JSON path (for messages): the key whose path is the
+/// field, lies under it (`envelope.c2` for e2) or above it.
+pub(super) fn query_key_of(field: &str) -> Option<&'static str> {
+    let under = |a: &str, b: &str| a.strip_prefix(b).is_some_and(|r| r.starts_with('.'));
+    KEYS.iter()
+        .find(|k| {
+            k.paths
+                .iter()
+                .any(|p| *p == field || under(field, p) || under(p, field))
+        })
+        .map(|k| k.key)
 }
 
-fn hex(b: u8) -> Option<u8> {
-    match b {
-        b'0'..=b'9' => Some(b - b'0'),
-        b'a'..=b'f' => Some(b - b'a' + 10),
-        b'A'..=b'F' => Some(b - b'A' + 10),
-        _ => None,
-    }
+fn pointer(path: &str) -> String {
+    format!("/{}", path.replace('.', "/"))
 }
 
-/// Percent-decode one key or value (`+` is a space, as in HTML forms);
-/// `at` is its 0-based byte offset in the query, for messages.
-fn percent_decode(s: &str, at: usize) -> Result<String> {
-    let b = s.as_bytes();
-    let mut out = Vec::with_capacity(b.len());
-    let mut i = 0;
-    while i < b.len() {
-        match b[i] {
-            b'%' => {
-                let pair = b
-                    .get(i + 1)
-                    .copied()
-                    .and_then(hex)
-                    .zip(b.get(i + 2).copied().and_then(hex));
-                let Some((h, l)) = pair else {
-                    return Err(query_syntax(
-                        at + i + 1,
-                        format!(
-                            "`%` must be followed by two hex digits, found `{}`",
-                            s.get(i..(i + 3).min(b.len())).unwrap_or("%")
-                        ),
-                    ));
-                };
-                out.push(h * 16 + l);
-                i += 3;
-            }
-            b'+' => {
-                out.push(b' ');
-                i += 1;
-            }
-            c => {
-                out.push(c);
-                i += 1;
-            }
+/// Put `v` at the dotted `path` of the object `root`, making the objects on the way.
+fn insert(root: &mut Map<String, Value>, path: &str, v: Value) {
+    let mut names = path.split('.').peekable();
+    let mut at = root;
+    while let Some(n) = names.next() {
+        if names.peek().is_none() {
+            at.insert(n.to_string(), v);
+            return;
         }
-    }
-    String::from_utf8(out).map_err(|_| {
-        query_syntax(
-            at + 1,
-            format!("`{}` does not decode to UTF-8 text", shorten(s)),
-        )
-    })
-}
-
-/// Keep unreserved characters and the separators the page's values use;
-/// everything else becomes %XX.
-fn percent_encode(s: &str) -> String {
-    let mut out = String::with_capacity(s.len());
-    for b in s.bytes() {
-        if b.is_ascii_alphanumeric() || b"-._~:@,".contains(&b) {
-            out.push(b as char);
-        } else {
-            out.push_str(&format!("%{b:02X}"));
+        let next = at
+            .entry(n.to_string())
+            .or_insert_with(|| Value::Object(Map::new()));
+        match next {
+            Value::Object(m) => at = m,
+            _ => return, // not reached: every path of KEYS ends in a leaf
         }
-    }
-    out
-}
-
-/// Shortest text that parses back to exactly `v` (no 300-digit decimals).
-pub(super) fn fmt_num(v: f64) -> String {
-    let s = format!("{v}");
-    if s.len() <= 24 {
-        s
-    } else {
-        format!("{v:e}")
-    }
-}
-
-fn fmt_bool(b: bool) -> &'static str {
-    if b {
-        "1"
-    } else {
-        "0"
     }
 }
 
 /// A query value, decoded, with its key for messages.
 struct QVal<'a> {
-    key: &'static str,
+    key: &'static Key,
     text: &'a str,
 }
 
 impl QVal<'_> {
     fn bad(&self, reason: String) -> Error {
-        Error::invalid(self.key, None, reason)
+        Error::invalid(self.key.key, None, reason)
     }
 
-    fn num_of(&self, s: &str) -> Result<f64> {
+    fn num_of(&self, s: &str, path: &str) -> Result<Value> {
         if s.chars().count() > MAX_NUMBER_CHARS {
             return Err(self.bad(format!(
                 "`{}` is longer than {MAX_NUMBER_CHARS} characters",
                 shorten(s)
             )));
         }
-        s.trim()
+        let v = s
+            .trim()
             .parse::<f64>()
-            .map_err(|_| self.bad(format!("`{}` is not a number", shorten(s))))
+            .map_err(|_| self.bad(format!("`{}` is not a number", shorten(s))))?;
+        // JSON has no NaN or infinity: refused here, named like the file's errors.
+        serde_json::Number::from_f64(v)
+            .map(Value::Number)
+            .ok_or_else(|| {
+                Error::invalid(
+                    format!("{} ({path})", self.key.key),
+                    Some(v),
+                    "must be finite",
+                )
+            })
     }
 
-    fn num(&self) -> Result<f64> {
-        self.num_of(self.text)
-    }
-
-    /// `n` numbers separated by `:`.
-    fn nums<const N: usize>(&self, form: &str) -> Result<[f64; N]> {
-        let parts: Vec<&str> = self.text.splitn(N + 1, ':').collect();
-        if parts.len() != N {
-            return Err(self.bad(format!("`{}` is not {form}", shorten(self.text))));
-        }
-        let mut out = [0.0; N];
-        for (o, p) in out.iter_mut().zip(parts) {
-            *o = self.num_of(p)?;
-        }
-        Ok(out)
-    }
-
-    fn boolean(&self) -> Result<bool> {
-        match self.text {
-            "1" | "true" => Ok(true),
-            "0" | "false" => Ok(false),
-            other => Err(self.bad(format!("`{}` is not 0 or 1", shorten(other)))),
-        }
-    }
-
-    fn named<T: Named>(&self) -> Result<T> {
-        T::from_name(self.text).ok_or_else(|| {
-            self.bad(format!(
-                "`{}` is not one of: {}",
-                shorten(self.text),
-                T::names()
-            ))
+    /// The value(s) of the key, one per path.
+    fn values(&self) -> Result<Vec<Value>> {
+        let paths = self.key.paths;
+        Ok(match self.key.kind {
+            Kind::Num => vec![self.num_of(self.text, paths[0])?],
+            Kind::Nums(form) => {
+                let parts: Vec<&str> = self.text.splitn(paths.len() + 1, ':').collect();
+                if parts.len() != paths.len() {
+                    return Err(self.bad(format!("`{}` is not {form}", shorten(self.text))));
+                }
+                let mut out = Vec::with_capacity(parts.len());
+                for (p, path) in parts.into_iter().zip(paths) {
+                    out.push(self.num_of(p, path)?);
+                }
+                out
+            }
+            Kind::Bool => match self.text {
+                "1" | "true" => vec![Value::Bool(true)],
+                "0" | "false" => vec![Value::Bool(false)],
+                other => return Err(self.bad(format!("`{}` is not 0 or 1", shorten(other)))),
+            },
+            Kind::Text => vec![Value::from(self.text)],
+            Kind::Name(check) => {
+                check(self.text).map_err(|names| {
+                    self.bad(format!("`{}` is not one of: {names}", shorten(self.text)))
+                })?;
+                vec![Value::from(self.text)]
+            }
         })
+    }
+}
+
+/// The decoded value of every key given (indexed like [`KEYS`]); unknown and
+/// repeated keys are errors.
+fn split(q: &str, base: usize) -> Result<Vec<Option<String>>> {
+    let mut vals: Vec<Option<String>> = vec![None; KEYS.len()];
+    let mut at = base;
+    for part in q.split('&') {
+        let start = at;
+        at += part.len() + 1;
+        if part.is_empty() {
+            continue;
+        }
+        let Some((k, v)) = part.split_once('=') else {
+            return Err(query_syntax(
+                start + 1,
+                format!("`{}`: expected KEY=VALUE", shorten(part)),
+            ));
+        };
+        let key = percent_decode(k, start)?;
+        let Some(i) = KEYS.iter().position(|n| n.key == key) else {
+            return Err(Error::UnknownField {
+                field: shorten(&key),
+                expected: query_keys().collect::<Vec<_>>().join(", "),
+            });
+        };
+        let value = percent_decode(v, start + k.len() + 1)?;
+        if vals[i].is_some() {
+            return Err(Error::invalid(KEYS[i].key, None, "given more than once"));
+        }
+        vals[i] = Some(value);
+    }
+    Ok(vals)
+}
+
+/// The `kind` of the aircraft object the aircraft keys make, if any.
+fn aircraft_kind(given: impl Fn(&str) -> bool) -> Result<Option<&'static str>> {
+    match (given("ac"), given("acz"), given("acn")) {
+        (true, true, _) => Err(Error::option(
+            "ac, acz",
+            "give a preset name (ac) or a packed aircraft (acz), not both",
+        )),
+        (_, false, true) => Err(Error::option(
+            "acn",
+            "a file name needs a packed aircraft (acz)",
+        )),
+        (true, false, false) => Ok(Some("preset")),
+        (false, true, _) => Ok(Some("packed")),
+        (false, false, false) => Ok(None),
+    }
+}
+
+/// A validation error of the file's reader, with the query key named too.
+fn name_the_key(e: Error) -> Error {
+    match e {
+        Error::InvalidValue {
+            field,
+            row,
+            value,
+            reason,
+        } => Error::InvalidValue {
+            field: match query_key_of(&field) {
+                Some(k) => format!("{k} ({field})"),
+                None => field,
+            },
+            row,
+            value,
+            reason,
+        },
+        other => other,
     }
 }
 
@@ -223,169 +322,24 @@ impl Workspace {
             Some(rest) => (rest, 1),
             None => (query, 0),
         };
-        let mut vals: Vec<Option<String>> = vec![None; QUERY_KEYS.len()];
-        let mut at = base;
-        for part in q.split('&') {
-            let start = at;
-            at += part.len() + 1;
-            if part.is_empty() {
-                continue;
+        let vals = split(q, base)?;
+        let mut root = Map::new();
+        for (key, text) in KEYS.iter().zip(&vals) {
+            let Some(text) = text else { continue };
+            let values = QVal { key, text }.values()?;
+            for (path, v) in key.paths.iter().zip(values) {
+                insert(&mut root, path, v);
             }
-            let Some((k, v)) = part.split_once('=') else {
-                return Err(query_syntax(
-                    start + 1,
-                    format!("`{}`: expected KEY=VALUE", shorten(part)),
-                ));
-            };
-            let key = percent_decode(k, start)?;
-            let Some(i) = QUERY_KEYS.iter().position(|n| *n == key) else {
-                return Err(Error::UnknownField {
-                    field: shorten(&key),
-                    expected: QUERY_KEYS.join(", "),
-                });
-            };
-            let value = percent_decode(v, start + k.len() + 1)?;
-            let slot = &mut vals[i];
-            if slot.is_some() {
-                return Err(Error::invalid(QUERY_KEYS[i], None, "given more than once"));
-            }
-            *slot = Some(value);
         }
-        let get = |key: &'static str| -> Option<QVal> {
-            let i = QUERY_KEYS.iter().position(|n| *n == key)?;
-            vals[i].as_deref().map(|text| QVal { key, text })
+        let given = |k: &str| {
+            KEYS.iter()
+                .zip(&vals)
+                .any(|(n, v)| n.key == k && v.is_some())
         };
-
-        let mut w = Workspace::default();
-        match (get("ac"), get("acz"), get("acn")) {
-            (Some(_), Some(_), _) => {
-                return Err(Error::option(
-                    "ac, acz",
-                    "give a preset name (ac) or a packed aircraft (acz), not both",
-                ))
-            }
-            (_, None, Some(_)) => {
-                return Err(Error::option(
-                    "acn",
-                    "a file name needs a packed aircraft (acz)",
-                ))
-            }
-            (Some(a), None, None) => {
-                w.aircraft = AircraftRef::Preset {
-                    name: a.text.to_string(),
-                }
-            }
-            (None, Some(z), n) => {
-                w.aircraft = AircraftRef::Packed {
-                    data: z.text.to_string(),
-                    file_name: n.map(|n| n.text).unwrap_or(DEFAULT_FILE_NAME).to_string(),
-                }
-            }
-            (None, None, None) => {}
+        if let Some(kind) = aircraft_kind(given)? {
+            insert(&mut root, "aircraft.kind", Value::from(kind));
         }
-        let s = &mut w.sweep;
-        if let Some(v) = get("sw") {
-            s.swept = v.named()?;
-        }
-        if let Some(v) = get("de") {
-            s.de_deg = v.num()?;
-        }
-        if let Some(v) = get("da") {
-            s.da_deg = v.num()?;
-        }
-        if let Some(v) = get("dr") {
-            s.dr_deg = v.num()?;
-        }
-        if let Some(v) = get("sr") {
-            [s.from_deg, s.to_deg, s.step_deg] = v.nums("FROM:TO:STEP")?;
-        }
-        if let Some(v) = get("qr") {
-            s.qr_term = v.boolean()?;
-        }
-        if let Some(v) = get("g") {
-            s.gravity = v.named()?;
-        }
-        if let Some(v) = get("al") {
-            [s.alpha_min_deg, s.alpha_max_deg] = v.nums("MIN:MAX")?;
-        }
-        let s = &mut w.sim;
-        if let Some(v) = get("sde") {
-            s.de_deg = v.num()?;
-        }
-        if let Some(v) = get("ss") {
-            s.schedule = v.text.to_string();
-        }
-        if let Some(v) = get("st") {
-            s.t_end_s = v.num()?;
-        }
-        if let Some(v) = get("sqr") {
-            s.qr_term = v.boolean()?;
-        }
-        if let Some(v) = get("sg") {
-            s.gravity = v.named()?;
-        }
-        let e = &mut w.envelope;
-        if let Some(v) = get("ep") {
-            e.pair = v.named()?;
-        }
-        if let Some(v) = get("e1") {
-            let [a, b, h] = v.nums("FROM:TO:STEP")?;
-            e.c1 = Range::new(a, b, h);
-        }
-        if let Some(v) = get("e2") {
-            let [a, b, h] = v.nums("FROM:TO:STEP")?;
-            e.c2 = Range::new(a, b, h);
-        }
-        if let Some(v) = get("ef") {
-            e.fixed_deg = v.num()?;
-        }
-        if let Some(v) = get("egc") {
-            e.grid_counts = v.boolean()?;
-        }
-        if let Some(v) = get("eqr") {
-            e.qr_term = v.boolean()?;
-        }
-        if let Some(v) = get("eg") {
-            e.gravity = v.named()?;
-        }
-        let c = &mut w.compare;
-        if let Some(v) = get("ck") {
-            c.kind = v.named()?;
-        }
-        if let Some(v) = get("cp") {
-            c.parameter = v.text.to_string();
-        }
-        if let Some(v) = get("cf") {
-            c.factor = v.num()?;
-        }
-        if let Some(v) = get("cb") {
-            c.preset = v.text.to_string();
-        }
-        if let Some(v) = get("v") {
-            w.view.panel = v.named()?;
-        }
-        if let Some(v) = get("embed") {
-            w.view.embed = v.boolean()?;
-        }
-        w.validate().map_err(|e| match e {
-            // Name the query key as well as the field.
-            Error::InvalidValue {
-                field,
-                row,
-                value,
-                reason,
-            } => Error::InvalidValue {
-                field: match query_key_of(&field) {
-                    Some(k) => format!("{k} ({field})"),
-                    None => field,
-                },
-                row,
-                value,
-                reason,
-            },
-            other => other,
-        })?;
-        Ok(w)
+        from_tree(&Value::Object(root), false).map_err(name_the_key)
     }
 
     /// The permalink query (without `?`): only the settings that differ from
@@ -393,131 +347,53 @@ impl Workspace {
     /// An inline aircraft has to be packed by the page first
     /// ([`AircraftRef::Packed`]): that is an error here.
     pub fn to_query(&self) -> Result<String> {
-        let mut kv: Vec<(&str, String)> = Vec::new();
-        let d = Workspace::default();
-        match &self.aircraft {
-            AircraftRef::Preset { name } => {
-                if self.aircraft != d.aircraft {
-                    kv.push(("ac", name.clone()));
-                }
-            }
-            AircraftRef::Packed { data, file_name } => {
-                kv.push(("acz", data.clone()));
-                if file_name != DEFAULT_FILE_NAME {
-                    kv.push(("acn", file_name.clone()));
-                }
-            }
-            AircraftRef::Inline { .. } | AircraftRef::Csv { .. } => {
-                return Err(Error::option(
-                    "aircraft",
-                    "an inline aircraft goes into a permalink packed (deflate-raw, base64url: AircraftRef::Packed)",
-                ))
-            }
-        }
-        let (s, ds) = (&self.sweep, &d.sweep);
-        if s.swept != ds.swept {
-            kv.push(("sw", s.swept.name().into()));
-        }
-        for (k, v, dv) in [
-            ("de", s.de_deg, ds.de_deg),
-            ("da", s.da_deg, ds.da_deg),
-            ("dr", s.dr_deg, ds.dr_deg),
-        ] {
-            if v != dv {
-                kv.push((k, fmt_num(v)));
-            }
-        }
-        if (s.from_deg, s.to_deg, s.step_deg) != (ds.from_deg, ds.to_deg, ds.step_deg) {
-            kv.push((
-                "sr",
-                format!(
-                    "{}:{}:{}",
-                    fmt_num(s.from_deg),
-                    fmt_num(s.to_deg),
-                    fmt_num(s.step_deg)
-                ),
+        if matches!(
+            self.aircraft,
+            AircraftRef::Inline { .. } | AircraftRef::Csv { .. }
+        ) {
+            return Err(Error::option(
+                "aircraft",
+                "an inline aircraft goes into a permalink packed (deflate-raw, base64url: AircraftRef::Packed)",
             ));
         }
-        if s.qr_term != ds.qr_term {
-            kv.push(("qr", fmt_bool(s.qr_term).into()));
-        }
-        if s.gravity != ds.gravity {
-            kv.push(("g", s.gravity.name().into()));
-        }
-        if (s.alpha_min_deg, s.alpha_max_deg) != (ds.alpha_min_deg, ds.alpha_max_deg) {
-            kv.push((
-                "al",
-                format!("{}:{}", fmt_num(s.alpha_min_deg), fmt_num(s.alpha_max_deg)),
-            ));
-        }
-        let (s, ds) = (&self.sim, &d.sim);
-        if s.de_deg != ds.de_deg {
-            kv.push(("sde", fmt_num(s.de_deg)));
-        }
-        if s.schedule != ds.schedule {
-            kv.push(("ss", s.schedule.clone()));
-        }
-        if s.t_end_s != ds.t_end_s {
-            kv.push(("st", fmt_num(s.t_end_s)));
-        }
-        if s.qr_term != ds.qr_term {
-            kv.push(("sqr", fmt_bool(s.qr_term).into()));
-        }
-        if s.gravity != ds.gravity {
-            kv.push(("sg", s.gravity.name().into()));
-        }
-        let (e, de) = (&self.envelope, &d.envelope);
-        if e.pair != de.pair {
-            kv.push(("ep", e.pair.name().into()));
-        }
-        for (k, r, dr) in [("e1", e.c1, de.c1), ("e2", e.c2, de.c2)] {
-            if r != dr {
-                kv.push((
-                    k,
-                    format!(
-                        "{}:{}:{}",
-                        fmt_num(r.from_deg),
-                        fmt_num(r.to_deg),
-                        fmt_num(r.step_deg)
-                    ),
-                ));
+        let (w, d) = (tree(self)?, tree(&Workspace::default())?);
+        let mut kv: Vec<String> = Vec::new();
+        for k in KEYS {
+            let at = |t: &Value| -> Vec<Value> {
+                k.paths
+                    .iter()
+                    .filter_map(|p| t.pointer(&pointer(p)).cloned())
+                    .collect()
+            };
+            let (mine, default) = (at(&w), at(&d));
+            if mine.len() != k.paths.len() {
+                continue; // not in this workspace (the other kind of aircraft)
+            }
+            let text = write(&mine);
+            let changed = if default.len() == mine.len() {
+                mine != default
+            } else {
+                k.absent != Some(text.as_str())
+            };
+            if changed {
+                kv.push(format!("{}={}", k.key, percent_encode(&text)));
             }
         }
-        if e.fixed_deg != de.fixed_deg {
-            kv.push(("ef", fmt_num(e.fixed_deg)));
-        }
-        if e.grid_counts != de.grid_counts {
-            kv.push(("egc", fmt_bool(e.grid_counts).into()));
-        }
-        if e.qr_term != de.qr_term {
-            kv.push(("eqr", fmt_bool(e.qr_term).into()));
-        }
-        if e.gravity != de.gravity {
-            kv.push(("eg", e.gravity.name().into()));
-        }
-        let (c, dc) = (&self.compare, &d.compare);
-        if c.kind != dc.kind {
-            kv.push(("ck", c.kind.name().into()));
-        }
-        if c.parameter != dc.parameter {
-            kv.push(("cp", c.parameter.clone()));
-        }
-        if c.factor != dc.factor {
-            kv.push(("cf", fmt_num(c.factor)));
-        }
-        if c.preset != dc.preset {
-            kv.push(("cb", c.preset.clone()));
-        }
-        if self.view.panel != d.view.panel {
-            kv.push(("v", self.view.panel.name().into()));
-        }
-        if self.view.embed != d.view.embed {
-            kv.push(("embed", fmt_bool(self.view.embed).into()));
-        }
-        Ok(kv
-            .iter()
-            .map(|(k, v)| format!("{k}={}", percent_encode(v)))
-            .collect::<Vec<_>>()
-            .join("&"))
+        Ok(kv.join("&"))
     }
+}
+
+/// The workspace's JSON form (the file's object).
+fn tree(w: &Workspace) -> Result<Value> {
+    serde_json::to_value(w).map_err(|e| Error::option("workspace", e.to_string()))
+}
+
+/// The query text of the value(s) at a key's paths.
+fn write(vals: &[Value]) -> String {
+    let one = |v: &Value| match v {
+        Value::Bool(b) => fmt_bool(*b).to_string(),
+        Value::String(s) => s.clone(),
+        v => v.as_f64().map(fmt_num).unwrap_or_default(),
+    };
+    vals.iter().map(one).collect::<Vec<_>>().join(":")
 }

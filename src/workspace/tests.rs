@@ -5,7 +5,8 @@ use serde::Serialize;
 use serde_json::Value;
 
 use super::json::{ENVELOPE_KEYS, SIM_KEYS, SWEEP_KEYS};
-use super::query::{fmt_num, query_key_of};
+use super::percent::fmt_num;
+use super::query::{query_key_of, query_keys};
 use super::settings::Named;
 use super::*;
 use crate::branch::Swept;
@@ -60,7 +61,7 @@ fn every_path_has_a_query_key() {
         for k in keys {
             let p = format!("{section}.{k}");
             let q = query_key_of(&p).unwrap_or_else(|| panic!("{p}"));
-            assert!(QUERY_KEYS.contains(&q), "{q}");
+            assert!(query_keys().any(|k| k == q), "{q}");
         }
     }
     assert_eq!(query_key_of("envelope.c1.step_deg"), Some("e1"));

@@ -69,13 +69,6 @@ pub struct ViewSettings {
 /// Enums spelled the same way in JSON and in the query.
 pub(crate) trait Named: Sized + Copy + PartialEq + 'static {
     const ALL: &'static [(&'static str, Self)];
-    fn name(self) -> &'static str {
-        Self::ALL
-            .iter()
-            .find(|(_, v)| *v == self)
-            .map(|(n, _)| *n)
-            .unwrap_or("?")
-    }
     fn from_name(s: &str) -> Option<Self> {
         Self::ALL.iter().find(|(n, _)| *n == s).map(|(_, v)| *v)
     }

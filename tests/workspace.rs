@@ -43,6 +43,7 @@ fn good_files_load() {
     assert_eq!(every.aircraft, AircraftRef::Preset { name: "f16".into() });
     assert_eq!(every.sweep.swept, Swept::Elevator);
     assert_eq!(every.sweep.gravity, GravitySetting::None);
+    assert!(every.sweep.cycles);
     assert_eq!(every.sim.schedule, "0:da=18;5:da=24");
     assert_eq!(every.envelope.pair, ControlPair::DaDr);
     assert_eq!(every.envelope.c2, Range::new(-10.0, 10.0, 1.0));
@@ -555,6 +556,7 @@ const EVERY_KEY: &[(&str, &str)] = &[
     ("qr", "qr=1"),
     ("g", "g=constant"),
     ("al", "al=-10:40"),
+    ("cy", "cy=1"),
     ("sde", "sde=-10.8"),
     ("ss", "ss=0:da%3D18%3B5:da%3D24"),
     ("st", "st=12"),
@@ -704,6 +706,7 @@ fn workspace() -> impl Strategy<Value = Workspace> {
                 gravity: g,
                 alpha_min_deg: lo,
                 alpha_max_deg: (lo + t * (90.0 - lo)).max(lo + 1e-9).min(90.0),
+                cycles: qr ^ (g == GravitySetting::Varying),
             }
         });
     let sim = (
@@ -828,4 +831,27 @@ proptest! {
             prop_assert!(q.starts_with("de=") && !q.contains('&'), "{}", q);
         }
     }
+}
+
+/// A file written by the page before the limit-cycles switch (byte for byte
+/// `to_json()` of that build, every section present) still loads, to the
+/// same state with the switch off.
+#[test]
+fn a_file_saved_by_the_earlier_page_still_loads() {
+    let w = Workspace::from_json(&read("good/saved-v1.json")).unwrap();
+    let mut want = Workspace::from_json(&read("good/everything.json")).unwrap();
+    want.compare.kind = jumpcalc::workspace::CompareKind::Preset;
+    want.compare.parameter = "roll.beta".into();
+    want.compare.factor = 0.8;
+    want.sweep.cycles = false;
+    assert_eq!(w, want);
+    assert!(!w.sweep.cycles);
+    assert_eq!(w.sweep.alpha_max_deg, 45.0);
+    assert_eq!(w.envelope.fixed_deg, -2.0);
+    // Written again, it differs only by the new field.
+    let again = w.to_json();
+    assert_eq!(
+        again.replace(",\n    \"cycles\": false", "") + "\n",
+        read("good/saved-v1.json")
+    );
 }

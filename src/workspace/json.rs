@@ -216,6 +216,7 @@ pub(super) const SWEEP_KEYS: &[&str] = &[
     "gravity",
     "alpha_min_deg",
     "alpha_max_deg",
+    "cycles",
 ];
 pub(super) const SIM_KEYS: &[&str] = &["de_deg", "schedule", "t_end_s", "qr_term", "gravity"];
 pub(super) const ENVELOPE_KEYS: &[&str] = &[
@@ -370,6 +371,7 @@ pub(super) fn from_tree(v: &Value, header: bool) -> Result<Workspace> {
                 gravity: o.named("gravity", d.gravity)?,
                 alpha_min_deg: o.num("alpha_min_deg", d.alpha_min_deg)?,
                 alpha_max_deg: o.num("alpha_max_deg", d.alpha_max_deg)?,
+                cycles: o.boolean("cycles", d.cycles)?,
             }
         }
     };

@@ -92,6 +92,7 @@ pub(super) const KEYS: &[Key] = &[
         &["sweep.alpha_min_deg", "sweep.alpha_max_deg"],
         Kind::Nums("MIN:MAX"),
     ),
+    key("cy", &["sweep.cycles"], Kind::Bool),
     key("sde", &["sim.de_deg"], Kind::Num),
     key("ss", &["sim.schedule"], Kind::Text),
     key("st", &["sim.t_end_s"], Kind::Num),

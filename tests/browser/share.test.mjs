@@ -140,6 +140,24 @@ test("permalink of a file aircraft (packed) and embed mode for iframes", async (
   await page.close();
 });
 
+test("permalink with the limit-cycles switch on: the box is ticked and the diagram has the families", async () => {
+  // tests/browser/cycles.test.mjs's case: paper fighter, de = -6 deg, qr term kept, a Hopf point near da = 25 deg
+  const { page, problems } = await open("#de=-6&qr=1&cy=1");
+  await page.waitForFunction(() => Number(document.body.dataset.cycles) >= 1, null, { timeout: 120000 });
+  assert.equal(await page.isChecked("#sw-cycles"), true);
+  assert.equal(await page.isChecked("#sw-qr"), true);
+  assert.equal(await page.inputValue("#sw-de"), "-6");
+  assert.equal(await page.isVisible("#branch-cycles"), true);
+  assert.match(await page.textContent("#branch-cycles"), /Limit cycles from the Hopf point on curve \d+/);
+  // Switching it off takes it out of the link (cy is left out at its default).
+  await page.uncheck("#sw-cycles");
+  await page.waitForFunction(() => !/(^#|&)cy=/.test(location.hash) && /de=-6/.test(location.hash), null, { timeout: 120000 });
+  await page.check("#sw-cycles");
+  await page.waitForFunction(() => /(^#|&)cy=1(&|$)/.test(location.hash), null, { timeout: 120000 });
+  assertClean(problems);
+  await page.close();
+});
+
 test("a map permalink computes the map; bad links and bad workspace files change nothing", async () => {
   // a hand-made link may use the query instead of the fragment
   const { page, problems } = await open("?ep=da_de&e1=0:30:3&e2=-12:6:3&v=envelope");

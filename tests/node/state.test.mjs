@@ -22,17 +22,29 @@ test("workspace: a saved file and a permalink round-trip through the binding", a
   assert.equal(jc.workspaceToQuery(d), "", "defaults make an empty query");
   assert.deepEqual(d.aircraft, { kind: "preset", name: "paper-fighter" });
   assert.equal(d.sweep.de_deg, 4);
+  assert.equal(d.sweep.cycles, false, "the limit-cycles switch is off by default");
+  assert.equal(every.sweep.cycles, true);
+  assert.match(q, /(^|&)cy=1(&|$)/);
   // a partial object from the page takes the defaults
   const p = jc.workspaceFromQuery(jc.workspaceToQuery({ sweep: { de_deg: -2.8 }, view: { panel: "cases", embed: true } }));
   assert.equal(p.sweep.de_deg, -2.8);
   assert.equal(p.view.panel, "cases");
   assert.equal(p.view.embed, true);
+  // the limit-cycles switch: its own short key, and a file saved before it existed loads with it off
+  assert.equal(jc.workspaceToQuery({ sweep: { cycles: true } }), "cy=1");
+  assert.equal(jc.workspaceFromQuery("cy=1").sweep.cycles, true);
+  assert.equal(jc.workspaceFromQuery("cy=0").sweep.cycles, false);
+  const old = jc.workspaceFromJson(await repoText("tests/fixtures/workspace/good/saved-v1.json"));
+  assert.equal(old.sweep.cycles, false);
+  assert.equal(old.sweep.alpha_max_deg, 45);
 });
 
 test("workspace: hostile input is refused with the field named", async () => {
   throwsKind(() => jc.workspaceFromQuery("de=1e999"), "InvalidValue");
   throwsKind(() => jc.workspaceFromQuery("de=NaN"), "InvalidValue");
   throwsKind(() => jc.workspaceFromQuery("zz=1"), "UnknownField");
+  throwsKind(() => jc.workspaceFromQuery("cy=yes"), "InvalidValue");
+  throwsKind(() => jc.workspaceToJson({ sweep: { cycles: "on" } }), "InvalidValue");
   throwsKind(() => jc.workspaceFromQuery("ac=no-such-plane"), "InvalidValue");
   throwsKind(() => jc.workspaceFromQuery("ss=5:da%3D10;2:da%3D5"), "InvalidValue");
   throwsKind(() => jc.workspaceFromQuery("de=%zz"), "SyntaxError");

@@ -9,6 +9,7 @@
 import { $, el, setStatus, errorParts, download, slug } from "./dom.js";
 import { jc } from "./wasm.js";
 import { MAX_FILE_BYTES } from "./aircraft.js";
+import { cyclesOn } from "./cycles.js";
 
 /** Largest packed aircraft a link carries (src/workspace.rs MAX_PACKED_CHARS). */
 const MAX_PACKED_CHARS = 65536;
@@ -115,7 +116,7 @@ export class Workspace {
     const m = this.app.map.settings();
     return finite({
       aircraft,
-      sweep: b,
+      sweep: { ...b, cycles: cyclesOn() }, // the branch diagram's "limit cycles" switch
       sim: { de_deg: h.de_deg, schedule: h.schedule, t_end_s: h.t_end_s, qr_term: h.qr_term, gravity: h.gravity },
       envelope: { pair: m.pair, c1: finite(m.c1), c2: finite(m.c2), fixed_deg: m.fixed_deg, grid_counts: m.grid_counts, qr_term: b.qr_term, gravity: b.gravity },
       compare: this.app.compare.settings(),
@@ -244,6 +245,7 @@ export class Workspace {
     if (!(await app.load(src, what, { run: false }))) return false;
     $("preset").value = src.preset || "";
     app.branch.applySettings(w.sweep);
+    $("sw-cycles").checked = w.sweep.cycles === true; // runViews then draws the diagram with (or without) them
     app.history.applySettings(w.sim); // the same fields (units in their names)
     app.map.applySettings(w.envelope);
     app.compare.applySettings(w.compare);

@@ -26,6 +26,9 @@ pub struct SweepSettings {
     /// PSS search range of alpha.
     pub alpha_min_deg: f64,
     pub alpha_max_deg: f64,
+    /// The "limit cycles" switch of the branch diagram: also continue the
+    /// orbit families from its Hopf points (docs/cycles.md).
+    pub cycles: bool,
 }
 
 impl Default for SweepSettings {
@@ -42,6 +45,7 @@ impl Default for SweepSettings {
             gravity: GravitySetting::File,
             alpha_min_deg: -30.0,
             alpha_max_deg: 60.0,
+            cycles: false,
         }
     }
 }

@@ -255,7 +255,7 @@ const BAD: &[(&str, &str, &str)] = &[
     (
         "t_end_zero",
         "InvalidValue",
-        "`sim.t_end_s` = 0: must be positive and at most 1000 s",
+        "`sim.t_end_s` = 0: must be positive and finite",
     ),
     ("t_end_too_long", "InvalidValue", "`sim.t_end_s` = 1000000"),
     (
@@ -468,7 +468,11 @@ const HOSTILE: &[(&str, &str, &str)] = &[
     ),
     ("ss=0:da%3D95", "InvalidValue", "within +-90 deg"),
     ("st=0", "InvalidValue", "`st (sim.t_end_s)` = 0"),
-    ("st=1e9", "InvalidValue", "at most 1000 s"),
+    (
+        "st=1e9",
+        "InvalidValue",
+        "must be finite and within 0..1000",
+    ),
     ("qr=yes", "InvalidValue", "`qr`: `yes` is not 0 or 1"),
     ("embed=2", "InvalidValue", "`embed`: `2` is not 0 or 1"),
     (
@@ -854,4 +858,64 @@ fn a_file_saved_by_the_earlier_page_still_loads() {
         again.replace(",\n    \"cycles\": false", "") + "\n",
         read("good/saved-v1.json")
     );
+}
+
+/// The workspace's sections are the analysis requests of `jumpcalc::api`:
+/// what they resolve to on an aircraft is what the workspace's own helpers
+/// give, and a bad value fails with the request's message under the section.
+#[test]
+fn sections_resolve_through_the_api_requests() {
+    let ac =
+        jumpcalc::aircraft::parse_aircraft(jumpcalc::presets::preset("paper-fighter").unwrap())
+            .unwrap();
+    let mut w = Workspace::from_json(&read("good/everything.json")).unwrap();
+    w.sweep.gravity = GravitySetting::File;
+    let plan = w.sweep.request().resolve(&ac).unwrap();
+    let (so, cycles) = plan.options;
+    let mine = w.sweep.sweep_options();
+    assert_eq!(
+        (so.swept, so.from_deg, so.to_deg, so.step_deg),
+        (mine.swept, mine.from_deg, mine.to_deg, mine.step_deg)
+    );
+    assert_eq!(so.pss.alpha_range_deg, (-20.0, 45.0));
+    assert!(cycles.is_some(), "everything.json has the limit cycles on");
+    assert_eq!(plan.model, w.sweep.model_options(ac.defaults));
+    assert_eq!(plan.controls, w.sweep.controls());
+    w.sweep.cycles = false;
+    assert!(w.sweep.request().resolve(&ac).unwrap().options.1.is_none());
+
+    let e = w.envelope.request().resolve(&ac).unwrap();
+    assert_eq!(e.controls, w.envelope.controls());
+    assert_eq!(
+        (
+            e.options.pair,
+            e.options.c1,
+            e.options.c2,
+            e.options.grid_counts
+        ),
+        (
+            w.envelope.pair,
+            w.envelope.c1,
+            w.envelope.c2,
+            w.envelope.grid_counts
+        )
+    );
+    assert_eq!(e.model, w.envelope.model_options(ac.defaults));
+
+    let s = w.sim.request();
+    assert_eq!(s.schedule.as_deref(), Some("0:da=18;5:da=24"));
+    assert!(s.validate().is_ok());
+
+    // One message for one check, whoever asks.
+    let mut bad = Workspace::default();
+    bad.sweep.de_deg = 100.0;
+    let api_msg = jumpcalc::api::SweepRequest {
+        de_deg: Some(100.0),
+        ..Default::default()
+    }
+    .validate()
+    .unwrap_err()
+    .to_string();
+    let ws_msg = bad.validate().unwrap_err().to_string();
+    assert_eq!(ws_msg, api_msg.replace("`de_deg`", "`sweep.de_deg`"));
 }

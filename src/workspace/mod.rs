@@ -50,8 +50,8 @@ pub const MAX_SCHEDULE_BYTES: usize = 4096;
 pub const MAX_QUERY_BYTES: usize = 96 * 1024;
 /// Longest number in a query value, characters.
 pub const MAX_NUMBER_CHARS: usize = 64;
-/// Largest |deflection| and |alpha|, degrees.
-pub const MAX_ANGLE_DEG: f64 = 90.0;
+/// Largest |deflection| and |alpha|, degrees (the requests' bound).
+pub use crate::api::range::MAX_ANGLE_DEG;
 /// Most steps of a sweep ((to - from) / step).
 pub const MAX_SWEEP_STEPS: f64 = 2000.0;
 /// Longest simulated time, s (20 000 samples at the page's 0.05 s).

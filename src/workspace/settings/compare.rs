@@ -51,13 +51,7 @@ impl CompareSettings {
                 ),
             ));
         }
-        if !(self.factor.is_finite() && self.factor.abs() <= 1000.0) {
-            return Err(Error::invalid(
-                "compare.factor",
-                Some(self.factor),
-                "must be finite, within +-1000".to_string(),
-            ));
-        }
+        crate::api::range::within("compare.factor", self.factor, -1000.0, 1000.0)?;
         if crate::presets::preset(&self.preset).is_none() {
             return Err(Error::invalid(
                 "compare.preset",

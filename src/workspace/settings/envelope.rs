@@ -2,8 +2,8 @@
 
 use serde::Serialize;
 
-use super::check::{angle, range};
 use super::GravitySetting;
+use crate::api::{range, EnvelopeRequest};
 use crate::envelope::{
     ControlPair, EnvelopeOptions, Range, MAX_GRID_CELLS, MAX_GRID_CELLS_NO_COUNTS, MAX_GRID_LINE,
 };
@@ -42,13 +42,40 @@ impl Default for EnvelopeSettings {
 }
 
 impl EnvelopeSettings {
+    /// The analysis request of these settings (`api::EnvelopeRequest`):
+    /// the third control at `fixed_deg`, the other two absent.
+    pub fn request(&self) -> EnvelopeRequest {
+        let f = Some(self.fixed_deg);
+        let (de_deg, da_deg, dr_deg) = match self.pair {
+            ControlPair::DaDe => (None, None, f),
+            ControlPair::DaDr => (f, None, None),
+            ControlPair::DeDr => (None, f, None),
+        };
+        EnvelopeRequest {
+            de_deg,
+            da_deg,
+            dr_deg,
+            qr_term: Some(self.qr_term),
+            gravity: self.gravity.request(),
+            pair: Some(self.pair),
+            c1: Some(self.c1),
+            c2: Some(self.c2),
+            grid_counts: Some(self.grid_counts),
+            ..Default::default()
+        }
+    }
+
+    /// `fixed_deg`, the request's checks (paths under `envelope.`), then the
+    /// page's limits on the grid.
     pub fn validate(&self) -> Result<()> {
+        range::angle_deg("envelope.fixed_deg", self.fixed_deg)?;
+        self.request().validate_at("envelope.")?;
         let mut lens = [0usize; 2];
         for (k, (prefix, r)) in [("envelope.c1.", self.c1), ("envelope.c2.", self.c2)]
             .into_iter()
             .enumerate()
         {
-            let n = range(prefix, r.from_deg, r.to_deg, r.step_deg)?;
+            let n = (r.to_deg - r.from_deg) / r.step_deg;
             // Range::values' own limit, checked here with the field name.
             if n.floor() + 1.0 > MAX_GRID_LINE as f64 {
                 return Err(Error::invalid(
@@ -84,7 +111,7 @@ impl EnvelopeSettings {
                 ),
             ));
         }
-        angle("envelope.fixed_deg", self.fixed_deg)
+        Ok(())
     }
 
     /// Controls with the third one at `fixed_deg` (c1 and c2 zero).

@@ -2,7 +2,6 @@
 //! `envelope`, `compare`), the shared enums, and [`Named`], the spelling of
 //! every enum in JSON and in the query.
 
-mod check;
 mod compare;
 mod envelope;
 mod sim;
@@ -30,6 +29,16 @@ pub enum GravitySetting {
 }
 
 impl GravitySetting {
+    /// The override of a request (`crate::api`): none for the file's default.
+    pub fn request(self) -> Option<Gravity> {
+        match self {
+            GravitySetting::File => None,
+            GravitySetting::Varying => Some(Gravity::Varying),
+            GravitySetting::Constant => Some(Gravity::Constant),
+            GravitySetting::None => Some(Gravity::None),
+        }
+    }
+
     /// The gravity to use given the aircraft file's default.
     pub fn resolve(self, file: Gravity) -> Gravity {
         match self {

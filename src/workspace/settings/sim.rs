@@ -2,8 +2,8 @@
 
 use serde::Serialize;
 
-use super::check::angle;
 use super::GravitySetting;
+use crate::api::{range, SimulateRequest};
 use crate::model::ModelOptions;
 use crate::sim::Schedule;
 use crate::workspace::{shorten, DEFAULT_SCHEDULE, MAX_SCHEDULE_BYTES, MAX_T_END_S};
@@ -34,18 +34,24 @@ impl Default for SimSettings {
 }
 
 impl SimSettings {
-    pub fn validate(&self) -> Result<()> {
-        angle("sim.de_deg", self.de_deg)?;
-        self.parsed_schedule()?;
-        let t = self.t_end_s;
-        if !(t.is_finite() && t > 0.0 && t <= MAX_T_END_S) {
-            return Err(Error::invalid(
-                "sim.t_end_s",
-                Some(t),
-                format!("must be positive and at most {MAX_T_END_S} s"),
-            ));
+    /// The analysis request of these settings (`api::SimulateRequest`).
+    pub fn request(&self) -> SimulateRequest {
+        SimulateRequest {
+            de_deg: Some(self.de_deg),
+            qr_term: Some(self.qr_term),
+            gravity: self.gravity.request(),
+            schedule: Some(self.schedule.clone()),
+            t_end_s: Some(self.t_end_s),
+            ..Default::default()
         }
-        Ok(())
+    }
+
+    /// The request's checks (paths under `sim.`), the schedule parsed, and
+    /// the page's longest run.
+    pub fn validate(&self) -> Result<()> {
+        self.request().validate_at("sim.")?;
+        self.parsed_schedule()?;
+        range::within("sim.t_end_s", self.t_end_s, 0.0, MAX_T_END_S)
     }
 
     /// The schedule, parsed (errors name `sim.schedule` and its text).

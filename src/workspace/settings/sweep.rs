@@ -2,8 +2,8 @@
 
 use serde::Serialize;
 
-use super::check::{angle, range};
 use super::GravitySetting;
+use crate::api::{range, SweepRequest};
 use crate::branch::{SweepOptions, Swept};
 use crate::model::{Controls, ModelOptions};
 use crate::pss::PssOptions;
@@ -51,11 +51,34 @@ impl Default for SweepSettings {
 }
 
 impl SweepSettings {
+    /// The analysis request of these settings: what the page's branch
+    /// diagram runs (`api::SweepRequest`, its checks and `resolve`).
+    pub fn request(&self) -> SweepRequest {
+        SweepRequest {
+            de_deg: Some(self.de_deg),
+            da_deg: Some(self.da_deg),
+            dr_deg: Some(self.dr_deg),
+            qr_term: Some(self.qr_term),
+            gravity: self.gravity.request(),
+            alpha_range_deg: Some((self.alpha_min_deg, self.alpha_max_deg)),
+            swept: Some(self.swept),
+            from_deg: Some(self.from_deg),
+            to_deg: Some(self.to_deg),
+            step_deg: Some(self.step_deg),
+            cycles: self.cycles,
+            ..Default::default()
+        }
+    }
+
+    /// The request's checks (paths under `sweep.`), the alpha range under
+    /// the workspace's names, and the page's limit on the number of steps.
     pub fn validate(&self) -> Result<()> {
-        angle("sweep.de_deg", self.de_deg)?;
-        angle("sweep.da_deg", self.da_deg)?;
-        angle("sweep.dr_deg", self.dr_deg)?;
-        let n = range("sweep.", self.from_deg, self.to_deg, self.step_deg)?;
+        let req = SweepRequest {
+            alpha_range_deg: None,
+            ..self.request()
+        };
+        req.validate_at("sweep.")?;
+        let n = (self.to_deg - self.from_deg) / self.step_deg;
         if n > MAX_SWEEP_STEPS {
             return Err(Error::invalid(
                 "sweep.step_deg",
@@ -66,19 +89,10 @@ impl SweepSettings {
                 ),
             ));
         }
-        angle("sweep.alpha_min_deg", self.alpha_min_deg)?;
-        angle("sweep.alpha_max_deg", self.alpha_max_deg)?;
-        if self.alpha_max_deg <= self.alpha_min_deg {
-            return Err(Error::invalid(
-                "sweep.alpha_max_deg",
-                Some(self.alpha_max_deg),
-                format!(
-                    "must be greater than alpha_min_deg ({})",
-                    self.alpha_min_deg
-                ),
-            ));
-        }
-        Ok(())
+        let (lo, hi) = (self.alpha_min_deg, self.alpha_max_deg);
+        range::angle_deg("sweep.alpha_min_deg", lo)?;
+        range::angle_deg("sweep.alpha_max_deg", hi)?;
+        range::increasing("alpha_min_deg", lo, "sweep.alpha_max_deg", hi)
     }
 
     /// The fixed controls.

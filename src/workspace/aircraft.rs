@@ -56,6 +56,21 @@ fn file_name(field: &str, name: &str) -> Result<()> {
     Ok(())
 }
 
+/// The text of an inline or CSV aircraft: 1 byte to the page's file limit.
+fn inline_text(text: &str) -> Result<()> {
+    if text.is_empty() || text.len() > MAX_INLINE_BYTES {
+        return Err(Error::invalid(
+            "aircraft.text",
+            None,
+            format!(
+                "must have 1 to {MAX_INLINE_BYTES} bytes, has {}",
+                text.len()
+            ),
+        ));
+    }
+    Ok(())
+}
+
 fn is_base64url(b: u8) -> bool {
     b.is_ascii_alphanumeric() || b == b'-' || b == b'_'
 }
@@ -82,16 +97,7 @@ impl AircraftRef {
                 meta,
                 file_name: f,
             } => {
-                if text.is_empty() || text.len() > MAX_INLINE_BYTES {
-                    return Err(Error::invalid(
-                        "aircraft.text",
-                        None,
-                        format!(
-                            "must have 1 to {MAX_INLINE_BYTES} bytes, has {}",
-                            text.len()
-                        ),
-                    ));
-                }
+                inline_text(text)?;
                 if !meta.is_object() {
                     return Err(Error::invalid(
                         "aircraft.meta",
@@ -103,16 +109,7 @@ impl AircraftRef {
                 file_name("aircraft.file_name", f)
             }
             AircraftRef::Inline { text, file_name: f } => {
-                if text.is_empty() || text.len() > MAX_INLINE_BYTES {
-                    return Err(Error::invalid(
-                        "aircraft.text",
-                        None,
-                        format!(
-                            "must have 1 to {MAX_INLINE_BYTES} bytes, has {}",
-                            text.len()
-                        ),
-                    ));
-                }
+                inline_text(text)?;
                 file_name("aircraft.file_name", f)
             }
             AircraftRef::Packed { data, file_name: f } => {

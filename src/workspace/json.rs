@@ -204,33 +204,11 @@ impl<'a> Obj<'a> {
 const TOP_KEYS: &[&str] = &[
     "format", "version", "aircraft", "sweep", "sim", "envelope", "compare", "view",
 ];
-pub(super) const SWEEP_KEYS: &[&str] = &[
-    "swept",
-    "de_deg",
-    "da_deg",
-    "dr_deg",
-    "from_deg",
-    "to_deg",
-    "step_deg",
-    "qr_term",
-    "gravity",
-    "alpha_min_deg",
-    "alpha_max_deg",
-    "cycles",
-];
-pub(super) const SIM_KEYS: &[&str] = &["de_deg", "schedule", "t_end_s", "qr_term", "gravity"];
-pub(super) const ENVELOPE_KEYS: &[&str] = &[
-    "pair",
-    "c1",
-    "c2",
-    "fixed_deg",
-    "grid_counts",
-    "qr_term",
-    "gravity",
-];
-const RANGE_KEYS: &[&str] = &["from_deg", "to_deg", "step_deg"];
-const VIEW_KEYS: &[&str] = &["panel", "embed"];
-const COMPARE_KEYS: &[&str] = &["kind", "parameter", "factor", "preset"];
+/// The fields a section may have: its struct's, from serde
+/// (`api::fields`), in their declaration order.
+pub(super) fn keys<'de, T: serde::Deserialize<'de>>() -> &'static [&'static str] {
+    crate::api::fields::<T>()
+}
 
 fn aircraft_from(v: &Value) -> Result<AircraftRef> {
     let kind = Obj::new(
@@ -291,7 +269,7 @@ fn aircraft_from(v: &Value) -> Result<AircraftRef> {
 
 fn range_from(v: Option<&Value>, path: &str, d: Range) -> Result<Range> {
     let Some(v) = v else { return Ok(d) };
-    let o = Obj::new(v, path, RANGE_KEYS)?;
+    let o = Obj::new(v, path, keys::<Range>())?;
     Ok(Range::new(
         o.num("from_deg", d.from_deg)?,
         o.num("to_deg", d.to_deg)?,
@@ -357,7 +335,7 @@ pub(super) fn from_tree(v: &Value, header: bool) -> Result<Workspace> {
     let sweep = match top.section("sweep") {
         None => d.sweep,
         Some(s) => {
-            let o = Obj::new(s, "sweep", SWEEP_KEYS)?;
+            let o = Obj::new(s, "sweep", keys::<SweepSettings>())?;
             let d = d.sweep;
             SweepSettings {
                 swept: o.named("swept", d.swept)?,
@@ -378,7 +356,7 @@ pub(super) fn from_tree(v: &Value, header: bool) -> Result<Workspace> {
     let sim = match top.section("sim") {
         None => d.sim,
         Some(s) => {
-            let o = Obj::new(s, "sim", SIM_KEYS)?;
+            let o = Obj::new(s, "sim", keys::<SimSettings>())?;
             let d = d.sim;
             SimSettings {
                 de_deg: o.num("de_deg", d.de_deg)?,
@@ -395,7 +373,7 @@ pub(super) fn from_tree(v: &Value, header: bool) -> Result<Workspace> {
     let envelope = match top.section("envelope") {
         None => d.envelope,
         Some(s) => {
-            let o = Obj::new(s, "envelope", ENVELOPE_KEYS)?;
+            let o = Obj::new(s, "envelope", keys::<EnvelopeSettings>())?;
             let d = d.envelope;
             EnvelopeSettings {
                 pair: o.named("pair", d.pair)?,
@@ -411,7 +389,7 @@ pub(super) fn from_tree(v: &Value, header: bool) -> Result<Workspace> {
     let compare = match top.section("compare") {
         None => d.compare.clone(),
         Some(s) => {
-            let o = Obj::new(s, "compare", COMPARE_KEYS)?;
+            let o = Obj::new(s, "compare", keys::<CompareSettings>())?;
             let d = d.compare.clone();
             CompareSettings {
                 kind: o.named("kind", d.kind)?,
@@ -427,7 +405,7 @@ pub(super) fn from_tree(v: &Value, header: bool) -> Result<Workspace> {
     let view = match top.section("view") {
         None => d.view,
         Some(s) => {
-            let o = Obj::new(s, "view", VIEW_KEYS)?;
+            let o = Obj::new(s, "view", keys::<ViewSettings>())?;
             ViewSettings {
                 panel: o.named("panel", d.view.panel)?,
                 embed: o.boolean("embed", d.view.embed)?,

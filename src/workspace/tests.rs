@@ -4,7 +4,7 @@
 use serde::Serialize;
 use serde_json::Value;
 
-use super::json::{ENVELOPE_KEYS, SIM_KEYS, SWEEP_KEYS};
+use super::json::keys;
 use super::percent::fmt_num;
 use super::query::{query_key_of, query_keys};
 use super::settings::Named;
@@ -54,9 +54,9 @@ fn enum_names_match_serde() {
 #[test]
 fn every_path_has_a_query_key() {
     for (section, keys) in [
-        ("sweep", SWEEP_KEYS),
-        ("sim", SIM_KEYS),
-        ("envelope", ENVELOPE_KEYS),
+        ("sweep", keys::<SweepSettings>()),
+        ("sim", keys::<SimSettings>()),
+        ("envelope", keys::<EnvelopeSettings>()),
     ] {
         for k in keys {
             let p = format!("{section}.{k}");
@@ -171,4 +171,33 @@ fn numbers_print_short() {
     for v in [0.1 + 0.2, 1e-7, 89.99999999999999, -1e-320, 5e-324] {
         assert_eq!(fmt_num(v).parse::<f64>().unwrap(), v);
     }
+}
+
+/// The sections' serde form is the file's: serde's own `Deserialize` of
+/// each section reads what the strict reader reads (the strict reader adds
+/// the paths in its messages, duplicate keys and exact numbers).
+#[test]
+fn serde_reads_the_sections_as_the_file_reader_does() {
+    let text = include_str!("../../tests/fixtures/workspace/good/everything.json");
+    let w = Workspace::from_json(text).unwrap();
+    let v: Value = serde_json::from_str(text).unwrap();
+    let sweep: SweepSettings = serde_json::from_value(v["sweep"].clone()).unwrap();
+    let sim: SimSettings = serde_json::from_value(v["sim"].clone()).unwrap();
+    let envelope: EnvelopeSettings = serde_json::from_value(v["envelope"].clone()).unwrap();
+    let view: ViewSettings = serde_json::from_value(v["view"].clone()).unwrap();
+    assert_eq!(
+        (sweep, sim, envelope, view),
+        (w.sweep, w.sim.clone(), w.envelope, w.view)
+    );
+    // Missing fields take the defaults there too; unknown ones are refused.
+    let s: SweepSettings = serde_json::from_str(r#"{"cycles": true}"#).unwrap();
+    assert_eq!(
+        s,
+        SweepSettings {
+            cycles: true,
+            ..Default::default()
+        }
+    );
+    assert!(serde_json::from_str::<SweepSettings>(r#"{"de": 1}"#).is_err());
+    assert_eq!(keys::<ViewSettings>(), ["panel", "embed"]);
 }

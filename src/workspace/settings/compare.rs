@@ -1,11 +1,11 @@
 //! Comparison settings.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::workspace::shorten;
 use crate::{Error, Result};
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum CompareKind {
     /// The active aircraft with one parameter scaled.
@@ -16,7 +16,8 @@ pub enum CompareKind {
 }
 
 /// Comparison settings (configuration B; A is the active aircraft).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct CompareSettings {
     pub kind: CompareKind,
     /// A name of `envelope::parameter_names()` (scaled).

@@ -1,6 +1,6 @@
 //! Critical-control map settings.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::GravitySetting;
 use crate::api::{range, EnvelopeRequest};
@@ -12,7 +12,8 @@ use crate::pss::PssOptions;
 use crate::{Error, Result};
 
 /// Critical-control map settings (degrees).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct EnvelopeSettings {
     pub pair: ControlPair,
     /// Range of c1 (aileron for da_de / da_dr, elevator for de_dr).

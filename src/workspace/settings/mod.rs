@@ -12,13 +12,14 @@ pub use envelope::EnvelopeSettings;
 pub use sim::SimSettings;
 pub use sweep::SweepSettings;
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::branch::Swept;
 use crate::envelope::ControlPair;
 use crate::model::Gravity;
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Default)]
+/// Gravity setting of an analysis: the aircraft file's default or an override.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum GravitySetting {
     #[default]
@@ -51,7 +52,7 @@ impl GravitySetting {
 }
 
 /// Which view of the page is open.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum Panel {
     Aircraft,
@@ -66,7 +67,8 @@ pub enum Panel {
 }
 
 /// What is shown.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(default, deny_unknown_fields)]
 pub struct ViewSettings {
     pub panel: Panel,
     /// Page shown without its chrome (for embedding).

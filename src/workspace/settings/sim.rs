@@ -1,6 +1,6 @@
 //! Time-history settings.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::GravitySetting;
 use crate::api::{range, SimulateRequest};
@@ -10,7 +10,8 @@ use crate::workspace::{shorten, DEFAULT_SCHEDULE, MAX_SCHEDULE_BYTES, MAX_T_END_
 use crate::{Error, Result};
 
 /// Time-history settings.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct SimSettings {
     /// Elevator of the starting trim, degrees.
     pub de_deg: f64,

@@ -1,6 +1,6 @@
 //! Branch-diagram settings.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::GravitySetting;
 use crate::api::{range, SweepRequest};
@@ -11,7 +11,8 @@ use crate::workspace::MAX_SWEEP_STEPS;
 use crate::{Error, Result};
 
 /// Branch-diagram settings (degrees).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct SweepSettings {
     pub swept: Swept,
     /// Fixed controls (the swept one's value is ignored).

@@ -1,6 +1,6 @@
 // The whole page state as a workspace (issue 4 "Share and keep"): saved to
 // and opened from a JSON file, and kept in the URL (permalink). Both are
-// validated by the core (src/workspace.rs) like aircraft files; a state that
+// validated by the core (src/workspace/) like aircraft files; a state that
 // fails to load changes nothing. The state lives in the URL's fragment (#...),
 // which browsers never send to a server: a reload does not hand the user's
 // aircraft to the static host. An aircraft from a file travels in the link
@@ -11,7 +11,7 @@ import { jc } from "./wasm.js";
 import { MAX_FILE_BYTES } from "./aircraft.js";
 import { cyclesOn } from "./cycles.js";
 
-/** Largest packed aircraft a link carries (src/workspace.rs MAX_PACKED_CHARS). */
+/** Largest packed aircraft a link carries (src/workspace/mod.rs MAX_PACKED_CHARS). */
 const MAX_PACKED_CHARS = 65536;
 
 const PANEL_OF_SECTION = {

@@ -277,10 +277,9 @@ fn range_from(v: Option<&Value>, path: &str, d: Range) -> Result<Range> {
     ))
 }
 
-/// The workspace of a JSON tree; `format` and `version` are required when
-/// `header` is set (files) and checked when present otherwise (page objects).
-pub(super) fn from_tree(v: &Value, header: bool) -> Result<Workspace> {
-    // The header first: a newer file's new fields deserve "newer", not "unknown".
+/// `format` and `version` (required when `header` is set). Checked before
+/// anything else: a newer file's new fields deserve "newer", not "unknown".
+fn check_header(v: &Value, header: bool) -> Result<()> {
     let Value::Object(map) = v else {
         return Err(Error::invalid(
             "(top level)",
@@ -326,6 +325,13 @@ pub(super) fn from_tree(v: &Value, header: bool) -> Result<Workspace> {
             ));
         }
     }
+    Ok(())
+}
+
+/// The workspace of a JSON tree; `format` and `version` are required when
+/// `header` is set (files) and checked when present otherwise (page objects).
+pub(super) fn from_tree(v: &Value, header: bool) -> Result<Workspace> {
+    check_header(v, header)?;
     let top = Obj::new(v, "", TOP_KEYS)?;
     let d = Workspace::default();
     let aircraft = match top.section("aircraft") {

@@ -3,7 +3,7 @@
 //! `docs/workspace.md`.
 //!
 //! Both forms are validated like aircraft files: any text gives either a
-//! valid [`Workspace`] or an [`Error`] naming the field (JSON path, or query
+//! valid [`Workspace`] or an [`Error`](crate::Error) naming the field (JSON path, or query
 //! key and path) and the value. Every number is finite and within its bound,
 //! every string bounded in length; unknown JSON fields, duplicate JSON keys,
 //! unknown and repeated query keys are errors (a file or link from a newer

@@ -43,6 +43,7 @@ fn good_files_load() {
     assert_eq!(every.aircraft, AircraftRef::Preset { name: "f16".into() });
     assert_eq!(every.sweep.swept, Swept::Elevator);
     assert_eq!(every.sweep.gravity, GravitySetting::None);
+    assert!(every.sweep.cycles);
     assert_eq!(every.sim.schedule, "0:da=18;5:da=24");
     assert_eq!(every.envelope.pair, ControlPair::DaDr);
     assert_eq!(every.envelope.c2, Range::new(-10.0, 10.0, 1.0));
@@ -254,7 +255,7 @@ const BAD: &[(&str, &str, &str)] = &[
     (
         "t_end_zero",
         "InvalidValue",
-        "`sim.t_end_s` = 0: must be positive and at most 1000 s",
+        "`sim.t_end_s` = 0: must be positive and finite",
     ),
     ("t_end_too_long", "InvalidValue", "`sim.t_end_s` = 1000000"),
     (
@@ -467,7 +468,11 @@ const HOSTILE: &[(&str, &str, &str)] = &[
     ),
     ("ss=0:da%3D95", "InvalidValue", "within +-90 deg"),
     ("st=0", "InvalidValue", "`st (sim.t_end_s)` = 0"),
-    ("st=1e9", "InvalidValue", "at most 1000 s"),
+    (
+        "st=1e9",
+        "InvalidValue",
+        "must be finite and within 0..1000",
+    ),
     ("qr=yes", "InvalidValue", "`qr`: `yes` is not 0 or 1"),
     ("embed=2", "InvalidValue", "`embed`: `2` is not 0 or 1"),
     (
@@ -539,6 +544,72 @@ fn hostile_queries_that_are_fine() {
     assert_eq!(q, "acz=AAAA&acn=%C3%A9t%C3%A9.json");
     let w2 = Workspace::from_query("acz=AAAA&acn=été.json").unwrap();
     assert_eq!(w2, w);
+}
+
+/// A value other than the default for every query key: each alone reads to a
+/// workspace other than the default and writes back to the same text.
+const EVERY_KEY: &[(&str, &str)] = &[
+    ("ac", "ac=f16"),
+    ("acz", "acz=AAAA"),
+    ("acn", "acz=AAAA&acn=b.json"),
+    ("sw", "sw=elevator"),
+    ("de", "de=-2.8"),
+    ("da", "da=1.5"),
+    ("dr", "dr=-1"),
+    ("sr", "sr=-12:6:0.25"),
+    ("qr", "qr=1"),
+    ("g", "g=constant"),
+    ("al", "al=-10:40"),
+    ("cy", "cy=1"),
+    ("sde", "sde=-10.8"),
+    ("ss", "ss=0:da%3D18%3B5:da%3D24"),
+    ("st", "st=12"),
+    ("sqr", "sqr=1"),
+    ("sg", "sg=none"),
+    ("ep", "ep=de_dr"),
+    ("e1", "e1=-5:5:0.5"),
+    ("e2", "e2=0:10:2"),
+    ("ef", "ef=2"),
+    ("egc", "egc=0"),
+    ("eqr", "eqr=1"),
+    ("eg", "eg=varying"),
+    ("ck", "ck=preset"),
+    ("cp", "cp=roll.beta"),
+    ("cf", "cf=0.8"),
+    ("cb", "cb=f16"),
+    ("v", "v=envelope"),
+    ("embed", "embed=1"),
+];
+
+#[test]
+fn every_query_key_round_trips() {
+    let keys: Vec<&str> = jumpcalc::workspace::query_keys().collect();
+    let listed: Vec<&str> = EVERY_KEY.iter().map(|k| k.0).collect();
+    assert_eq!(keys, listed, "the key table and this list disagree");
+    let d = Workspace::default();
+    for (k, q) in EVERY_KEY {
+        let w = Workspace::from_query(q).unwrap_or_else(|e| panic!("{q}: {e}"));
+        assert_ne!(w, d, "{k}: {q} gave the default");
+        assert_eq!(w.to_query().unwrap(), *q, "{k}");
+        assert_eq!(Workspace::from_query(&w.to_query().unwrap()).unwrap(), w);
+    }
+    // The example of docs/workspace.md.
+    let w = Workspace::from_query("?ac=f16&de=-2&sr=-12:6:0.25&v=envelope").unwrap();
+    assert_eq!(w.aircraft, AircraftRef::Preset { name: "f16".into() });
+    assert_eq!(
+        (
+            w.sweep.de_deg,
+            w.sweep.from_deg,
+            w.sweep.to_deg,
+            w.sweep.step_deg
+        ),
+        (-2.0, -12.0, 6.0, 0.25)
+    );
+    assert_eq!(w.view.panel, Panel::Envelope);
+    assert_eq!(
+        w.to_query().unwrap(),
+        "ac=f16&de=-2&sr=-12:6:0.25&v=envelope"
+    );
 }
 
 // ---------------------------------------------------------------- round trips
@@ -639,6 +710,7 @@ fn workspace() -> impl Strategy<Value = Workspace> {
                 gravity: g,
                 alpha_min_deg: lo,
                 alpha_max_deg: (lo + t * (90.0 - lo)).max(lo + 1e-9).min(90.0),
+                cycles: qr ^ (g == GravitySetting::Varying),
             }
         });
     let sim = (
@@ -763,4 +835,87 @@ proptest! {
             prop_assert!(q.starts_with("de=") && !q.contains('&'), "{}", q);
         }
     }
+}
+
+/// A file written by the page before the limit-cycles switch (byte for byte
+/// `to_json()` of that build, every section present) still loads, to the
+/// same state with the switch off.
+#[test]
+fn a_file_saved_by_the_earlier_page_still_loads() {
+    let w = Workspace::from_json(&read("good/saved-v1.json")).unwrap();
+    let mut want = Workspace::from_json(&read("good/everything.json")).unwrap();
+    want.compare.kind = jumpcalc::workspace::CompareKind::Preset;
+    want.compare.parameter = "roll.beta".into();
+    want.compare.factor = 0.8;
+    want.sweep.cycles = false;
+    assert_eq!(w, want);
+    assert!(!w.sweep.cycles);
+    assert_eq!(w.sweep.alpha_max_deg, 45.0);
+    assert_eq!(w.envelope.fixed_deg, -2.0);
+    // Written again, it differs only by the new field.
+    let again = w.to_json();
+    assert_eq!(
+        again.replace(",\n    \"cycles\": false", "") + "\n",
+        read("good/saved-v1.json")
+    );
+}
+
+/// The workspace's sections are the analysis requests of `jumpcalc::api`:
+/// what they resolve to on an aircraft is what the workspace's own helpers
+/// give, and a bad value fails with the request's message under the section.
+#[test]
+fn sections_resolve_through_the_api_requests() {
+    let ac =
+        jumpcalc::aircraft::parse_aircraft(jumpcalc::presets::preset("paper-fighter").unwrap())
+            .unwrap();
+    let mut w = Workspace::from_json(&read("good/everything.json")).unwrap();
+    w.sweep.gravity = GravitySetting::File;
+    let plan = w.sweep.request().resolve(&ac).unwrap();
+    let (so, cycles) = plan.options;
+    let mine = w.sweep.sweep_options();
+    assert_eq!(
+        (so.swept, so.from_deg, so.to_deg, so.step_deg),
+        (mine.swept, mine.from_deg, mine.to_deg, mine.step_deg)
+    );
+    assert_eq!(so.pss.alpha_range_deg, (-20.0, 45.0));
+    assert!(cycles.is_some(), "everything.json has the limit cycles on");
+    assert_eq!(plan.model, w.sweep.model_options(ac.defaults));
+    assert_eq!(plan.controls, w.sweep.controls());
+    w.sweep.cycles = false;
+    assert!(w.sweep.request().resolve(&ac).unwrap().options.1.is_none());
+
+    let e = w.envelope.request().resolve(&ac).unwrap();
+    assert_eq!(e.controls, w.envelope.controls());
+    assert_eq!(
+        (
+            e.options.pair,
+            e.options.c1,
+            e.options.c2,
+            e.options.grid_counts
+        ),
+        (
+            w.envelope.pair,
+            w.envelope.c1,
+            w.envelope.c2,
+            w.envelope.grid_counts
+        )
+    );
+    assert_eq!(e.model, w.envelope.model_options(ac.defaults));
+
+    let s = w.sim.request();
+    assert_eq!(s.schedule.as_deref(), Some("0:da=18;5:da=24"));
+    assert!(s.validate().is_ok());
+
+    // One message for one check, whoever asks.
+    let mut bad = Workspace::default();
+    bad.sweep.de_deg = 100.0;
+    let api_msg = jumpcalc::api::SweepRequest {
+        de_deg: Some(100.0),
+        ..Default::default()
+    }
+    .validate()
+    .unwrap_err()
+    .to_string();
+    let ws_msg = bad.validate().unwrap_err().to_string();
+    assert_eq!(ws_msg, api_msg.replace("`de_deg`", "`sweep.de_deg`"));
 }

@@ -137,6 +137,13 @@ test("served page: preset switch, file open, drag-and-drop, bad files keep the a
   await page.selectOption("#preset", "f16");
   await page.waitForFunction(() => /F-16/i.test(document.getElementById("ac-name").textContent));
   assert.equal((await statusOf(page)).state, "ok");
+  // the aircraft's own alpha search range, as on the command line: the F-16 file's [-10, 45],
+  // rotated to principal axes (about -1.05 deg), shown to 6 decimals
+  const alphaBoxes = () => page.evaluate(() => [document.getElementById("sw-amin").value, document.getElementById("sw-amax").value]);
+  const own = await page.evaluate(() => window.jumpcalc.app.current.summary.alphaRangeDeg);
+  const boxes = (await alphaBoxes()).map(Number);
+  assert.ok(own[0] < -11 && own[0] > -11.1 && own[1] > 43.9 && own[1] < 44, `F-16 range ${own}`);
+  for (const i of [0, 1]) assert.ok(Math.abs(boxes[i] - own[i]) < 1e-6, `${boxes} vs ${own}`);
 
   const custom = JSON.parse(await presetText("paper-fighter"));
   custom.name = "Custom <b>test</b> aircraft";
@@ -146,6 +153,7 @@ test("served page: preset switch, file open, drag-and-drop, bad files keep the a
   assert.equal(s.state, "ok", s.text);
   assert.equal(s.aircraft, "Custom <b>test</b> aircraft", "shown as text, not markup");
   assert.equal(await page.$$eval("#ac-name b", (b) => b.length), 0);
+  assert.deepEqual(await alphaBoxes(), ["-30", "60"]);
 
   await checkBadFileKeepsAircraft(page, chooseFile, problems);
   await screenshot(page, "served-error");

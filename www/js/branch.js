@@ -184,6 +184,17 @@ export class BranchPanel {
     this.fixedInputs();
   }
 
+  /**
+   * The PSS search range of alpha, [lo, hi] in degrees (a new aircraft's own).
+   * Shown to 6 decimals, rounded inwards: a range rotated to principal axes
+   * (F-16: -11.04916235521023) stays readable and inside a table that forbids
+   * extrapolation.
+   */
+  setAlphaRange([lo, hi]) {
+    $("sw-amin").value = String(Math.ceil(lo * 1e6 - 1e-6) / 1e6);
+    $("sw-amax").value = String(Math.floor(hi * 1e6 + 1e-6) / 1e6);
+  }
+
   /** The binding's sweep arguments of the current settings. */
   sweepArgs() {
     const s = this.settings();

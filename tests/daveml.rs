@@ -234,6 +234,35 @@ fn every_table_kind_and_lookup_option_matches_its_check_cases() {
     assert!(r.all_passed(), "{}: {:#?}", r.summary(), r.problems());
 }
 
+#[test]
+fn every_interpolate_value_matches_its_exact_check_cases() {
+    // discrete, floor, ceiling, linear, quadraticSpline, cubicSpline (natural,
+    // clamped at both ends, at one end), and a spline along one input of a 2-D
+    // table: expected values in exact arithmetic by make_interp.py
+    let m = DaveModel::parse(&fixture("interp.dml")).expect("interp.dml");
+    let r = m.run_checks();
+    assert_eq!(r.shots.len(), 9);
+    assert!(r.all_passed(), "{}: {:#?}", r.summary(), r.problems());
+    assert!(r.worst_error <= 1e-12, "{}", r.summary());
+    // an interpolation the grid gives no meaning to off a grid is refused
+    let out = "<variableDef name=\"out\" varID=\"out\" units=\"nd\"/>\
+               <breakpointDef bpID=\"B\"><bpVals>0 1</bpVals></breakpointDef>";
+    let e = parse_err(&doc(&format!(
+        "{out}<function name=\"f\"><independentVarRef varID=\"x\" interpolate=\"cubicSpline\"/>\
+         <independentVarRef varID=\"y\"/><dependentVarRef varID=\"out\"/><functionDefn>\
+         <ungriddedTableDef utID=\"u\"><dataPoint>0 0 1</dataPoint><dataPoint>1 0 2</dataPoint>\
+         <dataPoint>0 1 3</dataPoint></ungriddedTableDef></functionDefn></function>"
+    )));
+    assert!(e.to_string().contains("only defined on a grid"), "{e}");
+    let e = parse_err(&doc(&format!(
+        "{out}<function name=\"f\"><independentVarRef varID=\"x\" interpolate=\"akima\"/>\
+         <dependentVarRef varID=\"out\"/><functionDefn><griddedTable><breakpointRefs>\
+         <bpRef bpID=\"B\"/></breakpointRefs><dataTable>1 2</dataTable></griddedTable>\
+         </functionDefn></function>"
+    )));
+    assert!(e.to_string().contains("interpolate=\"akima\""), "{e}");
+}
+
 /// A minimal valid model with `body` inserted after the variables x, y.
 fn doc(body: &str) -> String {
     format!(

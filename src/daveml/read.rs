@@ -1,6 +1,7 @@
 //! The DAVE-ML document -> [`DaveModel`].
 
 use super::mathml::{Expr, Parser};
+use super::spline::Kind;
 use super::table::{self, Axis, Extrap, Interp, Table};
 use super::xml::{self, err};
 use super::{DaveModel, Producer, Shot, Signal, VarDef};
@@ -566,6 +567,18 @@ impl<'a, 'i> Reader<'a, 'i> {
                         })
                     }
                     Err(m) if nd == 2 && !m.contains("same inputs") => {
+                        if let Some(ax) = axes.iter().find(|a| a.interp != Interp::Linear) {
+                            return Err(err(
+                                d,
+                                *tn,
+                                format!(
+                                    "ungridded table off a grid: interpolate={:?} of input `{}` \
+                                     is only defined on a grid (scattered points are \
+                                     interpolated linearly)",
+                                    ax.interp, self.vars[ax.var].id
+                                ),
+                            ));
+                        }
                         let pts: Vec<([f64; 2], f64)> =
                             rows.iter().map(|(c, v)| ([c[0], c[1]], *v)).collect();
                         let s = super::scatter::Scatter::new(&pts)
@@ -611,10 +624,16 @@ impl<'a, 'i> Reader<'a, 'i> {
             None | Some("linear") => Ok(Interp::Linear),
             Some("floor") => Ok(Interp::Floor),
             Some("ceiling") => Ok(Interp::Ceiling),
+            Some("discrete") => Ok(Interp::Discrete),
+            Some("quadraticSpline") => Ok(Interp::Spline(Kind::Quadratic)),
+            Some("cubicSpline") => Ok(Interp::Spline(Kind::Cubic)),
             Some(other) => Err(err(
                 self.doc,
                 n,
-                format!("unsupported interpolate=\"{other}\" (linear, floor, ceiling)"),
+                format!(
+                    "unsupported interpolate=\"{other}\" (discrete, floor, ceiling, linear, \
+                     quadraticSpline, cubicSpline)"
+                ),
             )),
         }
     }

@@ -16,6 +16,11 @@ pub enum Interp {
     Floor,
     /// The value at the breakpoint at or above the input.
     Ceiling,
+    /// The value at the nearest breakpoint; an input midway takes the upper one
+    /// ("rounded in the positive direction").
+    Discrete,
+    /// A spline through the values along this input ([`super::spline`]).
+    Spline(super::spline::Kind),
 }
 
 /// Which ends of the breakpoints the table may be extrapolated beyond
@@ -129,6 +134,15 @@ fn locate(ax: &Axis, x: f64) -> (usize, f64) {
                 (i, 1.0)
             }
         }
+        Interp::Discrete => {
+            if t >= 0.5 {
+                (i, 1.0)
+            } else {
+                (i, 0.0)
+            }
+        }
+        // evaluated in `Table::eval_spline`; never reached with a spline axis
+        Interp::Spline(_) => (i, t),
     }
 }
 
@@ -150,6 +164,18 @@ impl Table {
                 return f64::NAN;
             };
             return s.eval([limited(a0), limited(a1)]);
+        }
+        if self
+            .axes
+            .iter()
+            .any(|a| matches!(a.interp, Interp::Spline(_)))
+        {
+            let x: Vec<f64> = self.axes.iter().map(limited).collect();
+            let mut stride = vec![1usize; self.axes.len()];
+            for d in (0..self.axes.len().saturating_sub(1)).rev() {
+                stride[d] = stride[d + 1] * self.axes[d + 1].bp.len();
+            }
+            return self.eval_spline(0, 0, &x, &stride);
         }
         let nd = self.axes.len();
         let mut idx = [0usize; MAX_DIMS];
@@ -201,6 +227,42 @@ impl Table {
             }
         }
         sum
+    }
+}
+
+impl Table {
+    /// Tensor-product evaluation, one axis at a time (used when an axis is a
+    /// spline): the sub-table values along axis `d` at `base`, combined by
+    /// that axis's rule. `x` holds the limited inputs.
+    fn eval_spline(&self, d: usize, base: usize, x: &[f64], stride: &[usize]) -> f64 {
+        let Some(ax) = self.axes.get(d) else {
+            return self.data.get(base).copied().unwrap_or(f64::NAN);
+        };
+        let xd = x.get(d).copied().unwrap_or(f64::NAN);
+        let sd = stride.get(d).copied().unwrap_or(1);
+        let n = ax.bp.len();
+        if n < 2 {
+            return self.eval_spline(d + 1, base, x, stride);
+        }
+        match ax.interp {
+            Interp::Spline(kind) => {
+                let vals: Vec<f64> = (0..n)
+                    .map(|j| self.eval_spline(d + 1, base + j * sd, x, stride))
+                    .collect();
+                super::spline::eval(kind, &ax.bp, &vals, xd, ax.extrap)
+            }
+            _ => {
+                let (i, t) = locate(ax, xd);
+                let mut v = 0.0;
+                if t != 1.0 {
+                    v += (1.0 - t) * self.eval_spline(d + 1, base + i * sd, x, stride);
+                }
+                if t != 0.0 {
+                    v += t * self.eval_spline(d + 1, base + (i + 1) * sd, x, stride);
+                }
+                v
+            }
+        }
     }
 }
 

@@ -47,8 +47,8 @@ fn expected(rel: &str) -> Result<(usize, usize), (&'static str, &'static str)> {
         "Examples/twoD_table.dml" => Ok((0, 0)),
         "Examples/tables.dml" => Ok((6, 6)),
         "Examples/twoD_ungridded.dml" => Ok((4, 4)),
-        // 48 scattered points in three inputs: only two-input scattered tables are read
-        "Examples/threeD_ungridded.dml" => Err(("XmlError", "more than two inputs")),
+        // 48 scattered points in three inputs, no check data (see the test below)
+        "Examples/threeD_ungridded.dml" => Ok((0, 0)),
         // shot 3 expects quotient(6, 5) = 1.2: MathML's quotient is the integer part (1)
         "Examples/basic_functions.dml" => Ok((2, 3)),
         "Examples/switch_logic.dml" => Ok((14, 14)),
@@ -104,6 +104,66 @@ fn every_shared_file_reproduces_its_check_cases_or_its_documented_defect() {
         }
     }
     assert!(failures.is_empty(), "{failures:#?}");
+}
+
+#[test]
+fn three_input_scattered_table_matches_a_brute_force_delaunay_interpolation() {
+    // threeD_ungridded.dml has no check data. Its 48 points (a jittered 4 x 4 x 3
+    // grid) are in general position, so their Delaunay decomposition is unique:
+    // 209 tetrahedra, found independently by testing every 4-point subset's
+    // circumsphere (Python, exact barycentric weights), which gives these values.
+    let Some(text) = shared_file("Examples/threeD_ungridded.dml") else {
+        return;
+    };
+    let m = DaveModel::parse(&text).expect("threeD_ungridded");
+    assert!(
+        m.notes.iter().any(|n| n.contains("Delaunay decomposition")),
+        "{:?}",
+        m.notes
+    );
+    assert_eq!(m.tables.len(), 2);
+    for t in &m.tables {
+        assert_eq!(t.simplices.as_ref().map(|s| s.len()), Some(209));
+    }
+    let ids = ["angleOfAttack", "angleOfSideslip", "yawControlDeflection"];
+    let inp: Vec<usize> = ids.iter().map(|k| m.find(k).unwrap()).collect();
+    let out1 = m.find("aeroBodyYawMomentCoefficient_1").unwrap();
+    let out2 = m.find("aeroBodyYawMomentCoefficient_2").unwrap();
+    let cases = [
+        ([0.0, 0.0, 0.0], 9.179139710115391e-05),
+        ([1.0, 2.0, -1.0], 0.007325840470029325),
+        ([3.0, 7.0, 2.0], 0.01480484634431026),
+        ([-1.0, -3.0, 4.0], -0.013832099045400649),
+        ([2.5, 4.5, -3.5], 0.019458468416391168),
+        ([0.3, 8.2, 0.7], 0.0210514755986377),
+        ([-1.5, 1.5, -2.2], 0.00853481321249101),
+    ];
+    for (x, want) in cases {
+        let set: Vec<(usize, f64)> = inp.iter().copied().zip(x).collect();
+        let v = m.evaluate(&set).unwrap();
+        assert!(
+            (v[out1] - want).abs() < 1e-15,
+            "{x:?}: {} vs {want}",
+            v[out1]
+        );
+        assert_eq!(
+            v[out1], v[out2],
+            "{x:?}: the table by reference and the inline one"
+        );
+    }
+    // its data points come back exactly, and the function's min/max hold the inputs
+    let set = [
+        (inp[0], -0.1214591),
+        (inp[1], -0.0047960),
+        (inp[2], 0.2788827),
+    ];
+    assert_eq!(m.evaluate(&set).unwrap()[out1], -0.000487753);
+    let far = [(inp[0], 50.0), (inp[1], 0.0), (inp[2], 0.0)];
+    let held = [(inp[0], 5.0), (inp[1], 0.0), (inp[2], 0.0)];
+    assert_eq!(
+        m.evaluate(&far).unwrap()[out1],
+        m.evaluate(&held).unwrap()[out1]
+    );
 }
 
 /// The F-16 preset's condition and mass (presets/f16.json, DERIVATION.md).

@@ -18,6 +18,7 @@ mod check;
 pub mod mathml;
 mod read;
 pub mod scatter;
+pub mod simplex;
 pub mod spline;
 pub mod table;
 mod xml;

@@ -30,6 +30,7 @@ struct Reader<'a, 'i> {
     notes: Vec<String>,
     uncertainty_seen: bool,
     scatter_note: bool,
+    simplex_note: bool,
 }
 
 pub fn parse(text: &str) -> Result<DaveModel> {
@@ -55,6 +56,7 @@ pub fn parse(text: &str) -> Result<DaveModel> {
         notes: Vec::new(),
         uncertainty_seen: false,
         scatter_note: false,
+        simplex_note: false,
     };
     let title = xml::elements(root)
         .find(|c| xml::name(*c) == "fileHeader")
@@ -112,6 +114,17 @@ pub fn parse(text: &str) -> Result<DaveModel> {
             "ungridded tables off a grid are interpolated linearly on the Delaunay triangulation \
              of their points (in the file's units; a point on a circumcircle counts as inside); \
              outside the points' hull the nearest triangle's clamped weights hold the value"
+                .into(),
+        );
+    }
+    if r.simplex_note {
+        r.notes.push(
+            "ungridded tables in three or more inputs off a grid are interpolated linearly on a \
+             Delaunay decomposition of their points into simplices (in the file's units; ties \
+             between cospherical points broken by a deterministic perturbation of at most 1e-7 \
+             of the point spacing); inputs are held at the points' range where the function does \
+             not extrapolate, and outside the points' hull the value at the nearest hull point is \
+             used, continued along the nearest boundary simplex's gradient where it extrapolates"
                 .into(),
         );
     }
@@ -419,6 +432,7 @@ impl<'a, 'i> Reader<'a, 'i> {
                     }],
                     data,
                     scatter: None,
+                    simplices: None,
                 }
             }
             (None, None, Some(fd)) if !axes.is_empty() => self.function_defn(fd, axes)?,
@@ -534,6 +548,7 @@ impl<'a, 'i> Reader<'a, 'i> {
                     axes,
                     data,
                     scatter: None,
+                    simplices: None,
                 })
             }
             RawTable::Ungridded(tn, pts) => {
@@ -564,53 +579,67 @@ impl<'a, 'i> Reader<'a, 'i> {
                             axes,
                             data,
                             scatter: None,
+                            simplices: None,
                         })
                     }
-                    Err(m) if nd == 2 && !m.contains("same inputs") => {
-                        if let Some(ax) = axes.iter().find(|a| a.interp != Interp::Linear) {
-                            return Err(err(
-                                d,
-                                *tn,
-                                format!(
-                                    "ungridded table off a grid: interpolate={:?} of input `{}` \
-                                     is only defined on a grid (scattered points are \
-                                     interpolated linearly)",
-                                    ax.interp, self.vars[ax.var].id
-                                ),
-                            ));
-                        }
-                        let pts: Vec<([f64; 2], f64)> =
-                            rows.iter().map(|(c, v)| ([c[0], c[1]], *v)).collect();
-                        let s = super::scatter::Scatter::new(&pts)
-                            .map_err(|m| err(d, *tn, format!("ungridded table: {m}")))?;
-                        for (k, ax) in axes.iter_mut().enumerate() {
-                            let mut bp: Vec<f64> = rows.iter().map(|(c, _)| c[k]).collect();
-                            bp.sort_by(f64::total_cmp);
-                            bp.dedup();
-                            ax.bp = bp;
-                        }
-                        self.scatter_note = true;
-                        Ok(Table {
-                            axes,
-                            data: Vec::new(),
-                            scatter: Some(s),
-                        })
+                    Err(m) if nd >= 2 && !m.contains("same inputs") => {
+                        self.scattered(*tn, axes, &rows)
                     }
-                    Err(m) => Err(err(
-                        d,
-                        *tn,
-                        format!(
-                            "ungridded table: {m}{}",
-                            if nd > 2 {
-                                " in more than two inputs"
-                            } else {
-                                ""
-                            }
-                        ),
-                    )),
+                    Err(m) => Err(err(d, *tn, format!("ungridded table: {m}"))),
                 }
             }
         }
+    }
+
+    /// An ungridded table whose points fill no grid: a triangulation in two
+    /// inputs, a simplicial decomposition in more.
+    fn scattered(
+        &mut self,
+        tn: Node,
+        mut axes: Vec<Axis>,
+        rows: &[(Vec<f64>, f64)],
+    ) -> Result<Table> {
+        let d = self.doc;
+        if let Some(ax) = axes.iter().find(|a| a.interp != Interp::Linear) {
+            return Err(err(
+                d,
+                tn,
+                format!(
+                    "ungridded table off a grid: interpolate={:?} of input `{}` \
+                     is only defined on a grid (scattered points are \
+                     interpolated linearly)",
+                    ax.interp, self.vars[ax.var].id
+                ),
+            ));
+        }
+        for (k, ax) in axes.iter_mut().enumerate() {
+            let mut bp: Vec<f64> = rows.iter().map(|(c, _)| c[k]).collect();
+            bp.sort_by(f64::total_cmp);
+            bp.dedup();
+            ax.bp = bp;
+        }
+        let nd = axes.len();
+        if nd == 2 {
+            let pts: Vec<([f64; 2], f64)> = rows.iter().map(|(c, v)| ([c[0], c[1]], *v)).collect();
+            let s = super::scatter::Scatter::new(&pts)
+                .map_err(|m| err(d, tn, format!("ungridded table: {m}")))?;
+            self.scatter_note = true;
+            return Ok(Table {
+                axes,
+                data: Vec::new(),
+                scatter: Some(s),
+                simplices: None,
+            });
+        }
+        let s = super::simplex::Simplices::new(rows, nd)
+            .map_err(|m| err(d, tn, format!("ungridded table in {nd} inputs: {m}")))?;
+        self.simplex_note = true;
+        Ok(Table {
+            axes,
+            data: Vec::new(),
+            scatter: None,
+            simplices: Some(Box::new(s)),
+        })
     }
 
     fn var_ref(&self, n: Node) -> Result<usize> {

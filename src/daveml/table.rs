@@ -51,6 +51,9 @@ pub struct Table {
     /// A two-input ungridded table off any grid: interpolated on its
     /// triangulation (`data` is then empty).
     pub scatter: Option<super::scatter::Scatter>,
+    /// An ungridded table in three or more inputs off any grid: interpolated
+    /// on its simplicial decomposition (`data` is then empty).
+    pub simplices: Option<Box<super::simplex::Simplices>>,
 }
 
 /// Checks breakpoints: at least one, strictly increasing.
@@ -164,6 +167,11 @@ impl Table {
                 return f64::NAN;
             };
             return s.eval([limited(a0), limited(a1)]);
+        }
+        if let Some(s) = &self.simplices {
+            let x: Vec<f64> = self.axes.iter().map(limited).collect();
+            let ex: Vec<Extrap> = self.axes.iter().map(|a| a.extrap).collect();
+            return s.eval(&x, &ex);
         }
         if self
             .axes
@@ -343,6 +351,7 @@ mod tests {
             ],
             data: vec![0.0, 1.0, 2.0, 10.0, 11.0, 12.0],
             scatter: None,
+            simplices: None,
         };
         assert_eq!(t.eval(&[0.5, 5.0]), 0.5 * 0.5 + 0.5 * 10.5);
         assert_eq!(t.eval(&[2.0, 25.0]), 12.0); // held at the ends

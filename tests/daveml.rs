@@ -297,8 +297,9 @@ fn every_table_kind_and_lookup_option_matches_its_check_cases() {
 #[test]
 fn every_interpolate_value_matches_its_exact_check_cases() {
     // discrete, floor, ceiling, linear, quadraticSpline, cubicSpline (natural,
-    // clamped at both ends, at one end), and a spline along one input of a 2-D
-    // table: expected values in exact arithmetic by make_interp.py
+    // clamped at both ends, at one end), a spline along one input of a 2-D
+    // table, and a 3-input ungridded table off a grid (held, extrapolated):
+    // expected values in exact arithmetic by make_interp.py
     let m = DaveModel::parse(&fixture("interp.dml")).expect("interp.dml");
     let r = m.run_checks();
     assert_eq!(r.shots.len(), 9);
@@ -321,6 +322,29 @@ fn every_interpolate_value_matches_its_exact_check_cases() {
          </functionDefn></function>"
     )));
     assert!(e.to_string().contains("interpolate=\"akima\""), "{e}");
+    // scattered points in three inputs that lie in a plane, and in seven inputs
+    let refs = |k: usize| "<independentVarRef varID=\"x\"/>".repeat(k);
+    let table = |k: usize, pts: &str| {
+        format!(
+            "{out}<function name=\"f\">{}<dependentVarRef varID=\"out\"/><functionDefn>\
+             <ungriddedTableDef utID=\"u\">{pts}</ungriddedTableDef></functionDefn></function>",
+            refs(k)
+        )
+    };
+    let flat: String = (0..6)
+        .map(|k| format!("<dataPoint>{k} {} 2 1</dataPoint>", k * k % 5))
+        .collect();
+    let e = parse_err(&doc(&table(3, &flat)));
+    assert_eq!(e.kind(), "XmlError");
+    assert!(
+        e.to_string().contains("hyperplane") && e.to_string().contains("line"),
+        "{e}"
+    );
+    let seven: String = (0..9)
+        .map(|k| format!("<dataPoint>{k} {} 0 0 0 0 {} 1</dataPoint>", k % 2, k % 3))
+        .collect();
+    let e = parse_err(&doc(&table(7, &seven)));
+    assert!(e.to_string().contains("from 2 to 6"), "{e}");
 }
 
 /// A minimal valid model with `body` inserted after the variables x, y.

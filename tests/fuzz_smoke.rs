@@ -393,6 +393,12 @@ fn daveml() {
         b"<dataPoint>1 2 3</dataPoint>",
         b"extrapolate=\"both\"",
         b"interpolate=\"floor\"",
+        b"interpolate=\"discrete\"",
+        b"interpolate=\"cubicSpline\"",
+        b"interpolate=\"quadraticSpline\"",
+        b"<dataPoint>1 2 3 4</dataPoint>",
+        b"<dataPoint>0 0 0 1</dataPoint>",
+        b"<independentVarRef varID=\"x\"/>",
         b"1e308",
         b"NaN",
     ];

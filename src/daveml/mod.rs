@@ -2,9 +2,11 @@
 //!
 //! [`DaveModel::parse`] reads a `DAVEfunc` document: `variableDef`s (initial
 //! values, MathML-2 calculations, min/max limits), `breakpointDef`s,
-//! `griddedTableDef`s and `ungriddedTableDef`s (the latter when their points
-//! lie on a grid), `function`s with their interpolation and extrapolation
-//! attributes, and `checkData`. Variables are evaluated in dependency order;
+//! `griddedTableDef`s and `ungriddedTableDef`s (points on a grid as a gridded
+//! table, scattered points on a Delaunay triangulation ([`scatter`], two
+//! inputs) or simplicial decomposition ([`simplex`], three to six)),
+//! `function`s with their interpolation ([`table::Interp`], [`spline`]) and
+//! extrapolation attributes, and `checkData`. Variables are evaluated in dependency order;
 //! cycles and undefined references are errors. Every element the reader does
 //! not know is refused with an [`crate::Error::Xml`] naming it and its line;
 //! documentation elements are accepted and not interpreted, and uncertainty

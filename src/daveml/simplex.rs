@@ -31,7 +31,10 @@ use std::collections::HashMap;
 /// Most points of one scattered table in three or more inputs.
 pub const MAX_SIMPLEX_POINTS: usize = 2000;
 /// Most hull facets while building (the work is points x facets).
-pub const MAX_FACETS: usize = 200_000;
+pub const MAX_FACETS: usize = 100_000;
+/// Most inputs of one scattered table (a point outside the hull is projected
+/// onto every subset of each boundary face's vertices: 2^dim per face).
+pub const MAX_SIMPLEX_DIMS: usize = 6;
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct Simplices {
@@ -307,6 +310,11 @@ fn boundary(simplices: &[usize], dim: usize) -> (Vec<usize>, Vec<usize>) {
 
 fn check_points(points: &[(Vec<f64>, f64)], dim: usize) -> Result<(), String> {
     let n = points.len();
+    if !(2..=MAX_SIMPLEX_DIMS).contains(&dim) {
+        return Err(format!(
+            "scattered points in {dim} inputs; from 2 to {MAX_SIMPLEX_DIMS} are read"
+        ));
+    }
     if n > MAX_SIMPLEX_POINTS {
         return Err(format!(
             "{n} scattered points; the limit is {MAX_SIMPLEX_POINTS} in {dim} inputs"

@@ -1,5 +1,7 @@
 //! DAVE-ML function tables: breakpoint sets, gridded tables (the last
-//! breakpoint set changes fastest) and ungridded tables that lie on a grid.
+//! breakpoint set changes fastest; per-input linear, discrete, floor,
+//! ceiling or spline lookup) and ungridded tables (on a grid, or scattered:
+//! [`super::scatter`], [`super::simplex`]).
 
 use crate::{Error, Result};
 

@@ -116,7 +116,9 @@ pub fn parse(text: &str) -> Result<DaveModel> {
         r.notes.push(
             "ungridded tables off a grid are interpolated linearly on the Delaunay triangulation \
              of their points (in the file's units; a point on a circumcircle counts as inside); \
-             outside the points' hull the nearest triangle's clamped weights hold the value"
+             inputs are held at the points' range where the function does not extrapolate, and \
+             outside the points' hull the value at the nearest hull point is used, continued \
+             along the nearest boundary triangle's gradient where it extrapolates"
                 .into(),
         );
     }
@@ -434,7 +436,6 @@ impl<'a, 'i> Reader<'a, 'i> {
                         max: None,
                     }],
                     data,
-                    scatter: None,
                     simplices: None,
                 }
             }
@@ -550,7 +551,6 @@ impl<'a, 'i> Reader<'a, 'i> {
                 Ok(Table {
                     axes,
                     data,
-                    scatter: None,
                     simplices: None,
                 })
             }
@@ -581,7 +581,6 @@ impl<'a, 'i> Reader<'a, 'i> {
                         Ok(Table {
                             axes,
                             data,
-                            scatter: None,
                             simplices: None,
                         })
                     }
@@ -626,12 +625,14 @@ impl<'a, 'i> Reader<'a, 'i> {
             let pts: Vec<([f64; 2], f64)> = rows.iter().map(|(c, v)| ([c[0], c[1]], *v)).collect();
             let s = super::scatter::Scatter::new(&pts)
                 .map_err(|m| err(d, tn, format!("ungridded table: {m}")))?;
+            let tris: Vec<Vec<usize>> = s.tris.iter().map(|t| t.to_vec()).collect();
+            let s = super::simplex::Simplices::from_simplices(rows, 2, &tris)
+                .map_err(|m| err(d, tn, format!("ungridded table: {m}")))?;
             self.scatter_note = true;
             return Ok(Table {
                 axes,
                 data: Vec::new(),
-                scatter: Some(s),
-                simplices: None,
+                simplices: Some(Box::new(s)),
             });
         }
         let s = super::simplex::Simplices::new(rows, nd)
@@ -640,7 +641,6 @@ impl<'a, 'i> Reader<'a, 'i> {
         Ok(Table {
             axes,
             data: Vec::new(),
-            scatter: None,
             simplices: Some(Box::new(s)),
         })
     }

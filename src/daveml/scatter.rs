@@ -3,10 +3,12 @@
 //! in the file's own units). DAVE-ML leaves the method to the reader; this
 //! one reproduces the published `twoD_ungridded.dml` check cases. A point on
 //! a circumcircle counts as inside it, which decides ties between cocircular
-//! points (that file has four) the way those check cases expect. Outside the
-//! convex hull the triangle with the least negative barycentric coordinate
-//! is used with its weights clamped to [0, 1] and renormalised (the value is
-//! held near the hull, not extrapolated).
+//! points (that file has four) the way those check cases expect. The reader
+//! evaluates these triangles with [`super::simplex::Simplices`] (inputs held
+//! per input, the nearest hull point outside the hull, extrapolation);
+//! [`Scatter::eval`] is the plain lookup (outside the hull the triangle with
+//! the least negative barycentric coordinate, weights clamped), kept for the
+//! tests here.
 
 /// Most points of one scattered table (the triangulation is O(n^2)).
 pub const MAX_SCATTER_POINTS: usize = 5000;

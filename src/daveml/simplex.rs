@@ -506,6 +506,57 @@ impl Simplices {
         })
     }
 
+    /// From a given decomposition (the two-input Bowyer-Watson triangulation of
+    /// [`super::scatter`]): the same evaluation, hold and extrapolation rules.
+    pub fn from_simplices(
+        points: &[(Vec<f64>, f64)],
+        dim: usize,
+        given: &[Vec<usize>],
+    ) -> Result<Simplices, String> {
+        let n = points.len();
+        if points.iter().any(|(c, _)| c.len() != dim) {
+            return Err("a point has the wrong number of inputs".into());
+        }
+        let (mut lo, mut hi) = (vec![f64::INFINITY; dim], vec![f64::NEG_INFINITY; dim]);
+        for (c, _) in points {
+            for k in 0..dim {
+                lo[k] = lo[k].min(c[k]);
+                hi[k] = hi[k].max(c[k]);
+            }
+        }
+        let mut simplices = Vec::new();
+        let mut inv = Vec::new();
+        for v in given {
+            if v.len() != dim + 1 || v.iter().any(|&j| j >= n) {
+                return Err("a simplex names a point that does not exist".into());
+            }
+            let mut m = vec![0.0; dim * dim];
+            for (c, &j) in v[1..].iter().enumerate() {
+                for r in 0..dim {
+                    m[r * dim + c] = points[j].0[r] - points[v[0]].0[r];
+                }
+            }
+            let Some(mi) = inverse(&m, dim) else { continue };
+            simplices.extend_from_slice(v);
+            inv.extend(mi);
+        }
+        if simplices.is_empty() {
+            return Err("no simplex to interpolate on".into());
+        }
+        let (faces, face_owner) = boundary(&simplices, dim);
+        Ok(Simplices {
+            faces,
+            face_owner,
+            dim,
+            pts: points.iter().flat_map(|p| p.0.iter().copied()).collect(),
+            vals: points.iter().map(|p| p.1).collect(),
+            lo,
+            hi,
+            simplices,
+            inv,
+        })
+    }
+
     /// Number of simplices.
     pub fn len(&self) -> usize {
         self.simplices.len() / (self.dim + 1)

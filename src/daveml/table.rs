@@ -50,11 +50,8 @@ pub struct Axis {
 pub struct Table {
     pub axes: Vec<Axis>,
     pub data: Vec<f64>,
-    /// A two-input ungridded table off any grid: interpolated on its
-    /// triangulation (`data` is then empty).
-    pub scatter: Option<super::scatter::Scatter>,
-    /// An ungridded table in three or more inputs off any grid: interpolated
-    /// on its simplicial decomposition (`data` is then empty).
+    /// An ungridded table off any grid: interpolated on its triangulation or
+    /// simplicial decomposition (`data` is then empty).
     pub simplices: Option<Box<super::simplex::Simplices>>,
 }
 
@@ -164,12 +161,6 @@ impl Table {
             }
             x
         };
-        if let Some(s) = &self.scatter {
-            let (Some(a0), Some(a1)) = (self.axes.first(), self.axes.get(1)) else {
-                return f64::NAN;
-            };
-            return s.eval([limited(a0), limited(a1)]);
-        }
         if let Some(s) = &self.simplices {
             let x: Vec<f64> = self.axes.iter().map(limited).collect();
             let ex: Vec<Extrap> = self.axes.iter().map(|a| a.extrap).collect();
@@ -352,7 +343,6 @@ mod tests {
                 axis(1, &[0.0, 10.0, 20.0], false),
             ],
             data: vec![0.0, 1.0, 2.0, 10.0, 11.0, 12.0],
-            scatter: None,
             simplices: None,
         };
         assert_eq!(t.eval(&[0.5, 5.0]), 0.5 * 0.5 + 0.5 * 10.5);

@@ -109,9 +109,11 @@ fn every_shared_file_reproduces_its_check_cases_or_its_documented_defect() {
 #[test]
 fn three_input_scattered_table_matches_a_brute_force_delaunay_interpolation() {
     // threeD_ungridded.dml has no check data. Its 48 points (a jittered 4 x 4 x 3
-    // grid) are in general position, so their Delaunay decomposition is unique:
-    // 209 tetrahedra, found independently by testing every 4-point subset's
-    // circumsphere (Python, exact barycentric weights), which gives these values.
+    // grid) are in general position, so their Delaunay decomposition (each input
+    // scaled to the points' range) is unique: 205 tetrahedra, found independently
+    // by testing every 4-point subset's circumsphere (Python, exact barycentric
+    // weights), which gives these values. (In the file's units it has 209, and
+    // 4 of these 7 values differ by up to 1.1e-4.)
     let Some(text) = shared_file("Examples/threeD_ungridded.dml") else {
         return;
     };
@@ -123,7 +125,7 @@ fn three_input_scattered_table_matches_a_brute_force_delaunay_interpolation() {
     );
     assert_eq!(m.tables.len(), 2);
     for t in &m.tables {
-        assert_eq!(t.simplices.as_ref().map(|s| s.len()), Some(209));
+        assert_eq!(t.simplices.as_ref().map(|s| s.len()), Some(205));
     }
     let ids = ["angleOfAttack", "angleOfSideslip", "yawControlDeflection"];
     let inp: Vec<usize> = ids.iter().map(|k| m.find(k).unwrap()).collect();
@@ -131,12 +133,12 @@ fn three_input_scattered_table_matches_a_brute_force_delaunay_interpolation() {
     let out2 = m.find("aeroBodyYawMomentCoefficient_2").unwrap();
     let cases = [
         ([0.0, 0.0, 0.0], 9.179139710115391e-05),
-        ([1.0, 2.0, -1.0], 0.007325840470029325),
+        ([1.0, 2.0, -1.0], 0.00743443767488013),
         ([3.0, 7.0, 2.0], 0.01480484634431026),
-        ([-1.0, -3.0, 4.0], -0.013832099045400649),
+        ([-1.0, -3.0, 4.0], -0.013846351530796818),
         ([2.5, 4.5, -3.5], 0.019458468416391168),
-        ([0.3, 8.2, 0.7], 0.0210514755986377),
-        ([-1.5, 1.5, -2.2], 0.00853481321249101),
+        ([0.3, 8.2, 0.7], 0.02106304820645048),
+        ([-1.5, 1.5, -2.2], 0.008537509659111705),
     ];
     for (x, want) in cases {
         let set: Vec<(usize, f64)> = inp.iter().copied().zip(x).collect();

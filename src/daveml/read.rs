@@ -125,7 +125,8 @@ pub fn parse(text: &str) -> Result<DaveModel> {
     if r.simplex_note {
         r.notes.push(
             "ungridded tables in three or more inputs off a grid are interpolated linearly on a \
-             Delaunay decomposition of their points into simplices (in the file's units; ties \
+             Delaunay decomposition of their points into simplices (each input scaled to the \
+             points' range; ties \
              between cospherical points broken by a deterministic perturbation of at most 1e-7 \
              of the point spacing); inputs are held at the points' range where the function does \
              not extrapolate, and outside the points' hull the value at the nearest hull point is \

@@ -1,6 +1,8 @@
 //! Ungridded tables with three or more inputs whose points do not fill a grid:
 //! linear interpolation on a Delaunay simplicial decomposition of the points
-//! (in the file's own units), built as the lower convex hull of the points
+//! with each input scaled to the points' range (inputs in units as different
+//! as degrees and Mach number make a Delaunay decomposition in the file's
+//! units ill-conditioned), built as the lower convex hull of the points
 //! lifted to the paraboloid y = (x, |x|^2) one dimension up (incremental
 //! beneath-beyond hull).
 //!
@@ -8,7 +10,7 @@
 //! table) are degenerate for Delaunay: cospherical points, and hull faces
 //! holding many coplanar points. Before lifting, each coordinate is moved by
 //! a deterministic pseudo-random amount of at most 1e-7 of the smallest
-//! point spacing (normalised by the points' span), which picks one of the
+//! point spacing (in the scaled inputs), which picks one of the
 //! Delaunay triangulations of the unperturbed points wherever several exist,
 //! and only selects which simplices are made: the simplices are then taken
 //! with the points' own coordinates, and those of (near) zero volume there
@@ -356,15 +358,18 @@ impl Simplices {
                 hi[k] = hi[k].max(c[k]);
             }
         }
-        let span = (0..dim).map(|k| hi[k] - lo[k]).fold(0.0, f64::max);
-        if !(span > 0.0 && span.is_finite()) {
-            return Err("its points do not span the inputs".into());
+        let span: Vec<f64> = (0..dim).map(|k| hi[k] - lo[k]).collect();
+        if let Some(k) = span.iter().position(|s| !s.is_finite() || *s <= 0.0) {
+            return Err(format!(
+                "its points lie in a hyperplane of the {dim} inputs (input {} does not vary)",
+                k + 1
+            ));
         }
-        // normalised coordinates around the centre
+        // each input scaled to [-1/2, 1/2] (the decomposition is Delaunay there)
         let mut q = Vec::with_capacity(n * dim);
         for (c, _) in points {
             for k in 0..dim {
-                q.push((c[k] - (lo[k] + hi[k]) / 2.0) / span);
+                q.push((c[k] - (lo[k] + hi[k]) / 2.0) / span[k]);
             }
         }
         if spread(&q, dim, dim + 1, 1e-9).is_none() {
@@ -448,7 +453,9 @@ impl Simplices {
                 upper += v;
             }
         }
-        let same = (lower - upper).abs() <= 1e-9 * upper.max(lower);
+        // slivers of the perturbation's size (dropped below) may be decided
+        // either way; a real inconsistency is far larger
+        let same = (lower - upper).abs() <= 1e-6 * upper.max(lower);
         if !same {
             return Err(format!(
                 "its points are too nearly degenerate: the decomposition is inconsistent \

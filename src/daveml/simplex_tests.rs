@@ -31,7 +31,7 @@ fn affine(x: &[f64]) -> f64 {
 fn grid(
     dim: usize,
     n: usize,
-    drop: impl Fn(&[f64]) -> bool,
+    mut drop: impl FnMut(&[f64]) -> bool,
     f: impl Fn(&[f64]) -> f64,
 ) -> Vec<(Vec<f64>, f64)> {
     let mut out = Vec::new();
@@ -198,4 +198,51 @@ fn flat_duplicate_and_too_many_points_are_refused() {
     assert!(Simplices::new(&[(vec![0.0, 0.0, 0.0], 1.0)], 3).is_err());
     let inf = vec![(vec![0.0, 0.0, f64::INFINITY], 1.0); 5];
     assert!(Simplices::new(&inf, 3).is_err());
+}
+
+#[test]
+fn partial_grids_with_random_holes_decompose() {
+    // regular grids with a quarter of their points removed at random (corners
+    // kept, so the hull is the box), in 2, 3 and 4 inputs, and anisotropic spacing
+    for (dim, n, seeds) in [(2usize, 7usize, 20u64), (3, 5, 20), (4, 3, 12)] {
+        for seed in 0..seeds {
+            let mut r = rng(1000 + seed);
+            let mask: Vec<bool> = (0..n.pow(dim as u32)).map(|_| r() < 0.25).collect();
+            let corner = |x: &[f64]| x.iter().all(|&v| v == 0.0 || v == (n - 1) as f64);
+            let mut k = 0;
+            let pts = grid(
+                dim,
+                n,
+                |x| {
+                    k += 1;
+                    mask[k - 1] && !corner(x)
+                },
+                affine,
+            );
+            let s = Simplices::new(&pts, dim)
+                .unwrap_or_else(|e| panic!("{dim}-D seed {seed} ({} points): {e}", pts.len()));
+            reproduces_affine(&s, &pts, (n - 1) as f64, seed);
+            // the same grid with one input in other units (x 0.05 and x 20)
+            let scale = |k: usize| [1.0, 0.05, 20.0, 3.0][k];
+            let aniso: Vec<(Vec<f64>, f64)> = pts
+                .iter()
+                .map(|(x, _)| {
+                    let y: Vec<f64> = x.iter().enumerate().map(|(k, v)| v * scale(k)).collect();
+                    let v = affine(&y);
+                    (y, v)
+                })
+                .collect();
+            let s = Simplices::new(&aniso, dim)
+                .unwrap_or_else(|e| panic!("{dim}-D seed {seed} scaled: {e}"));
+            let mut r = rng(seed + 77);
+            for _ in 0..100 {
+                let x: Vec<f64> = (0..dim).map(|k| (n - 1) as f64 * scale(k) * r()).collect();
+                let v = s.eval(&x, &vec![HOLD; dim]);
+                assert!(
+                    (v - affine(&x)).abs() < 1e-10 * (1.0 + v.abs()),
+                    "{x:?}: {v}"
+                );
+            }
+        }
+    }
 }

@@ -20,12 +20,15 @@
 //! the simplices kept must fill it; a set that fails is refused with the
 //! reason.
 //!
-//! Inputs are first held at the points' range per input where the function
-//! does not extrapolate (`extrapolate`, as for gridded tables). Outside the
-//! points' convex hull the simplex with the least negative barycentric
-//! coordinate is used: linearly extrapolated when the input lies beyond the
-//! points' range on a side that extrapolates, otherwise with its weights
-//! clamped to [0, 1] and renormalised (the value held near the hull).
+//! The evaluation is the same for the two-input Bowyer-Watson triangles of
+//! [`super::scatter`] ([`Simplices::from_simplices`]). Inputs are first held
+//! at the points' range per input where the function does not extrapolate
+//! (`extrapolate`, as for gridded tables). Inside the points' convex hull the
+//! simplex holding the input gives the value. Outside it, the value is the
+//! one at the nearest point of the hull (in the file's units; continuous),
+//! and where an input lies beyond the points' range on a side that
+//! extrapolates, it is continued along the gradient of the simplex owning
+//! the nearest boundary face.
 
 use super::table::Extrap;
 use std::collections::HashMap;

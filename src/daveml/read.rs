@@ -1,11 +1,15 @@
 //! The DAVE-ML document -> [`DaveModel`].
 
 use super::mathml::{Expr, Parser};
+use super::spline::Kind;
 use super::table::{self, Axis, Extrap, Interp, Table};
 use super::xml::{self, err};
-use super::{DaveModel, Producer, Shot, Signal, VarDef};
+use super::{DaveModel, Producer, VarDef};
 use crate::{Error, Result};
 use roxmltree::{Document, Node};
+
+#[path = "read_check.rs"]
+mod read_check;
 
 /// Most variables of one model.
 pub const MAX_VARS: usize = 100_000;
@@ -29,6 +33,7 @@ struct Reader<'a, 'i> {
     notes: Vec<String>,
     uncertainty_seen: bool,
     scatter_note: bool,
+    simplex_note: bool,
 }
 
 pub fn parse(text: &str) -> Result<DaveModel> {
@@ -54,6 +59,7 @@ pub fn parse(text: &str) -> Result<DaveModel> {
         notes: Vec::new(),
         uncertainty_seen: false,
         scatter_note: false,
+        simplex_note: false,
     };
     let title = xml::elements(root)
         .find(|c| xml::name(*c) == "fileHeader")
@@ -110,7 +116,21 @@ pub fn parse(text: &str) -> Result<DaveModel> {
         r.notes.push(
             "ungridded tables off a grid are interpolated linearly on the Delaunay triangulation \
              of their points (in the file's units; a point on a circumcircle counts as inside); \
-             outside the points' hull the nearest triangle's clamped weights hold the value"
+             inputs are held at the points' range where the function does not extrapolate, and \
+             outside the points' hull the value at the nearest hull point is used, continued \
+             along the nearest boundary triangle's gradient where it extrapolates"
+                .into(),
+        );
+    }
+    if r.simplex_note {
+        r.notes.push(
+            "ungridded tables in three or more inputs off a grid are interpolated linearly on a \
+             Delaunay decomposition of their points into simplices (each input scaled to the \
+             points' range; ties \
+             between cospherical points broken by a deterministic perturbation of at most 1e-7 \
+             of the point spacing); inputs are held at the points' range where the function does \
+             not extrapolate, and outside the points' hull the value at the nearest hull point is \
+             used, continued along the nearest boundary simplex's gradient where it extrapolates"
                 .into(),
         );
     }
@@ -417,7 +437,7 @@ impl<'a, 'i> Reader<'a, 'i> {
                         max: None,
                     }],
                     data,
-                    scatter: None,
+                    simplices: None,
                 }
             }
             (None, None, Some(fd)) if !axes.is_empty() => self.function_defn(fd, axes)?,
@@ -532,7 +552,7 @@ impl<'a, 'i> Reader<'a, 'i> {
                 Ok(Table {
                     axes,
                     data,
-                    scatter: None,
+                    simplices: None,
                 })
             }
             RawTable::Ungridded(tn, pts) => {
@@ -562,42 +582,68 @@ impl<'a, 'i> Reader<'a, 'i> {
                         Ok(Table {
                             axes,
                             data,
-                            scatter: None,
+                            simplices: None,
                         })
                     }
-                    Err(m) if nd == 2 && !m.contains("same inputs") => {
-                        let pts: Vec<([f64; 2], f64)> =
-                            rows.iter().map(|(c, v)| ([c[0], c[1]], *v)).collect();
-                        let s = super::scatter::Scatter::new(&pts)
-                            .map_err(|m| err(d, *tn, format!("ungridded table: {m}")))?;
-                        for (k, ax) in axes.iter_mut().enumerate() {
-                            let mut bp: Vec<f64> = rows.iter().map(|(c, _)| c[k]).collect();
-                            bp.sort_by(f64::total_cmp);
-                            bp.dedup();
-                            ax.bp = bp;
-                        }
-                        self.scatter_note = true;
-                        Ok(Table {
-                            axes,
-                            data: Vec::new(),
-                            scatter: Some(s),
-                        })
+                    Err(m) if nd >= 2 && !m.contains("same inputs") => {
+                        self.scattered(*tn, axes, &rows)
                     }
-                    Err(m) => Err(err(
-                        d,
-                        *tn,
-                        format!(
-                            "ungridded table: {m}{}",
-                            if nd > 2 {
-                                " in more than two inputs"
-                            } else {
-                                ""
-                            }
-                        ),
-                    )),
+                    Err(m) => Err(err(d, *tn, format!("ungridded table: {m}"))),
                 }
             }
         }
+    }
+
+    /// An ungridded table whose points fill no grid: a triangulation in two
+    /// inputs, a simplicial decomposition in more.
+    fn scattered(
+        &mut self,
+        tn: Node,
+        mut axes: Vec<Axis>,
+        rows: &[(Vec<f64>, f64)],
+    ) -> Result<Table> {
+        let d = self.doc;
+        if let Some(ax) = axes.iter().find(|a| a.interp != Interp::Linear) {
+            return Err(err(
+                d,
+                tn,
+                format!(
+                    "ungridded table off a grid: interpolate={:?} of input `{}` \
+                     is only defined on a grid (scattered points are \
+                     interpolated linearly)",
+                    ax.interp, self.vars[ax.var].id
+                ),
+            ));
+        }
+        for (k, ax) in axes.iter_mut().enumerate() {
+            let mut bp: Vec<f64> = rows.iter().map(|(c, _)| c[k]).collect();
+            bp.sort_by(f64::total_cmp);
+            bp.dedup();
+            ax.bp = bp;
+        }
+        let nd = axes.len();
+        if nd == 2 {
+            let pts: Vec<([f64; 2], f64)> = rows.iter().map(|(c, v)| ([c[0], c[1]], *v)).collect();
+            let s = super::scatter::Scatter::new(&pts)
+                .map_err(|m| err(d, tn, format!("ungridded table: {m}")))?;
+            let tris: Vec<Vec<usize>> = s.tris.iter().map(|t| t.to_vec()).collect();
+            let s = super::simplex::Simplices::from_simplices(rows, 2, &tris)
+                .map_err(|m| err(d, tn, format!("ungridded table: {m}")))?;
+            self.scatter_note = true;
+            return Ok(Table {
+                axes,
+                data: Vec::new(),
+                simplices: Some(Box::new(s)),
+            });
+        }
+        let s = super::simplex::Simplices::new(rows, nd)
+            .map_err(|m| err(d, tn, format!("ungridded table in {nd} inputs: {m}")))?;
+        self.simplex_note = true;
+        Ok(Table {
+            axes,
+            data: Vec::new(),
+            simplices: Some(Box::new(s)),
+        })
     }
 
     fn var_ref(&self, n: Node) -> Result<usize> {
@@ -611,10 +657,16 @@ impl<'a, 'i> Reader<'a, 'i> {
             None | Some("linear") => Ok(Interp::Linear),
             Some("floor") => Ok(Interp::Floor),
             Some("ceiling") => Ok(Interp::Ceiling),
+            Some("discrete") => Ok(Interp::Discrete),
+            Some("quadraticSpline") => Ok(Interp::Spline(Kind::Quadratic)),
+            Some("cubicSpline") => Ok(Interp::Spline(Kind::Cubic)),
             Some(other) => Err(err(
                 self.doc,
                 n,
-                format!("unsupported interpolate=\"{other}\" (linear, floor, ceiling)"),
+                format!(
+                    "unsupported interpolate=\"{other}\" (discrete, floor, ceiling, linear, \
+                     quadraticSpline, cubicSpline)"
+                ),
             )),
         }
     }
@@ -661,87 +713,6 @@ impl<'a, 'i> Reader<'a, 'i> {
             min: xml::num_attr(d, n, "min")?,
             max: xml::num_attr(d, n, "max")?,
         })
-    }
-
-    fn check_data(&self, n: Node) -> Result<Vec<Shot>> {
-        let d = self.doc;
-        let mut shots = Vec::new();
-        for s in xml::elements(n) {
-            match xml::name(s) {
-                "staticShot" => shots.push(self.shot(s)?),
-                t if xml::is_documentation(t) => {}
-                other => {
-                    return Err(err(
-                        d,
-                        s,
-                        format!("unsupported element `{other}` in <checkData>"),
-                    ))
-                }
-            }
-        }
-        Ok(shots)
-    }
-
-    fn shot(&self, n: Node) -> Result<Shot> {
-        let d = self.doc;
-        let mut shot = Shot {
-            name: n.attribute("name").unwrap_or("").trim().to_string(),
-            inputs: Vec::new(),
-            outputs: Vec::new(),
-            internals: Vec::new(),
-        };
-        for c in xml::elements(n) {
-            let list = match xml::name(c) {
-                "checkInputs" => &mut shot.inputs,
-                "checkOutputs" => &mut shot.outputs,
-                "internalValues" => &mut shot.internals,
-                t if xml::is_documentation(t) => continue,
-                other => {
-                    return Err(err(
-                        d,
-                        c,
-                        format!("unsupported element `{other}` in <staticShot>"),
-                    ))
-                }
-            };
-            for sig in xml::elements(c) {
-                if xml::name(sig) != "signal" {
-                    return Err(err(d, sig, "expected <signal>"));
-                }
-                list.push(self.signal(sig)?);
-            }
-        }
-        Ok(shot)
-    }
-
-    fn signal(&self, n: Node) -> Result<Signal> {
-        let d = self.doc;
-        let mut key: Option<(String, Node)> = None;
-        let mut value = None;
-        let mut tol = None;
-        for c in xml::elements(n) {
-            let t = xml::text_of(c);
-            match xml::name(c) {
-                "signalName" | "varID" | "signalID" => key = Some((t.trim().to_string(), c)),
-                "signalValue" => value = Some(xml::number(d, c, "signalValue", &t)?),
-                "tol" => tol = Some(xml::number(d, c, "tol", &t)?),
-                "signalUnits" => {}
-                other => {
-                    return Err(err(
-                        d,
-                        c,
-                        format!("unsupported element `{other}` in <signal>"),
-                    ))
-                }
-            }
-        }
-        let (key, kn) = key.ok_or_else(|| err(d, n, "signal without signalName or varID"))?;
-        let var = self
-            .lookup(&key)
-            .or_else(|| self.vars.iter().position(|v| v.name == key))
-            .ok_or_else(|| err(d, kn, format!("check signal `{key}` names no variable")))?;
-        let value = value.ok_or_else(|| err(d, n, "signal without signalValue"))?;
-        Ok(Signal { var, value, tol })
     }
 
     /// Evaluation order by depth-first search; a cycle is an error naming it.

@@ -1,5 +1,7 @@
 //! DAVE-ML function tables: breakpoint sets, gridded tables (the last
-//! breakpoint set changes fastest) and ungridded tables that lie on a grid.
+//! breakpoint set changes fastest; per-input linear, discrete, floor,
+//! ceiling or spline lookup) and ungridded tables (on a grid, or scattered:
+//! [`super::scatter`], [`super::simplex`]).
 
 use crate::{Error, Result};
 
@@ -16,6 +18,11 @@ pub enum Interp {
     Floor,
     /// The value at the breakpoint at or above the input.
     Ceiling,
+    /// The value at the nearest breakpoint; an input midway takes the upper one
+    /// ("rounded in the positive direction").
+    Discrete,
+    /// A spline through the values along this input ([`super::spline`]).
+    Spline(super::spline::Kind),
 }
 
 /// Which ends of the breakpoints the table may be extrapolated beyond
@@ -43,9 +50,9 @@ pub struct Axis {
 pub struct Table {
     pub axes: Vec<Axis>,
     pub data: Vec<f64>,
-    /// A two-input ungridded table off any grid: interpolated on its
-    /// triangulation (`data` is then empty).
-    pub scatter: Option<super::scatter::Scatter>,
+    /// An ungridded table off any grid: interpolated on its triangulation or
+    /// simplicial decomposition (`data` is then empty).
+    pub simplices: Option<Box<super::simplex::Simplices>>,
 }
 
 /// Checks breakpoints: at least one, strictly increasing.
@@ -129,6 +136,15 @@ fn locate(ax: &Axis, x: f64) -> (usize, f64) {
                 (i, 1.0)
             }
         }
+        Interp::Discrete => {
+            if t >= 0.5 {
+                (i, 1.0)
+            } else {
+                (i, 0.0)
+            }
+        }
+        // evaluated in `Table::eval_spline`; never reached with a spline axis
+        Interp::Spline(_) => (i, t),
     }
 }
 
@@ -145,11 +161,22 @@ impl Table {
             }
             x
         };
-        if let Some(s) = &self.scatter {
-            let (Some(a0), Some(a1)) = (self.axes.first(), self.axes.get(1)) else {
-                return f64::NAN;
-            };
-            return s.eval([limited(a0), limited(a1)]);
+        if let Some(s) = &self.simplices {
+            let x: Vec<f64> = self.axes.iter().map(limited).collect();
+            let ex: Vec<Extrap> = self.axes.iter().map(|a| a.extrap).collect();
+            return s.eval(&x, &ex);
+        }
+        if self
+            .axes
+            .iter()
+            .any(|a| matches!(a.interp, Interp::Spline(_)))
+        {
+            let x: Vec<f64> = self.axes.iter().map(limited).collect();
+            let mut stride = vec![1usize; self.axes.len()];
+            for d in (0..self.axes.len().saturating_sub(1)).rev() {
+                stride[d] = stride[d + 1] * self.axes[d + 1].bp.len();
+            }
+            return self.eval_spline(0, 0, &x, &stride);
         }
         let nd = self.axes.len();
         let mut idx = [0usize; MAX_DIMS];
@@ -201,6 +228,42 @@ impl Table {
             }
         }
         sum
+    }
+}
+
+impl Table {
+    /// Tensor-product evaluation, one axis at a time (used when an axis is a
+    /// spline): the sub-table values along axis `d` at `base`, combined by
+    /// that axis's rule. `x` holds the limited inputs.
+    fn eval_spline(&self, d: usize, base: usize, x: &[f64], stride: &[usize]) -> f64 {
+        let Some(ax) = self.axes.get(d) else {
+            return self.data.get(base).copied().unwrap_or(f64::NAN);
+        };
+        let xd = x.get(d).copied().unwrap_or(f64::NAN);
+        let sd = stride.get(d).copied().unwrap_or(1);
+        let n = ax.bp.len();
+        if n < 2 {
+            return self.eval_spline(d + 1, base, x, stride);
+        }
+        match ax.interp {
+            Interp::Spline(kind) => {
+                let vals: Vec<f64> = (0..n)
+                    .map(|j| self.eval_spline(d + 1, base + j * sd, x, stride))
+                    .collect();
+                super::spline::eval(kind, &ax.bp, &vals, xd, ax.extrap)
+            }
+            _ => {
+                let (i, t) = locate(ax, xd);
+                let mut v = 0.0;
+                if t != 1.0 {
+                    v += (1.0 - t) * self.eval_spline(d + 1, base + i * sd, x, stride);
+                }
+                if t != 0.0 {
+                    v += t * self.eval_spline(d + 1, base + (i + 1) * sd, x, stride);
+                }
+                v
+            }
+        }
     }
 }
 
@@ -280,7 +343,7 @@ mod tests {
                 axis(1, &[0.0, 10.0, 20.0], false),
             ],
             data: vec![0.0, 1.0, 2.0, 10.0, 11.0, 12.0],
-            scatter: None,
+            simplices: None,
         };
         assert_eq!(t.eval(&[0.5, 5.0]), 0.5 * 0.5 + 0.5 * 10.5);
         assert_eq!(t.eval(&[2.0, 25.0]), 12.0); // held at the ends

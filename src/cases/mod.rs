@@ -15,6 +15,7 @@
 //! On an aircraft other than the paper's most statements disagree; that is an answer, not an
 //! error. Method, tolerances and verdict rules: `docs/cases.md`.
 
+mod checks;
 mod eval;
 
 pub use eval::{

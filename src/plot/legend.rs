@@ -8,7 +8,8 @@ use plotters::style::{RGBColor, WHITE};
 use serde::{Deserialize, Serialize};
 
 use super::shape::{Dash, Shape};
-use super::{fit, text_width, LineStyle, TextItem};
+use super::text::{fit, text_width, TextItem};
+use super::LineStyle;
 
 /// Where a plot's legend goes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]

@@ -2,10 +2,8 @@
 //! form 1 (nondimensional coefficients, also used by the CSV import) and
 //! form 2 (dimensional derivatives).
 
-use std::borrow::Borrow;
-
+use super::coef::{Coef, CoefMap};
 use super::json::{check_number, join};
-use super::principal::{principal_axes, rotate, shift_poly, GridMixer, Lateral};
 use super::Aircraft;
 use crate::model::curve::TableError;
 use crate::model::{
@@ -27,116 +25,18 @@ pub const COEFFICIENT_NAMES: &[&str] = &[
 ];
 
 /// The 21 coefficients of the spec; missing ones are reported in the notes.
-const STANDARD: &[&str] = &[
+pub(super) const STANDARD: &[&str] = &[
     "CZ", "CZde", "Cm", "Cmde", "Cmq", "Cmadot", "CYb", "CYp", "CYr", "CYda", "CYdr", "Clb", "Clp",
     "Clr", "Clda", "Cldr", "Cnb", "Cnp", "Cnr", "Cnda", "Cndr",
 ];
 
 /// Derivatives with respect to beta or a control: per degree with `angle_unit: "deg"`.
-const PER_ANGLE: &[&str] = &[
+pub(super) const PER_ANGLE: &[&str] = &[
     "CZde", "Cmde", "CYb", "CYda", "CYdr", "Clb", "Clda", "Cldr", "Cnb", "Cnda", "Cndr",
 ];
 
 /// Aileron derivatives (negated with `aileron_sign: -1`).
-const AILERON: &[&str] = &["CYda", "Clda", "Cnda"];
-
-/// The coefficients of a file by name: a vector searched linearly (at most 25
-/// entries, looked up by name, never iterated in key order). A `BTreeMap` here
-/// instantiated the B-tree's insert/remove/clone code for each key type, ~10 kB of
-/// the wasm module.
-#[derive(Debug, Clone)]
-pub(crate) struct CoefMap<K>(Vec<(K, Coef)>);
-
-impl<K> Default for CoefMap<K> {
-    fn default() -> Self {
-        CoefMap(Vec::new())
-    }
-}
-
-impl<K: PartialEq> CoefMap<K> {
-    pub(crate) fn new() -> Self {
-        Self::default()
-    }
-
-    fn position<Q: PartialEq + ?Sized>(&self, k: &Q) -> Option<usize>
-    where
-        K: Borrow<Q>,
-    {
-        self.0.iter().position(|(x, _)| x.borrow() == k)
-    }
-
-    /// Insert or replace (the old value is returned, like `BTreeMap::insert`).
-    pub(crate) fn insert(&mut self, k: K, v: Coef) -> Option<Coef> {
-        match self.position(&k) {
-            Some(i) => Some(std::mem::replace(&mut self.0[i].1, v)),
-            None => {
-                self.0.push((k, v));
-                None
-            }
-        }
-    }
-
-    pub(crate) fn get<Q: PartialEq + ?Sized>(&self, k: &Q) -> Option<&Coef>
-    where
-        K: Borrow<Q>,
-    {
-        self.position(k).map(|i| &self.0[i].1)
-    }
-
-    pub(crate) fn get_mut<Q: PartialEq + ?Sized>(&mut self, k: &Q) -> Option<&mut Coef>
-    where
-        K: Borrow<Q>,
-    {
-        self.position(k).map(|i| &mut self.0[i].1)
-    }
-
-    pub(crate) fn contains_key<Q: PartialEq + ?Sized>(&self, k: &Q) -> bool
-    where
-        K: Borrow<Q>,
-    {
-        self.position(k).is_some()
-    }
-
-    pub(crate) fn remove<Q: PartialEq + ?Sized>(&mut self, k: &Q) -> Option<Coef>
-    where
-        K: Borrow<Q>,
-    {
-        self.position(k).map(|i| self.0.remove(i).1)
-    }
-
-    pub(crate) fn values_mut(&mut self) -> impl Iterator<Item = &mut Coef> {
-        self.0.iter_mut().map(|(_, v)| v)
-    }
-}
-
-/// One coefficient or derivative before it becomes a [`Curve`].
-#[derive(Debug, Clone, PartialEq)]
-pub(crate) enum Coef {
-    Const(f64),
-    /// c0 + c1 alpha + ..., alpha in radians.
-    Poly(Vec<f64>),
-    /// Values over the file's `alpha_deg` grid.
-    Table(Vec<f64>),
-}
-
-impl Coef {
-    /// Value at grid row `i` (alpha `a` in radians).
-    pub(crate) fn at(&self, i: usize, a: f64) -> f64 {
-        match self {
-            Coef::Const(c) => *c,
-            Coef::Poly(p) => p.iter().rev().fold(0.0, |acc, c| acc * a + c),
-            Coef::Table(v) => v.get(i).copied().unwrap_or(0.0),
-        }
-    }
-
-    fn scaled(&self, k: f64) -> Coef {
-        match self {
-            Coef::Const(c) => Coef::Const(c * k),
-            Coef::Poly(p) => Coef::Poly(p.iter().map(|c| c * k).collect()),
-            Coef::Table(v) => Coef::Table(v.iter().map(|c| c * k).collect()),
-        }
-    }
-}
+pub(super) const AILERON: &[&str] = &["CYda", "Clda", "Cnda"];
 
 /// Units of beta and control derivatives.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -275,33 +175,8 @@ pub(crate) fn check_alpha_deg(
     Ok(())
 }
 
-/// A positive, finite geometry/flight value.
-fn positive(v: Option<f64>, field: &str, what: &str, max: Option<f64>) -> Result<f64> {
-    let x = v.ok_or_else(|| Error::MissingField {
-        field: field.into(),
-    })?;
-    let x = check_number(x, field, None)?;
-    if x <= 0.0 {
-        return Err(Error::invalid(
-            field,
-            Some(x),
-            format!("{what} must be positive"),
-        ));
-    }
-    if let Some(m) = max {
-        if x > m {
-            return Err(Error::invalid(
-                field,
-                Some(x),
-                format!("{what} above {m} is absurd for this method (check the units)"),
-            ));
-        }
-    }
-    Ok(x)
-}
-
 /// Validate `aileron_sign` and `alpha_range_deg`; returns (sign, range, range given?).
-fn common_checks(c: &Common) -> Result<(f64, Option<(f64, f64)>)> {
+pub(super) fn common_checks(c: &Common) -> Result<(f64, Option<(f64, f64)>)> {
     let sign = match c.aileron_sign {
         None => 1.0,
         Some(s) if s == 1.0 || s == -1.0 => s,
@@ -382,7 +257,7 @@ fn table_error(e: TableError, field: &str, grid_field: &str) -> Error {
 }
 
 /// Build a curve: `k` times the coefficient, over `alpha_rad` when tabulated.
-fn curve(
+pub(super) fn curve(
     c: &Coef,
     k: f64,
     alpha_rad: Option<&[f64]>,
@@ -473,415 +348,13 @@ fn range_and_limits(
     Ok((range, limits))
 }
 
-fn take(map: &mut CoefMap<&'static str>, name: &str) -> Coef {
-    map.remove(name).unwrap_or(Coef::Const(0.0))
-}
-
-/// Form 1 (and CSV) -> [`Aircraft`].
-pub(crate) fn build_form1(common: Common, f: Form1) -> Result<Aircraft> {
-    let mut notes: Vec<String> = Vec::new();
-    let (sign, range) = common_checks(&common)?;
-    let p = |n: &str| join(&f.prefix, n);
-    let cp = |n: &str| join(&f.coef_prefix, n);
-    let grid_field = p("alpha_deg");
-
-    // Geometry, mass, flight condition.
-    let s = positive(f.s, &p("S_ft2"), "wing area", None)?;
-    let b = positive(f.b, &p("b_ft"), "wing span", None)?;
-    let cbar = positive(f.cbar, &p("cbar_ft"), "mean chord", None)?;
-    let weight = positive(f.weight, &p("weight_lb"), "weight", None)?;
-    let g = match f.g {
-        None => {
-            notes.push(format!("g_fps2 not given: g = {G_DEFAULT} ft/s^2"));
-            G_DEFAULT
-        }
-        Some(g) => positive(Some(g), &p("g_fps2"), "gravity", Some(1000.0))?,
-    };
-    let v = positive(f.v, &p("V_fps"), "airspeed", Some(5000.0))?;
-    let qbar = positive(f.qbar, &p("qbar_psf"), "dynamic pressure", Some(5000.0))?;
-    let rho = 2.0 * qbar / (v * v);
-    if !(1e-5..=3e-3).contains(&rho) {
-        notes.push(format!(
-            "warning: qbar and V imply an air density of {rho:.3e} slug/ft^3 (sea level is 2.377e-3); check the units"
-        ));
-    }
-    let unit = f.angle_unit.ok_or_else(|| Error::MissingField {
-        field: p("angle_unit"),
-    })?;
-
-    // Inertia.
-    let ix_f = p("Ix_slugft2");
-    let (ix0, iy, iz0) = (
-        f.ix.ok_or_else(|| Error::MissingField {
-            field: ix_f.clone(),
-        })?,
-        f.iy.ok_or_else(|| Error::MissingField {
-            field: p("Iy_slugft2"),
-        })?,
-        f.iz.ok_or_else(|| Error::MissingField {
-            field: p("Iz_slugft2"),
-        })?,
-    );
-    let bad_inertia =
-        |reason: String, ix: f64, iy: f64, iz: f64| Error::InvalidInertia { reason, ix, iy, iz };
-    for (name, x) in [("Ix_slugft2", ix0), ("Iy_slugft2", iy), ("Iz_slugft2", iz0)] {
-        check_number(x, &p(name), None)?;
-        if x <= 0.0 {
-            return Err(bad_inertia(
-                format!("{} = {x} must be positive", p(name)),
-                ix0,
-                iy,
-                iz0,
-            ));
-        }
-    }
-
-    // Coefficients.
-    let mut co = f.coeffs.clone();
-    let missing: Vec<&str> = STANDARD
-        .iter()
-        .copied()
-        .filter(|n| !(co.contains_key(n) || (*n == "CZ" && co.contains_key("CL"))))
-        .collect();
-    if let Some(cl) = co.remove("CL") {
-        if co.contains_key("CZ") {
-            return Err(Error::invalid(
-                cp("CL"),
-                None,
-                "give either CZ or CL, not both",
-            ));
-        }
-        co.insert("CZ", cl.scaled(-1.0));
-        notes.push(
-            "CZ = -CL (the file gives CL; CZ is the body-axis normal force, positive down)".into(),
-        );
-    }
-    if unit == AngleUnit::Deg {
-        let mut done = Vec::new();
-        for n in PER_ANGLE {
-            if let Some(c) = co.get_mut(n) {
-                *c = c.scaled(1.0 / DEG);
-                done.push(*n);
-            }
-        }
-        notes.push(format!(
-            "angle_unit \"deg\": beta and control derivatives converted from per degree to per radian (x 180/pi): {}",
-            if done.is_empty() { "none given".to_string() } else { done.join(", ") }
-        ));
-    }
-    if sign < 0.0 {
-        let mut done = Vec::new();
-        for n in AILERON {
-            if let Some(c) = co.get_mut(n) {
-                *c = c.scaled(-1.0);
-                done.push(*n);
-            }
-        }
-        notes.push(format!(
-            "aileron_sign -1: aileron derivatives negated to the paper's convention (positive aileron, positive roll rate): {}",
-            if done.is_empty() { "none given".to_string() } else { done.join(", ") }
-        ));
-    }
-
-    // Principal axes.
-    let mut grid_deg = f.alpha_deg.clone();
-    let (mut ix, mut iz) = (ix0, iz0);
-    let mut range = range;
-    let mut rotation_deg = None;
-    let mut options = common.options;
-    let has_cx = co.contains_key("CX");
-    if let Some(ixz) = f.ixz {
-        check_number(ixz, &p("Ixz_slugft2"), None)?;
-        if ix0 == iz0 && ixz != 0.0 {
-            return Err(bad_inertia(
-                format!(
-                    "with {} = {ixz} and Ix = Iz the principal axes are 45 deg from the body axes: \
-                     neither is the body x axis rotated a little",
-                    p("Ixz_slugft2")
-                ),
-                ix0,
-                iy,
-                iz0,
-            ));
-        }
-        if ix0 * iz0 - ixz * ixz <= 0.0 {
-            return Err(bad_inertia(
-                format!("{} = {ixz}: Ix Iz - Ixz^2 must be positive (a real inertia tensor is positive definite)", p("Ixz_slugft2")),
-                ix0,
-                iy,
-                iz0,
-            ));
-        }
-        let (eps, ixp, izp) = principal_axes(ix0, iz0, ixz);
-        rotation_deg = Some(eps / DEG);
-        if ixz != 0.0 {
-            let eps_deg = eps / DEG;
-            let grid_rad: Vec<f64> = grid_deg
-                .as_deref()
-                .unwrap_or(&[])
-                .iter()
-                .map(|a| a * DEG)
-                .collect();
-            let mixer = GridMixer {
-                alpha_rad: &grid_rad,
-            };
-            let names_mixed = [
-                "Clb", "Cnb", "Clda", "Cnda", "Cldr", "Cndr", "Clq", "Cnq", "Clp", "Clr", "Cnp",
-                "Cnr", "CYp", "CYr", "CZ", "CZde", "CX",
-            ];
-            let any_table = names_mixed
-                .iter()
-                .any(|n| matches!(co.get(n), Some(Coef::Table(_))));
-            let any_poly = names_mixed
-                .iter()
-                .any(|n| matches!(co.get(n), Some(Coef::Poly(_))));
-            let cx = co.remove("CX");
-            let lat = Lateral {
-                clb: take(&mut co, "Clb"),
-                cnb: take(&mut co, "Cnb"),
-                clda: take(&mut co, "Clda"),
-                cnda: take(&mut co, "Cnda"),
-                cldr: take(&mut co, "Cldr"),
-                cndr: take(&mut co, "Cndr"),
-                clq: take(&mut co, "Clq"),
-                cnq: take(&mut co, "Cnq"),
-                clp: take(&mut co, "Clp"),
-                clr: take(&mut co, "Clr"),
-                cnp: take(&mut co, "Cnp"),
-                cnr: take(&mut co, "Cnr"),
-                cyp: take(&mut co, "CYp"),
-                cyr: take(&mut co, "CYr"),
-                cz: take(&mut co, "CZ"),
-                czde: take(&mut co, "CZde"),
-                cx,
-            };
-            let r = rotate(&mixer, &lat, eps);
-            for (n, c) in [
-                ("Clb", r.clb),
-                ("Cnb", r.cnb),
-                ("Clda", r.clda),
-                ("Cnda", r.cnda),
-                ("Cldr", r.cldr),
-                ("Cndr", r.cndr),
-                ("Clq", r.clq),
-                ("Cnq", r.cnq),
-                ("Clp", r.clp),
-                ("Clr", r.clr),
-                ("Cnp", r.cnp),
-                ("Cnr", r.cnr),
-                ("CYp", r.cyp),
-                ("CYr", r.cyr),
-                ("CZ", r.cz),
-                ("CZde", r.czde),
-            ] {
-                co.insert(n, c);
-            }
-            // Re-index in principal alpha: C'(alpha_p) = C(alpha_p + eps).
-            for c in co.values_mut() {
-                if let Coef::Poly(pc) = c {
-                    *pc = shift_poly(pc, eps);
-                }
-            }
-            if let Some(gd) = grid_deg.as_mut() {
-                for a in gd.iter_mut() {
-                    *a -= eps_deg;
-                }
-            }
-            if let Some((lo, hi)) = range {
-                range = Some((lo - eps_deg, hi - eps_deg));
-            }
-            // theta0 is the pitch attitude of the x axis: the principal x axis is eps lower.
-            options.theta0_deg -= eps_deg;
-            notes.push(format!(
-                "rotated to principal axes by {eps_deg:.4} deg (Ixz = {ixz}; principal x axis {} body x): Ix = {ixp:.6}, Iz = {izp:.6} slug-ft^2; every alpha (tables, alpha_range_deg, results) and theta0_deg now refer to the principal x axis: alpha = body alpha - ({eps_deg:.4}) deg",
-                if eps > 0.0 { "below" } else { "above" }
-            ));
-            if !has_cx {
-                notes.push(format!(
-                    "CX not given: the CX sin(eps) part of the principal-axis CZ was neglected (eps = {eps_deg:.4} deg, sin eps = {:.3e}); CZ and CZde were multiplied by cos(eps)",
-                    eps.sin()
-                ));
-            } else {
-                notes.push("CZde has no CX partner: only its cos(eps) part was kept".into());
-            }
-            if any_table && any_poly {
-                notes.push(
-                    "polynomial coefficients that mix with tabulated ones in the rotation were sampled at the alpha_deg grid"
-                        .into(),
-                );
-            }
-            if eps_deg.abs() > 10.0 {
-                notes.push(format!(
-                    "warning: a principal-axis angle of {eps_deg:.2} deg is unusually large; check the sign convention of Ixz (Stevens & Lewis: Ix p' - Ixz r' = L)"
-                ));
-            }
-            ix = ixp;
-            iz = izp;
-        }
-    } else {
-        co.remove("CX");
-    }
-    let which = if rotation_deg.is_some_and(|e| e != 0.0) {
-        "principal "
-    } else {
-        ""
-    };
-    // Any inertia set a rigid body can have: each principal moment at most the
-    // sum of the other two (with equality only for a flat body). The plain
-    // dimensional equations need no ordering: Jx, Jy, Jz only change sign.
-    check_rigid_body(which, ix, iy, iz)?;
-    notes.extend(inertia_warnings(which, ix, iy, iz));
-    if !missing.is_empty() {
-        notes.push(format!("taken as zero (not given): {}", missing.join(", ")));
-    }
-
-    // Dimensional factors.
-    let mass = weight / g;
-    let (kl, km, kn, kf) = (
-        qbar * s * b / ix,
-        qbar * s * cbar / iy,
-        qbar * s * b / iz,
-        qbar * s / (mass * v),
-    );
-    let (lat_rate, lon_rate) = (b / (2.0 * v), cbar / (2.0 * v));
-    let (jx, jy, jz) = ((iz - iy) / ix, (iz - ix) / iy, (iy - ix) / iz);
-    let g_over_v = g / v;
-    for (name, x) in [
-        ("qbar S b / Ix", kl),
-        ("qbar S cbar / Iy", km),
-        ("qbar S b / Iz", kn),
-        ("qbar S / (m V)", kf),
-        ("Jx", jx),
-        ("Jy", jy),
-        ("Jz", jz),
-    ] {
-        if !x.is_finite() {
-            return Err(Error::invalid(
-                &f.prefix,
-                None,
-                format!("{name} is not finite: the geometry, mass or inertia values are absurd"),
-            ));
-        }
-    }
-
-    let grid_rad: Option<Vec<f64>> = grid_deg
-        .as_ref()
-        .map(|g| g.iter().map(|a| a * DEG).collect());
-    let (interp, extrap) = (common.interpolation, common.extrapolation);
-    let mk = |name: &str, k: f64| -> Result<Curve> {
-        let c = co.get(name).cloned().unwrap_or(Coef::Const(0.0));
-        curve(
-            &c,
-            k,
-            grid_rad.as_deref(),
-            interp,
-            extrap,
-            &cp(name),
-            &grid_field,
-        )
-    };
-    // One loop, one error path (23 `mk(..)?` in the struct literal expanded 23 calls
-    // with their drop paths: most of this function's wasm).
-    let specs = [
-        ("Clb", kl),
-        ("Clp", kl * lat_rate),
-        ("Clq", kl * lon_rate),
-        ("Clr", kl * lat_rate),
-        ("Clda", kl),
-        ("Cldr", kl),
-        ("Cm", km),
-        ("Cmq", km * lon_rate),
-        ("Cmadot", km * lon_rate),
-        ("Cmde", km),
-        ("Cnb", kn),
-        ("Cnp", kn * lat_rate),
-        ("Cnq", kn * lon_rate),
-        ("Cnr", kn * lat_rate),
-        ("Cnda", kn),
-        ("Cndr", kn),
-        ("CZ", kf),
-        ("CZde", kf),
-        ("CYb", kf),
-        ("CYp", kf * lat_rate),
-        ("CYr", kf * lat_rate),
-        ("CYda", kf),
-        ("CYdr", kf),
-    ];
-    let mut curves = [const { Curve::Const(0.0) }; 23];
-    for (slot, (name, k)) in curves.iter_mut().zip(specs) {
-        *slot = mk(name, k)?;
-    }
-    let [clb, clp, clq, clr, clda, cldr, cm, cmq, cmadot, cmde, cnb, cnp, cnq, cnr, cnda, cndr, cz, czde, cyb, cyp, cyr, cyda, cydr] =
-        curves;
-    let model = Model {
-        jx,
-        jy,
-        jz,
-        g_over_v,
-        roll: RollDerivs {
-            beta: clb,
-            p: clp,
-            q: clq,
-            r: clr,
-            da: clda,
-            dr: cldr,
-        },
-        pitch: PitchDerivs {
-            constant: cm,
-            alpha: Curve::Const(0.0),
-            q: cmq,
-            alphadot: cmadot,
-            de: cmde,
-        },
-        yaw: YawDerivs {
-            beta: cnb,
-            p: cnp,
-            q: cnq,
-            r: cnr,
-            da: cnda,
-            dr: cndr,
-        },
-        alpha: AlphaDerivs {
-            constant: cz,
-            alpha: Curve::Const(0.0),
-            de: czde,
-        },
-        beta: BetaDerivs {
-            beta: cyb,
-            p: cyp,
-            r: cyr,
-            da: cyda,
-            dr: cydr,
-        },
-    };
-    let (alpha_range_deg, table_limits_deg) = range_and_limits(
-        range,
-        &join(&common.prefix, "alpha_range_deg"),
-        grid_deg.as_deref(),
-        extrap,
-        &mut notes,
-    )?;
-    Ok(Aircraft {
-        name: common.name,
-        source: common.source,
-        alpha_range_deg,
-        model,
-        defaults: options,
-        notes,
-        table_limits_deg,
-        principal_axis_rotation_deg: rotation_deg,
-        file_notes: common.file_notes,
-        provenance: common.provenance,
-    })
-}
-
 /// Relative slack of the rigid-body (triangle) inequalities: rounding of data
 /// given to a few digits.
 const RIGID_BODY_SLACK: f64 = 1e-9;
 
 /// Refuse principal moments of inertia that no rigid body has: each must be
 /// at most the sum of the other two (Ix = sum of (y^2 + z^2) dm, and so on).
-fn check_rigid_body(which: &str, ix: f64, iy: f64, iz: f64) -> Result<()> {
+pub(super) fn check_rigid_body(which: &str, ix: f64, iy: f64, iz: f64) -> Result<()> {
     for (name, x, rest) in [
         ("Ix", ix, iy + iz),
         ("Iy", iy, ix + iz),
@@ -904,7 +377,7 @@ fn check_rigid_body(which: &str, ix: f64, iy: f64, iz: f64) -> Result<()> {
 /// Notes for inertias that are possible but unusual for an airplane: the
 /// ordering Ix < Iy < Iz of a conventional one does not hold (each coupling
 /// factor Jx, Jy, Jz whose sign that flips is named), or the body is flat.
-fn inertia_warnings(which: &str, ix: f64, iy: f64, iz: f64) -> Vec<String> {
+pub(super) fn inertia_warnings(which: &str, ix: f64, iy: f64, iz: f64) -> Vec<String> {
     let mut notes = Vec::new();
     if ix >= iy {
         notes.push(format!(
@@ -935,6 +408,7 @@ fn inertia_warnings(which: &str, ix: f64, iy: f64, iz: f64) -> Vec<String> {
 
 /// Form 2 -> [`Aircraft`].
 pub(crate) fn build_form2(common: Common, f: Form2) -> Result<Aircraft> {
+    let options = common.options;
     let mut notes: Vec<String> = Vec::new();
     let (sign, range) = common_checks(&common)?;
     let p = |n: &str| join(&f.prefix, n);
@@ -1029,7 +503,7 @@ pub(crate) fn build_form2(common: Common, f: Form2) -> Result<Aircraft> {
             &grid_field,
         )
     };
-    // One loop, one error path (as in build_form1).
+    // One loop, one error path (as in `form1`).
     let specs = [
         ("roll", "beta"),
         ("roll", "p"),
@@ -1061,13 +535,29 @@ pub(crate) fn build_form2(common: Common, f: Form2) -> Result<Aircraft> {
     for (slot, (eq, n)) in curves.iter_mut().zip(specs) {
         *slot = mk(eq, n)?;
     }
+    let model = model_of(f.jx, f.jy, f.jz, f.g_over_v, curves);
+    finish(
+        common,
+        model,
+        range,
+        f.alpha_deg.as_deref(),
+        options,
+        None,
+        notes,
+    )
+}
+
+/// The model from its 25 curves in the order roll (beta, p, q, r, da, dr), pitch
+/// (const, alpha, q, alphadot, de), yaw (beta, p, q, r, da, dr), alpha (const, alpha, de),
+/// beta (beta, p, r, da, dr).
+pub(super) fn model_of(jx: f64, jy: f64, jz: f64, g_over_v: f64, curves: [Curve; 25]) -> Model {
     let [rb, rp, rq, rr, rda, rdr, pc, pa, pq, pad, pde, yb, yp, yq, yr, yda, ydr, ac, aa, ade, bb, bp, br, bda, bdr] =
         curves;
-    let model = Model {
-        jx: f.jx,
-        jy: f.jy,
-        jz: f.jz,
-        g_over_v: f.g_over_v,
+    Model {
+        jx,
+        jy,
+        jz,
+        g_over_v,
         roll: RollDerivs {
             beta: rb,
             p: rp,
@@ -1103,12 +593,24 @@ pub(crate) fn build_form2(common: Common, f: Form2) -> Result<Aircraft> {
             da: bda,
             dr: bdr,
         },
-    };
+    }
+}
+
+/// The [`Aircraft`] of either form: alpha range and table limits checked, notes kept.
+pub(super) fn finish(
+    common: Common,
+    model: Model,
+    range: Option<(f64, f64)>,
+    grid_deg: Option<&[f64]>,
+    options: ModelOptions,
+    rotation_deg: Option<f64>,
+    mut notes: Vec<String>,
+) -> Result<Aircraft> {
     let (alpha_range_deg, table_limits_deg) = range_and_limits(
         range,
         &join(&common.prefix, "alpha_range_deg"),
-        f.alpha_deg.as_deref(),
-        extrap,
+        grid_deg,
+        common.extrapolation,
         &mut notes,
     )?;
     Ok(Aircraft {
@@ -1116,10 +618,10 @@ pub(crate) fn build_form2(common: Common, f: Form2) -> Result<Aircraft> {
         source: common.source,
         alpha_range_deg,
         model,
-        defaults: common.options,
+        defaults: options,
         notes,
         table_limits_deg,
-        principal_axis_rotation_deg: None,
+        principal_axis_rotation_deg: rotation_deg,
         file_notes: common.file_notes,
         provenance: common.provenance,
     })

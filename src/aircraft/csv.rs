@@ -3,10 +3,10 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::convert::{
-    build_form1, check_alpha_deg, AngleUnit, Coef, CoefMap, Common, Form1, COEFFICIENT_NAMES,
-};
+use super::coef::{Coef, CoefMap};
+use super::convert::{check_alpha_deg, AngleUnit, Common, Form1, COEFFICIENT_NAMES};
 use super::document::{check_theta0, read_options};
+use super::form1::build_form1;
 use super::json::{self, check_number, number_array, shorten, Obj};
 use super::Aircraft;
 use crate::model::{Extrapolation, Gravity, Interpolation, Kinematics, ModelOptions};

@@ -1,9 +1,10 @@
 //! The `jumpcalc-aircraft/1` JSON document: top level, form 1, form 2.
 
+use super::coef::{Coef, CoefMap};
 use super::convert::{
-    build_form1, build_form2, check_alpha_deg, AngleUnit, Coef, CoefMap, Common, Form1, Form2,
-    COEFFICIENT_NAMES, FORM2_DERIVS,
+    build_form2, check_alpha_deg, AngleUnit, Common, Form1, Form2, COEFFICIENT_NAMES, FORM2_DERIVS,
 };
+use super::form1::build_form1;
 use super::json::{self, join, number, number_array, Json, Obj};
 use super::Aircraft;
 use crate::model::{Extrapolation, Gravity, Interpolation, Kinematics, ModelOptions};

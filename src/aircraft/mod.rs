@@ -13,9 +13,11 @@
 //! `model.coefficients.Clb`) and, for tables, the row (CSV: line and column).
 //! Nothing here panics on any input.
 
+mod coef;
 mod convert;
 mod csv;
 mod document;
+mod form1;
 mod json;
 pub(crate) use json::{from_str_seed, json_syntax, ExactNumbers};
 mod principal;

@@ -17,7 +17,7 @@
 //! Derivatives with respect to a rate transform like the rate (orthogonal
 //! matrix), so the (roll, yaw) x (p, r) block becomes `R M R^T`.
 
-use super::convert::Coef;
+use super::coef::Coef;
 
 /// Principal axes of the x-z inertia block: (eps rad, Ix', Iz').
 ///

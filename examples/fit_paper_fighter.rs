@@ -454,7 +454,7 @@ fn evaluate(ac: &jumpcalc::Aircraft, step: f64) -> (f64, Metrics) {
         j.destinations
             .iter()
             .find(|d| d.1.stability == Stability::Stable)
-            .map(|d| (d.1.p_radps, d.1.alpha_deg))
+            .map(|d| (d.1.state.p, d.1.state.alpha / DEG))
     });
     if m.ng_fold.is_some() && m.ng_dest.is_none() {
         parts.push(("-0.65g no destination", 100.0));

@@ -2,6 +2,9 @@
 //! rates, the unit in every field name. Shared by the CLI (JSON) and the
 //! browser binding, so both speak the same schema.
 
+use crate::branch::{
+    ClosestApproach, Critical, FoldKind, FoldPoint, Jump, StabilityChange, StabilityChangeKind,
+};
 use crate::model::{Controls, DEG};
 use crate::pss::{Pss, PssSet, Stability};
 use serde::Serialize;
@@ -123,7 +126,7 @@ pub struct SweepReport {
     pub swept_control: &'static str,
     pub fixed_controls: ControlsReport,
     pub curves: Vec<BranchReport>,
-    pub critical: crate::branch::Critical,
+    pub critical: CriticalReport,
     pub seeds: Vec<crate::branch::SeedSet>,
     pub warnings: Vec<String>,
 }
@@ -170,9 +173,121 @@ impl SweepReport {
                         .collect(),
                 })
                 .collect(),
-            critical: r.critical.clone(),
+            critical: (&r.critical).into(),
             seeds: r.seeds.clone(),
             warnings: r.warnings.clone(),
+        }
+    }
+}
+
+/// A fold of a sweep with the PSS there in user units ([`FoldPoint`]).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FoldPointReport {
+    pub control_deg: f64,
+    pub kind: FoldKind,
+    /// Numbers of the two curves that meet here.
+    pub curves: (usize, usize),
+    pub state: PssReport,
+}
+
+/// A stability change along a curve ([`StabilityChange`]).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StabilityChangeReport {
+    pub curve: usize,
+    pub control_deg: f64,
+    pub kind: StabilityChangeKind,
+    pub from: Stability,
+    pub to: Stability,
+    /// For a Hopf crossing: the frequency of the pair, rad/s.
+    pub frequency_radps: Option<f64>,
+    pub state: PssReport,
+}
+
+/// Where the basic solution ends and where it may go ([`Jump`]).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct JumpReport {
+    pub control_deg: f64,
+    pub basic_at_fold: PssReport,
+    /// With their curve numbers (0 = not on a traced curve).
+    pub destinations: Vec<(usize, PssReport)>,
+    pub probe_control_deg: f64,
+}
+
+/// The closest approach of the basic solution to another curve ([`ClosestApproach`]).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ClosestApproachReport {
+    pub control_deg: f64,
+    /// sqrt((dp/p_scale)^2 + (dalpha/alpha_scale)^2 + (dbeta/beta_scale)^2).
+    pub distance: f64,
+    pub other_curve: usize,
+    pub basic: PssReport,
+    pub other: PssReport,
+}
+
+/// The critical inputs of a sweep ([`Critical`]) in user units.
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+pub struct CriticalReport {
+    pub folds: Vec<FoldPointReport>,
+    pub stability_changes: Vec<StabilityChangeReport>,
+    pub jumps: Vec<JumpReport>,
+    pub closest_approach: Option<ClosestApproachReport>,
+}
+
+impl From<&Critical> for CriticalReport {
+    fn from(c: &Critical) -> Self {
+        CriticalReport {
+            folds: c.folds.iter().map(FoldPointReport::from).collect(),
+            stability_changes: c.stability_changes.iter().map(Into::into).collect(),
+            jumps: c.jumps.iter().map(JumpReport::from).collect(),
+            closest_approach: c.closest_approach.as_ref().map(Into::into),
+        }
+    }
+}
+
+impl From<&FoldPoint> for FoldPointReport {
+    fn from(f: &FoldPoint) -> Self {
+        FoldPointReport {
+            control_deg: f.control_deg,
+            kind: f.kind,
+            curves: f.curves,
+            state: (&f.state).into(),
+        }
+    }
+}
+
+impl From<&StabilityChange> for StabilityChangeReport {
+    fn from(t: &StabilityChange) -> Self {
+        StabilityChangeReport {
+            curve: t.curve,
+            control_deg: t.control_deg,
+            kind: t.kind,
+            from: t.from,
+            to: t.to,
+            frequency_radps: t.frequency_radps,
+            state: (&t.state).into(),
+        }
+    }
+}
+
+impl From<&Jump> for JumpReport {
+    fn from(j: &Jump) -> Self {
+        JumpReport {
+            control_deg: j.control_deg,
+            basic_at_fold: (&j.basic_at_fold).into(),
+            destinations: j.destinations.iter().map(|(n, p)| (*n, p.into())).collect(),
+            probe_control_deg: j.probe_control_deg,
+        }
+    }
+}
+
+impl From<&ClosestApproach> for ClosestApproachReport {
+    fn from(a: &ClosestApproach) -> Self {
+        ClosestApproachReport {
+            control_deg: a.control_deg,
+            distance: a.distance,
+            other_curve: a.other_curve,
+            basic: (&a.basic).into(),
+            other: (&a.other).into(),
         }
     }
 }

@@ -110,9 +110,10 @@ fn negative_g_basic_solution_folds_near_20_deg_and_jumps_to_a_stable_high_roll_r
         .filter(|d| d.1.stability == Stability::Stable)
         .collect();
     assert_eq!(stable.len(), 1, "{:?}", j.destinations);
-    let d = &stable[0].1;
+    let d = &stable[0].1.state;
+    let (p, alpha_deg) = (d.p, d.alpha / DEG);
     assert!(
-        d.p_radps > 2.7 && d.p_radps < 3.6 && d.alpha_deg > 3.0 && d.alpha_deg < 10.0,
+        p > 2.7 && p < 3.6 && alpha_deg > 3.0 && alpha_deg < 10.0,
         "{d:?}"
     );
     assert!(stable[0].0 > 1, "destination must lie on a traced curve");
@@ -124,13 +125,7 @@ fn negative_g_basic_solution_folds_near_20_deg_and_jumps_to_a_stable_high_roll_r
         .iter()
         .find(|f| f.curves.0 == 1 || f.curves.1 == 1)
         .unwrap();
-    let x0 = State5 {
-        r: f.state.r_radps,
-        q: f.state.q_radps,
-        alpha: f.state.alpha_deg * DEG,
-        beta: f.state.beta_deg * DEG,
-        p: f.state.p_radps,
-    };
+    let x0 = f.state.state;
     let (_, da) = direct_fold(&ac, 4.0, x0, f.control_deg * DEG);
     assert!(
         (da / DEG - f.control_deg).abs() < 1e-6,
@@ -591,9 +586,9 @@ fn native_reference_for_the_wasm_check() {
     let j = &r.critical.jumps[0];
     let got = [
         j.control_deg,
-        j.basic_at_fold.p_radps,
-        j.basic_at_fold.alpha_deg,
-        j.basic_at_fold.beta_deg,
+        j.basic_at_fold.state.p,
+        j.basic_at_fold.state.alpha / DEG,
+        j.basic_at_fold.state.beta / DEG,
     ];
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("tests/fixtures/native/fold-de4.json");

@@ -76,14 +76,8 @@ fn hopf_family_of_the_paper_fighter_agrees_with_time_integration() {
         max_orbits: 60,
         ..Default::default()
     };
-    let s = &hopf.state;
-    let x = [
-        s.r_radps,
-        s.q_radps,
-        s.alpha_deg * DEG,
-        s.beta_deg * DEG,
-        s.p_radps,
-    ];
+    let s = &hopf.state.state;
+    let x = [s.r, s.q, s.alpha, s.beta, s.p];
     let fam = family(&field, &x, hopf.control_deg * DEG, &co).unwrap();
     eprintln!(
         "Hopf {:.5} deg w {:.4}: {:?}, {} orbits, end {:?}, events {:?}",

@@ -94,17 +94,10 @@ fn symmetric_jet_at_zero_elevator_has_its_symmetric_roll() {
                 let tag = format!("symmetric jet qr={qr} {kin:?} da={da}");
                 assert_symmetric_roll(&tag, &ac.model, &o, ac.alpha_range_deg, da);
                 for de in [0.0, 0.001, -0.001] {
-                    check_setting(
+                    Setup::new("symmetric-jet", &ac.model, ac.alpha_range_deg, &bo, false).check(
                         &mut t,
-                        "symmetric-jet",
-                        &ac.model,
                         &o,
-                        ac.alpha_range_deg,
-                        de,
-                        da,
-                        0.0,
-                        &bo,
-                        false,
+                        (de, da, 0.0),
                     );
                 }
             }
@@ -151,17 +144,10 @@ fn symmetric_roll_on_a_table_breakpoint_at_alpha_zero() {
                 da,
             );
             for de in [0.0, 0.002] {
-                check_setting(
+                Setup::new("symmetric-jet-kinked", &m, ac.alpha_range_deg, &bo, false).check(
                     &mut t,
-                    "symmetric-jet-kinked",
-                    &m,
                     &o,
-                    ac.alpha_range_deg,
-                    de,
-                    da,
-                    0.0,
-                    &bo,
-                    false,
+                    (de, da, 0.0),
                 );
             }
         }
@@ -191,17 +177,10 @@ fn zero_controls_symmetric_trims() {
                 prescreen: false,
                 ..brute_opts(ac.alpha_range_deg)
             };
-            check_setting(
+            Setup::new("symmetric-jet", &ac.model, ac.alpha_range_deg, &bo, false).check(
                 &mut t,
-                "symmetric-jet",
-                &ac.model,
                 &o,
-                ac.alpha_range_deg,
-                0.0,
-                0.0,
-                0.0,
-                &bo,
-                false,
+                (0.0, 0.0, 0.0),
             );
         }
     }
@@ -213,17 +192,10 @@ fn zero_controls_symmetric_trims() {
         let bo = brute_opts(a.alpha_range_deg);
         for qr in [false, true] {
             for de in des {
-                check_setting(
+                Setup::new(name, &a.model, a.alpha_range_deg, &bo, true).check(
                     &mut t,
-                    name,
-                    &a.model,
                     &qr_opts(qr),
-                    a.alpha_range_deg,
-                    de,
-                    0.0,
-                    0.0,
-                    &bo,
-                    true,
+                    (de, 0.0, 0.0),
                 );
             }
         }
@@ -264,22 +236,15 @@ fn settings_next_to_folds() {
                         set.states
                             .iter()
                             .filter(|s| {
-                                (s.state.alpha / DEG - f.state.alpha_deg).abs() < 0.5
-                                    && (s.state.p - f.state.p_radps).abs() < 0.05
+                                (s.state.alpha / DEG - f.state.state.alpha / DEG).abs() < 0.5
+                                    && (s.state.p - f.state.state.p).abs() < 0.05
                             })
                             .count(),
                     );
-                    check_setting(
+                    Setup::new(name, &a.model, a.alpha_range_deg, &bo, false).check(
                         &mut t,
-                        name,
-                        &a.model,
                         &qr_opts(false),
-                        a.alpha_range_deg,
-                        de,
-                        da,
-                        0.0,
-                        &bo,
-                        false,
+                        (de, da, 0.0),
                     );
                 }
                 assert!(
@@ -327,17 +292,10 @@ fn negative_coupling_factors() {
             for de in des {
                 for i in 0..=10 {
                     let da = 3.0 * i as f64;
-                    check_setting(
+                    Setup::new(name, &m, a.alpha_range_deg, &bo, false).check(
                         &mut t,
-                        name,
-                        &m,
                         &qr_opts(i % 2 == 1),
-                        a.alpha_range_deg,
-                        de,
-                        da,
-                        0.0,
-                        &bo,
-                        false,
+                        (de, da, 0.0),
                     );
                 }
             }
@@ -367,17 +325,10 @@ fn brute_force_full_sweep() {
         for de in F16_DE {
             for da in F16_DA {
                 for dr in F16_DR {
-                    check_setting(
+                    Setup::new("f16", &f16.model, f16.alpha_range_deg, &bo, true).check(
                         &mut t,
-                        "f16",
-                        &f16.model,
                         o,
-                        f16.alpha_range_deg,
-                        de,
-                        da,
-                        dr,
-                        &bo,
-                        true,
+                        (de, da, dr),
                     );
                 }
             }
@@ -388,17 +339,10 @@ fn brute_force_full_sweep() {
     for qr in [false, true] {
         for de in PF_DE {
             for da in PF_DA {
-                check_setting(
+                Setup::new("paper-fighter", &pf.model, pf.alpha_range_deg, &bo, true).check(
                     &mut t,
-                    "paper-fighter",
-                    &pf.model,
                     &qr_opts(qr),
-                    pf.alpha_range_deg,
-                    de,
-                    da,
-                    0.0,
-                    &bo,
-                    true,
+                    (de, da, 0.0),
                 );
             }
         }
@@ -418,17 +362,10 @@ fn dense_aileron_sweep() {
         for de in des {
             for i in 0..=120 {
                 let da = 0.25 * i as f64;
-                check_setting(
+                Setup::new(name, &a.model, a.alpha_range_deg, &bo, false).check(
                     &mut t,
-                    name,
-                    &a.model,
                     &qr_opts(false),
-                    a.alpha_range_deg,
-                    de,
-                    da,
-                    0.0,
-                    &bo,
-                    false,
+                    (de, da, 0.0),
                 );
             }
         }

@@ -7,7 +7,7 @@
 //! it writes them. Without the package it prints "skipped: not present".
 
 use jumpcalc::import::{import_model, ImportOptions};
-use jumpcalc::model::Controls;
+use jumpcalc::model::{Controls, DEG};
 use jumpcalc::plot::{line_plot_svg, LineStyle, PlotSpec, Series};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
@@ -130,7 +130,9 @@ fn diagram(e: &Entry, file: &Value, de: f64) -> (String, String) {
     let summary = match r.critical.jumps.first() {
         Some(j) => format!(
             "the basic solution jumps at da = {:.2} deg (p {:.2} rad/s, alpha {:.1} deg)",
-            j.control_deg, j.basic_at_fold.p_radps, j.basic_at_fold.alpha_deg
+            j.control_deg,
+            j.basic_at_fold.state.p,
+            j.basic_at_fold.state.alpha / DEG
         ),
         None => "no jump of the basic solution in 0..30 deg".into(),
     };

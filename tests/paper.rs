@@ -208,7 +208,8 @@ fn negative_g_basic_folds_near_20_deg_then_a_positive_alpha_branch_is_the_only_s
         .expect("a stable destination");
     println!(
         "-0.65 g: destination p {:.2} rad/s, alpha {:.2} deg",
-        d.1.p_radps, d.1.alpha_deg
+        d.1.state.p,
+        d.1.state.alpha / DEG
     );
 }
 

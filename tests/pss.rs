@@ -51,17 +51,10 @@ fn brute_force_agrees_with_solver_representative_controls() {
         (-2.0, 5.0, 5.0, false),
     ] {
         let bo = brute_opts(f16.alpha_range_deg);
-        check_setting(
+        Setup::new("f16", &f16.model, f16.alpha_range_deg, &bo, false).check(
             &mut t,
-            "f16",
-            &f16.model,
             &qr_opts(qr),
-            f16.alpha_range_deg,
-            de,
-            da,
-            dr,
-            &bo,
-            false,
+            (de, da, dr),
         );
     }
     let pf = preset("paper-fighter");
@@ -75,17 +68,10 @@ fn brute_force_agrees_with_solver_representative_controls() {
         (-10.8, 15.0, false),
     ] {
         let bo = brute_opts(pf.alpha_range_deg);
-        check_setting(
+        Setup::new("paper-fighter", &pf.model, pf.alpha_range_deg, &bo, false).check(
             &mut t,
-            "paper-fighter",
-            &pf.model,
             &qr_opts(qr),
-            pf.alpha_range_deg,
-            de,
-            da,
-            0.0,
-            &bo,
-            false,
+            (de, da, 0.0),
         );
     }
     report("representative sweep", &t);
@@ -340,17 +326,10 @@ fn fold_pair_closer_than_grid_is_found() {
     );
     // and the global comparison at the fold
     let mut t = Tally::default();
-    check_setting(
+    Setup::new("paper-fighter", m, range, &brute_opts(range), false).check(
         &mut t,
-        "paper-fighter",
-        m,
         &o,
-        range,
-        4.0,
-        lo,
-        0.0,
-        &brute_opts(range),
-        false,
+        (4.0, lo, 0.0),
     );
     report("fold", &t);
 }
@@ -437,18 +416,14 @@ fn tiny_aileron_splits_mirror_pairs() {
         let u = Controls::from_deg(de, 1e-4, 0.0);
         let s1 = solve(&a.model, &o, &u, a.alpha_range_deg);
         // brute force first, so that a missing state is reported with its numbers
-        check_setting(
-            &mut t,
+        Setup::new(
             "paper-fighter",
             &a.model,
-            &o,
             a.alpha_range_deg,
-            de,
-            1e-4,
-            0.0,
             &brute_opts(a.alpha_range_deg),
             false,
-        );
+        )
+        .check(&mut t, &o, (de, 1e-4, 0.0));
         if s0.states.len() != s1.states.len() {
             t.failures.push(format!(
                 "de={de}: {} PSS at da = 0 but {} at da = 1e-4:\n  da=0: {}\n  da=1e-4: {}",

@@ -9,8 +9,7 @@ use super::continuation::{scale, Path, Problem};
 use super::{swept_name, Branch, BranchPoint, SweepOptions};
 use crate::model::{State5, DEG};
 use crate::pss::stability::eigenvalues_from_near;
-use crate::pss::{self, Stability};
-use crate::report::PssReport;
+use crate::pss::{self, Pss, Stability};
 use crate::Result;
 use nalgebra::Vector6;
 use serde::Serialize;
@@ -37,7 +36,7 @@ pub struct FoldPoint {
     pub kind: FoldKind,
     /// Numbers of the two curves that meet here.
     pub curves: (usize, usize),
-    pub state: PssReport,
+    pub state: Pss,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -58,7 +57,7 @@ pub struct StabilityChange {
     pub to: Stability,
     /// For a Hopf crossing: the frequency of the pair, rad/s.
     pub frequency_radps: Option<f64>,
-    pub state: PssReport,
+    pub state: Pss,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -66,10 +65,10 @@ pub struct Jump {
     /// The critical value of the swept control where the basic solution ends.
     pub control_deg: f64,
     /// The basic solution at the fold.
-    pub basic_at_fold: PssReport,
+    pub basic_at_fold: Pss,
     /// PSS just beyond the fold that could attract the response (stable, or
     /// slightly unstable oscillatory), with their curve numbers (0 = not on a traced curve).
-    pub destinations: Vec<(usize, PssReport)>,
+    pub destinations: Vec<(usize, Pss)>,
     pub probe_control_deg: f64,
 }
 
@@ -79,8 +78,8 @@ pub struct ClosestApproach {
     /// sqrt((dp/p_scale)^2 + (dalpha/alpha_scale)^2 + (dbeta/beta_scale)^2).
     pub distance: f64,
     pub other_curve: usize,
-    pub basic: PssReport,
-    pub other: PssReport,
+    pub basic: Pss,
+    pub other: Pss,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Default)]
@@ -109,7 +108,7 @@ fn report_of(
     so: &SweepOptions,
     y: &Vector6<f64>,
     near: &[(f64, f64)],
-) -> (PssReport, BranchPoint) {
+) -> (Pss, BranchPoint) {
     let (x, l) = Problem::state(y);
     let u = pb.controls(l);
     let p = pss::solve::make_pss_near(
@@ -130,7 +129,7 @@ fn report_of(
         eigenvalues: p.eigenvalues.clone(),
         residual: p.residual,
     };
-    ((&p).into(), bp)
+    (p, bp)
 }
 
 /// (unstable real count, unstable complex count) at y.
@@ -579,7 +578,7 @@ pub(super) fn analyse(
                 .map(|p| {
                     let y = Problem::pack(&p.state, probe);
                     let curve = nearest_curve(&branches, &y).unwrap_or(0);
-                    (curve, p.into())
+                    (curve, p.clone())
                 })
                 .collect();
             let (rep, _) = report_of(pb, so, &yf, &[]);

@@ -425,9 +425,9 @@ impl Ctx<'_> {
                 String::new(),
             ));
         };
-        let p0 = j.basic_at_fold.p_radps.abs();
+        let p0 = j.basic_at_fold.state.p.abs();
         let good = j.destinations.iter().find(|d| {
-            d.1.stability == Stability::Stable && d.1.alpha_deg > 0.0 && d.1.p_radps.abs() > p0
+            d.1.stability == Stability::Stable && d.1.state.alpha > 0.0 && d.1.state.p.abs() > p0
         });
         let any = good
             .or_else(|| {
@@ -457,12 +457,12 @@ impl Ctx<'_> {
                 "destination (curve {}) at da = {}: p = {:.2} rad/s, alpha = {:.2} deg, beta = {:.2} deg ({})",
                 d.0,
                 deg(probe(j)),
-                d.1.p_radps,
-                d.1.alpha_deg,
-                d.1.beta_deg,
+                d.1.state.p,
+                d.1.state.alpha / DEG,
+                d.1.state.beta / DEG,
                 stability_name(d.1.stability)
             ),
-            format!("basic at the fold: p = {:.2} rad/s", j.basic_at_fold.p_radps),
+            format!("basic at the fold: p = {:.2} rad/s", j.basic_at_fold.state.p),
         ))
     }
 

@@ -468,9 +468,9 @@ fn summarise_sweep(r: &SweepResult, counts: &[CurveCount]) -> SweepSummary {
             .or_else(|| j.destinations.first())?;
         Some(PointSummary {
             da_deg: fin(j.probe_control_deg)?,
-            p_radps: fin(d.1.p_radps)?,
-            alpha_deg: fin(d.1.alpha_deg)?,
-            beta_deg: fin(d.1.beta_deg)?,
+            p_radps: fin(d.1.state.p)?,
+            alpha_deg: fin(d.1.state.alpha / DEG)?,
+            beta_deg: fin(d.1.state.beta / DEG)?,
             stability: d.1.stability,
             curve: (d.0 > 0).then_some(d.0),
         })

@@ -272,14 +272,8 @@ pub fn sweep_cycles(
         if sc.kind != StabilityChangeKind::Hopf {
             continue;
         }
-        let s = &sc.state;
-        let x = [
-            s.r_radps,
-            s.q_radps,
-            s.alpha_deg * DEG,
-            s.beta_deg * DEG,
-            s.p_radps,
-        ];
+        let s = &sc.state.state;
+        let x = [s.r, s.q, s.alpha, s.beta, s.p];
         match family(&field, &x, sc.control_deg * DEG, &co) {
             Ok(f) => out.families.push(FamilyReport::new(sc.curve, &f)),
             Err(e) => out.warnings.push(format!(

@@ -289,14 +289,7 @@ pub fn sensitivity(
     };
     let c2s = other_control(so.swept);
     let sys = super::make_sys(model, mopts, base, so.swept, c2s, &so.pss);
-    let s = &j.basic_at_fold;
-    let x = State5 {
-        r: s.r_radps,
-        q: s.q_radps,
-        alpha: s.alpha_deg * DEG,
-        beta: s.beta_deg * DEG,
-        p: s.p_radps,
-    };
+    let x = j.basic_at_fold.state;
     let c2v = super::system::get_control(base, c2s);
     let guess = pack7(&x, j.control_deg * DEG, c2v);
     let fold = sys
@@ -306,7 +299,7 @@ pub fn sensitivity(
             what: "fold of the basic solution (extended system)",
             iterations: 30,
             residual: f64::NAN,
-            alpha_deg: Some(s.alpha_deg),
+            alpha_deg: Some(x.alpha / DEG),
         })?;
     let eps = opts.fd_relative_step;
     if !(eps.is_finite() && (0.0..0.1).contains(&eps)) {

@@ -43,6 +43,62 @@ pub struct Tally {
     pub failures: Vec<String>,
 }
 
+/// What stays the same over a run of settings: the aircraft (by name, its model and
+/// alpha range), the brute-force grid and whether the comparison is exhaustive (every
+/// brute-force PSS must be in the solver's set). Any test can use it:
+///
+/// ```ignore
+/// mod support;
+/// #[path = "support/tally.rs"]
+/// mod tally;
+/// let bo = tally::brute_opts(ac.alpha_range_deg);
+/// let mut t = tally::Tally::default();
+/// let s = tally::Setup::new("name", &ac.model, ac.alpha_range_deg, &bo, true);
+/// s.check(&mut t, &tally::qr_opts(false), (de, da, dr));
+/// tally::report("what", &t); // fails naming every miss
+/// ```
+pub struct Setup<'a> {
+    pub name: &'a str,
+    pub model: &'a Model,
+    pub range: (f64, f64),
+    pub bo: &'a BruteOptions,
+    pub exhaustive: bool,
+}
+
+impl<'a> Setup<'a> {
+    pub fn new(
+        name: &'a str,
+        model: &'a Model,
+        range: (f64, f64),
+        bo: &'a BruteOptions,
+        exhaustive: bool,
+    ) -> Self {
+        Setup {
+            name,
+            model,
+            range,
+            bo,
+            exhaustive,
+        }
+    }
+
+    /// [`check_setting`] at controls (de, da, dr) in degrees with model options `o`.
+    pub fn check(&self, t: &mut Tally, o: &ModelOptions, (de, da, dr): (f64, f64, f64)) {
+        check_setting(
+            t,
+            self.name,
+            self.model,
+            o,
+            self.range,
+            de,
+            da,
+            dr,
+            self.bo,
+            self.exhaustive,
+        );
+    }
+}
+
 /// Compare brute force and solver at one setting; failures go into `t`.
 #[allow(clippy::too_many_arguments)] // a test helper: each argument is one column of the report
 pub fn check_setting(

@@ -497,6 +497,70 @@ mod tests {
     use serde_json::{json, Value};
     use std::collections::BTreeMap;
 
+    /// `const NAME = value;` lines of a JS module (decimal or 0x hex), in order.
+    fn js_consts(js: &str) -> Vec<(String, u32)> {
+        js.lines()
+            .filter_map(|l| {
+                let (name, v) = l.strip_prefix("const ")?.split_once(" = ")?;
+                let v = v.trim().strip_suffix(';')?;
+                let v = match v.strip_prefix("0x") {
+                    Some(h) => u32::from_str_radix(h, 16).ok()?,
+                    None => v.parse().ok()?,
+                };
+                Some((name.to_string(), v))
+            })
+            .collect()
+    }
+
+    /// The op codes and END as this module defines them, read from its own source
+    /// (`pub mod op { pub const NAME: u32 = n; .. }` and `pub const END: u32 = u32::MAX;`).
+    fn rust_consts(rs: &str) -> Vec<(String, u32)> {
+        let start = rs.find("pub mod op {").expect("pub mod op");
+        let body = &rs[start..start + rs[start..].find('}').expect("end of op")];
+        let mut out: Vec<(String, u32)> = body
+            .lines()
+            .filter_map(|l| {
+                let (name, v) = l
+                    .trim()
+                    .strip_prefix("pub const ")?
+                    .split_once(": u32 = ")?;
+                Some((name.to_string(), v.strip_suffix(';')?.parse().ok()?))
+            })
+            .collect();
+        assert!(rs.contains("pub const END: u32 = u32::MAX;"));
+        out.push(("END".to_string(), END));
+        out
+    }
+
+    /// The op codes are defined here; www/js/tape.js repeats them (it must stay a
+    /// self-contained snippet) and this test holds the two copies equal.
+    #[test]
+    fn the_js_decoder_has_the_same_op_codes() {
+        let rs = rust_consts(include_str!("tape.rs"));
+        let js = js_consts(include_str!("../www/js/tape.js"));
+        // The source reader sees the module's own constants.
+        let own = [
+            ("NULL", op::NULL),
+            ("TRUE", op::TRUE),
+            ("FALSE", op::FALSE),
+            ("NUMBER", op::NUMBER),
+            ("STRING", op::STRING),
+            ("ARRAY", op::ARRAY),
+            ("OBJECT", op::OBJECT),
+            ("END", END),
+        ];
+        let own: Vec<(String, u32)> = own.iter().map(|(n, v)| (n.to_string(), *v)).collect();
+        assert_eq!(rs, own);
+        assert_eq!(
+            js, rs,
+            "www/js/tape.js's op codes differ from src/tape.rs's"
+        );
+        // And it notices a difference.
+        let changed =
+            include_str!("../www/js/tape.js").replace("const OBJECT = 6;", "const OBJECT = 7;");
+        assert_ne!(js_consts(&changed), rs);
+    }
+
     /// The tape read back as JSON (a Rust copy of www/js/tape.js; NaN and
     /// infinities, which JSON lacks, become the strings "NaN", "inf", "-inf").
     fn decode(t: &Tape) -> Value {

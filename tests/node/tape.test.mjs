@@ -2,12 +2,23 @@
 // module's results built with it.
 import { test, before } from "node:test";
 import assert from "node:assert/strict";
+import { readFileSync } from "node:fs";
 
 import { decodeTape } from "../../www/js/tape.js";
 import { loadWasm } from "./support.mjs";
 
-const [NULL, TRUE, FALSE, NUMBER, STRING, ARRAY, OBJECT] = [0, 1, 2, 3, 4, 5, 6];
+// The op codes as src/tape.rs defines them (`pub mod op`), read from its source, so
+// that the hand-written tapes below use the Rust definitions; the Rust unit test
+// tape::tests::the_js_decoder_has_the_same_op_codes holds www/js/tape.js to them.
+const rustSource = readFileSync(new URL("../../src/tape.rs", import.meta.url), "utf8");
+const opBlock = rustSource.slice(rustSource.indexOf("pub mod op {"));
+const OP = Object.fromEntries(
+  [...opBlock.slice(0, opBlock.indexOf("}")).matchAll(/pub const (\w+): u32 = (\d+);/g)].map((m) => [m[1], Number(m[2])]),
+);
+const { NULL, TRUE, FALSE, NUMBER, STRING, ARRAY, OBJECT } = OP;
+assert.ok(rustSource.includes("pub const END: u32 = u32::MAX;"), "src/tape.rs: END is u32::MAX");
 const END = 0xffffffff;
+assert.deepEqual(Object.keys(OP), ["NULL", "TRUE", "FALSE", "NUMBER", "STRING", "ARRAY", "OBJECT"]);
 
 /** A tape of `ops`, `nums` and the strings `strs` (as src/tape.rs writes them). */
 function tape(ops, nums, strs) {

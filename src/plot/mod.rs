@@ -413,7 +413,80 @@ fn draw(
         y_max: y_range.1,
     };
 
-    // Map cells, clipped to the plot area.
+    draw_cells(spec, root, &at, x_range, y_range)?;
+
+    draw_grid(root, &at, &frame, &mut texts)?;
+
+    // Title and axis labels.
+    if !spec.title.is_empty() {
+        for (k, line) in title.iter().enumerate() {
+            let mut t = TextItem::new(w / 2, 22 + 18 * k as i32, line, 16, "middle");
+            t.bold = true;
+            texts.push(t);
+        }
+    }
+    texts.push(TextItem::new(
+        (px.start + px.end) / 2,
+        h - 10 - below_h,
+        &spec.x_label,
+        14,
+        "middle",
+    ));
+    let mut yl = TextItem::new(18, (py.start + py.end) / 2, &spec.y_label, 14, "middle");
+    yl.rotate = true;
+    texts.push(yl);
+
+    // Reference lines.
+    for r in &spec.ref_lines {
+        if !(usable(r.y) && r.y >= y_range.0 && r.y <= y_range.1) {
+            continue;
+        }
+        let (_, by) = at(x_range.0, r.y);
+        shapes.push(Shape::line(
+            [(px.start, by), (px.end, by)],
+            REF,
+            1,
+            Dash::Dashed { on: 6, off: 4 },
+        ));
+        if let Some(label) = &r.label {
+            let mut t = TextItem::new(px.start + 6, by - 4, label, 12, "start");
+            t.colour = REF;
+            t.halo = true;
+            texts.push(t);
+        }
+    }
+
+    draw_series(spec, &at, &frame, &mut shapes, &mut texts);
+
+    if !below.is_empty() {
+        legend::draw_below(
+            &entries,
+            &below,
+            px.start,
+            h - below_h,
+            w,
+            &mut shapes,
+            &mut texts,
+        );
+    } else if !entries.is_empty() {
+        let samples = curve_samples(spec, x_range, y_range, &at);
+        let area = (px.start, py.start, px.end, py.end);
+        legend::draw_inside(&entries, area, &samples, &mut shapes, &mut texts);
+    }
+    Ok((Drawn { shapes, texts }, frame))
+}
+
+/// Data -> pixel coordinates of the chart.
+type At<'a> = &'a dyn Fn(f64, f64) -> (i32, i32);
+
+/// The map cells, clipped to the plot area.
+fn draw_cells(
+    spec: &PlotSpec,
+    root: &DrawingArea<SVGBackend<'_>, Shift>,
+    at: At<'_>,
+    x_range: (f64, f64),
+    y_range: (f64, f64),
+) -> Result<(), Error> {
     for c in &spec.cells {
         let (x0, x1) = (c.x - 0.5 * c.w, c.x + 0.5 * c.w);
         let (y0, y1) = (c.y - 0.5 * c.h, c.y + 0.5 * c.h);
@@ -432,8 +505,19 @@ fn draw(
         ))
         .map_err(plot_error)?;
     }
+    Ok(())
+}
 
-    // Grid, ticks and tick labels.
+/// Grid, ticks, tick labels and the frame of the plot area.
+fn draw_grid(
+    root: &DrawingArea<SVGBackend<'_>, Shift>,
+    at: At<'_>,
+    fr: &Frame,
+    texts: &mut Vec<TextItem>,
+) -> Result<(), Error> {
+    let (w, h) = (fr.width as i32, fr.height as i32);
+    let (x_range, y_range) = ((fr.x_min, fr.x_max), (fr.y_min, fr.y_max));
+    let (px, py) = (fr.left..fr.right, fr.top..fr.bottom);
     let (xt, xstep) = nice_ticks(x_range.0, x_range.1, ((w - 90) / 80).clamp(2, 10) as usize);
     let (yt, ystep) = nice_ticks(y_range.0, y_range.1, ((h - 90) / 45).clamp(2, 10) as usize);
     for &x in &xt {
@@ -475,47 +559,19 @@ fn draw(
         AXIS.stroke_width(1),
     ))
     .map_err(plot_error)?;
+    Ok(())
+}
 
-    // Title and axis labels.
-    if !spec.title.is_empty() {
-        for (k, line) in title.iter().enumerate() {
-            let mut t = TextItem::new(w / 2, 22 + 18 * k as i32, line, 16, "middle");
-            t.bold = true;
-            texts.push(t);
-        }
-    }
-    texts.push(TextItem::new(
-        (px.start + px.end) / 2,
-        h - 10 - below_h,
-        &spec.x_label,
-        14,
-        "middle",
-    ));
-    let mut yl = TextItem::new(18, (py.start + py.end) / 2, &spec.y_label, 14, "middle");
-    yl.rotate = true;
-    texts.push(yl);
-
-    // Reference lines.
-    for r in &spec.ref_lines {
-        if !(usable(r.y) && r.y >= y_range.0 && r.y <= y_range.1) {
-            continue;
-        }
-        let (_, by) = at(x_range.0, r.y);
-        shapes.push(Shape::line(
-            [(px.start, by), (px.end, by)],
-            REF,
-            1,
-            Dash::Dashed { on: 6, off: 4 },
-        ));
-        if let Some(label) = &r.label {
-            let mut t = TextItem::new(px.start + 6, by - 4, label, 12, "start");
-            t.colour = REF;
-            t.halo = true;
-            texts.push(t);
-        }
-    }
-
-    // Series.
+/// The series: curves clipped to the plot area, markers, and labels along them.
+fn draw_series(
+    spec: &PlotSpec,
+    at: At<'_>,
+    fr: &Frame,
+    shapes: &mut Vec<Shape>,
+    texts: &mut Vec<TextItem>,
+) {
+    let (x_range, y_range) = ((fr.x_min, fr.x_max), (fr.y_min, fr.y_max));
+    let (px, py) = (fr.left..fr.right, fr.top..fr.bottom);
     let mut labels = legend::LabelPlacer::new((px.start, py.start, px.end, py.end));
     for (i, s) in spec.series.iter().enumerate() {
         let colour = series_colour(i, s.colour);
@@ -569,23 +625,6 @@ fn draw(
             }
         }
     }
-
-    if !below.is_empty() {
-        legend::draw_below(
-            &entries,
-            &below,
-            px.start,
-            h - below_h,
-            w,
-            &mut shapes,
-            &mut texts,
-        );
-    } else if !entries.is_empty() {
-        let samples = curve_samples(spec, x_range, y_range, &at);
-        let area = (px.start, py.start, px.end, py.end);
-        legend::draw_inside(&entries, area, &samples, &mut shapes, &mut texts);
-    }
-    Ok((Drawn { shapes, texts }, frame))
 }
 
 /// The legend's entries: the shades of the cells, then the named series.

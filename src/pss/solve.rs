@@ -288,8 +288,6 @@ pub(crate) fn find_all_presampled(
     if ![u.de_rad, u.da_rad, u.dr_rad].iter().all(|x| x.is_finite()) {
         return Err(Error::option("controls", "must be finite"));
     }
-    let lo = po.alpha_range_deg.0 * DEG;
-    let hi = po.alpha_range_deg.1 * DEG;
     let grid = &sc.grid;
     let mirror = is_mirror_symmetric(model, u);
     let mut evals = 0usize;
@@ -297,7 +295,6 @@ pub(crate) fn find_all_presampled(
     let pre = pre.filter(|p| !mirror && p.v.len() == grid.len());
     let u_ref = pre.as_ref().map(|p| p.u_ref);
 
-    let elim_with = |c: &Coeffs, a: f64| -> Elimination { eliminate(model, mopts, c, a, u) };
     // R~ with its spurious factor divided out (`spurious_factors`)
     let resultant_at = |e: &Pair| -> f64 {
         if mirror {
@@ -356,11 +353,51 @@ pub(crate) fn find_all_presampled(
     // two sign changes closer than rounding (a pair at a spurious zero of D)
     // give the same guesses twice
     roots.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * (1.0 + b.abs()));
-    let mut cands: Vec<State5> = Vec::new();
     let p_lim = po.p_max_radps * 1.05 + 0.1;
-    for &alpha in &roots {
+    let mut cands = candidates_at(&src, model, mopts, u, &roots, p_lim);
+    if mirror {
+        trim_candidates(sc, &src, model, mopts, u, &mut cands);
+    }
+
+    let mut found = polish(&src, mopts, u, po, cands, mirror);
+    if mirror {
+        symmetrise(&mut found);
+    }
+    crate::sort::sort_by(&mut found, |a, b| {
+        a.0.p
+            .total_cmp(&b.0.p)
+            .then(a.0.alpha.total_cmp(&b.0.alpha))
+    });
+    let states = found
+        .into_iter()
+        .map(|(x, residual)| {
+            let near = nearest(neighbours, &x).map_or(&[][..], |n| &n.eigenvalues[..]);
+            make_pss_near(&src, mopts, u, x, residual, &po.stability, near)
+        })
+        .collect();
+    Ok(PssSet {
+        states,
+        alpha_samples: grid.len(),
+        resultant_evals: evals,
+    })
+}
+
+/// The PSS candidates at the zeros `roots` of the scan function: p from the common-root
+/// guesses of (10) and (11)/(12), and from the roots of (11)/(12) where the five
+/// equations nearly hold; (q, r, beta) from (7)-(9).
+#[inline(never)]
+fn candidates_at(
+    src: &CoeffSource,
+    model: &Model,
+    mopts: &ModelOptions,
+    u: &Controls,
+    roots: &[f64],
+    p_lim: f64,
+) -> Vec<State5> {
+    let mut cands: Vec<State5> = Vec::new();
+    for &alpha in roots {
         let c = src.coeffs(alpha);
-        let e = elim_with(&c, alpha);
+        let e = eliminate(model, mopts, &c, alpha, u);
         let guesses = common_root_guesses(&e, p_lim);
         let push = |p: f64, cands: &mut Vec<State5>| {
             let (q, r, beta) = e.qrb(p)?;
@@ -397,33 +434,59 @@ pub(crate) fn find_all_presampled(
             }
         }
     }
-    if mirror {
-        // The symmetric trims p = r = beta = 0: roots of T(alpha), Eqs. (2)-(3).
-        let trim = |c: &Coeffs| {
-            let m0 = c.m0 + c.m_de * u.de_rad;
-            let z0 = c.z0 + c.z_de * u.de_rad + mopts.pss_gravity(model);
-            let scale = (m0 * m0 + (c.m_q * z0).powi(2)).sqrt();
-            (m0 - c.m_q * z0) / if scale > 0.0 { scale } else { 1.0 }
-        };
-        let (tv, tg_r, tg_l) = sc.sample(&|c, _, _| trim(c));
-        let mut g = |a: f64| trim(&src.coeffs(a));
-        roots = scan(&mut g, grid, &tv, &tg_r, &tg_l);
-        for &alpha in &roots {
-            let c = src.coeffs(alpha);
-            let z0 = c.z0 + c.z_de * u.de_rad + mopts.pss_gravity(model);
-            cands.push(State5 {
-                r: 0.0,
-                q: -z0,
-                alpha,
-                beta: 0.0,
-                p: 0.0,
-            });
-        }
-    }
+    cands
+}
 
+/// With mirror symmetry: the symmetric trims p = r = beta = 0, roots of T(alpha),
+/// Eqs. (2)-(3), as candidates.
+#[inline(never)]
+fn trim_candidates(
+    sc: &AlphaScan,
+    src: &CoeffSource,
+    model: &Model,
+    mopts: &ModelOptions,
+    u: &Controls,
+    cands: &mut Vec<State5>,
+) {
+    // The symmetric trims p = r = beta = 0: roots of T(alpha), Eqs. (2)-(3).
+    let trim = |c: &Coeffs| {
+        let m0 = c.m0 + c.m_de * u.de_rad;
+        let z0 = c.z0 + c.z_de * u.de_rad + mopts.pss_gravity(model);
+        let scale = (m0 * m0 + (c.m_q * z0).powi(2)).sqrt();
+        (m0 - c.m_q * z0) / if scale > 0.0 { scale } else { 1.0 }
+    };
+    let (tv, tg_r, tg_l) = sc.sample(&|c, _, _| trim(c));
+    let mut g = |a: f64| trim(&src.coeffs(a));
+    let roots = scan(&mut g, &sc.grid, &tv, &tg_r, &tg_l);
+    for &alpha in &roots {
+        let c = src.coeffs(alpha);
+        let z0 = c.z0 + c.z_de * u.de_rad + mopts.pss_gravity(model);
+        cands.push(State5 {
+            r: 0.0,
+            q: -z0,
+            alpha,
+            beta: 0.0,
+            p: 0.0,
+        });
+    }
+}
+
+/// Newton on (1)-(5) from every candidate, kept inside the search box and once
+/// each, and the partners of near-fold pairs by deflated Newton.
+#[inline(never)]
+fn polish(
+    src: &CoeffSource,
+    mopts: &ModelOptions,
+    u: &Controls,
+    po: &PssOptions,
+    cands: Vec<State5>,
+    mirror: bool,
+) -> Vec<(State5, f64)> {
+    let lo = po.alpha_range_deg.0 * DEG;
+    let hi = po.alpha_range_deg.1 * DEG;
     let mut found: Vec<(State5, f64)> = Vec::new();
     for x0 in cands {
-        let Some((x, res)) = newton_with(&src, mopts, u, x0, po.residual_tol) else {
+        let Some((x, res)) = newton_with(src, mopts, u, x0, po.residual_tol) else {
             continue;
         };
         let tol_a = 1e-9;
@@ -442,13 +505,13 @@ pub(crate) fn find_all_presampled(
     // look for the partner by deflated Newton from both sides.
     let mut partners = Vec::new();
     for (x, _) in &found {
-        let Some(v) = near_fold_direction(&src, mopts, u, x) else {
+        let Some(v) = near_fold_direction(src, mopts, u, x) else {
             continue;
         };
         for sgn in [1.0, -1.0] {
             let xa = x.to_array();
             let x0 = State5::from_array(std::array::from_fn(|k| xa[k] + sgn * 1e-4 * v[k]));
-            if let Some((y, res)) = newton_deflated(&src, mopts, u, x0, x, po.residual_tol) {
+            if let Some((y, res)) = newton_deflated(src, mopts, u, x0, x, po.residual_tol) {
                 let inside =
                     y.alpha >= lo - 1e-9 && y.alpha <= hi + 1e-9 && y.p.abs() <= po.p_max_radps;
                 if inside
@@ -461,26 +524,7 @@ pub(crate) fn find_all_presampled(
         }
     }
     found.extend(partners);
-    if mirror {
-        symmetrise(&mut found);
-    }
-    crate::sort::sort_by(&mut found, |a, b| {
-        a.0.p
-            .total_cmp(&b.0.p)
-            .then(a.0.alpha.total_cmp(&b.0.alpha))
-    });
-    let states = found
-        .into_iter()
-        .map(|(x, residual)| {
-            let near = nearest(neighbours, &x).map_or(&[][..], |n| &n.eigenvalues[..]);
-            make_pss_near(&src, mopts, u, x, residual, &po.stability, near)
-        })
-        .collect();
-    Ok(PssSet {
-        states,
-        alpha_samples: grid.len(),
-        resultant_evals: evals,
-    })
+    found
 }
 
 /// For a sweep over the controls `us` (values `lam` of the swept control, with

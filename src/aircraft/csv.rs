@@ -221,6 +221,31 @@ pub fn parse_coefficient_csv(text: &str, meta: &CsvMeta) -> Result<Aircraft> {
             "looks like tab-separated; use commas and decimal points".into(),
         ));
     }
+    let (hcells, names) = header_columns(header, hline)?;
+    let (alpha, values, line_of) = data_rows(rows, &hcells, names.len())?;
+    if alpha.is_empty() {
+        return Err(syntax(hline, 0, "no data rows after the header".into()));
+    }
+    check_alpha_deg(&alpha, "alpha_deg", &|i| {
+        line_of
+            .get(i)
+            .map_or(String::new(), |l| format!(" (CSV line {l})"))
+    })?;
+    if let Some(t) = meta.theta0_deg {
+        check_theta0(t, "theta0_deg")?;
+    }
+    if meta.name.trim().is_empty() {
+        return Err(Error::invalid("name", None, "must not be empty"));
+    }
+    let (common, form) = form1_of(meta, &names, alpha, values);
+    build_form1(common, form)
+}
+
+/// The cells of a line with their columns (1-based, in characters).
+type Cells<'a> = Vec<(usize, &'a str)>;
+
+/// The header row: `alpha_deg` first, then known coefficient names, each once.
+fn header_columns(header: &str, hline: usize) -> Result<(Cells<'_>, Vec<&'static str>)> {
     let hcells = cells(header);
     let mut names: Vec<&'static str> = Vec::new();
     for (k, (col, name)) in hcells.iter().enumerate() {
@@ -261,9 +286,20 @@ pub fn parse_coefficient_csv(text: &str, meta: &CsvMeta) -> Result<Aircraft> {
             }
         }
     }
+    Ok((hcells, names))
+}
+
+/// The data rows: alpha, the values of each of the `ncoef` coefficient columns,
+/// and the line of each row.
+#[allow(clippy::type_complexity)] // three columns of one table
+fn data_rows<'t>(
+    rows: impl Iterator<Item = (usize, &'t str)>,
+    hcells: &[(usize, &str)],
+    ncoef: usize,
+) -> Result<(Vec<f64>, Vec<Vec<f64>>, Vec<usize>)> {
     let ncol = hcells.len();
     let mut alpha = Vec::new();
-    let mut values: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
+    let mut values: Vec<Vec<f64>> = vec![Vec::new(); ncoef];
     let mut line_of: Vec<usize> = Vec::new();
     for (line_no, line) in rows {
         semicolon_check(line, line_no)?;
@@ -330,20 +366,16 @@ pub fn parse_coefficient_csv(text: &str, meta: &CsvMeta) -> Result<Aircraft> {
         }
         line_of.push(line_no);
     }
-    if alpha.is_empty() {
-        return Err(syntax(hline, 0, "no data rows after the header".into()));
-    }
-    check_alpha_deg(&alpha, "alpha_deg", &|i| {
-        line_of
-            .get(i)
-            .map_or(String::new(), |l| format!(" (CSV line {l})"))
-    })?;
-    if let Some(t) = meta.theta0_deg {
-        check_theta0(t, "theta0_deg")?;
-    }
-    if meta.name.trim().is_empty() {
-        return Err(Error::invalid("name", None, "must not be empty"));
-    }
+    Ok((alpha, values, line_of))
+}
+
+/// The parsed table and its metadata as form 1.
+fn form1_of(
+    meta: &CsvMeta,
+    names: &[&'static str],
+    alpha: Vec<f64>,
+    values: Vec<Vec<f64>>,
+) -> (Common, Form1) {
     let mut coeffs = CoefMap::new();
     for (n, v) in names.iter().zip(values) {
         coeffs.insert(*n, Coef::Table(v));
@@ -384,7 +416,7 @@ pub fn parse_coefficient_csv(text: &str, meta: &CsvMeta) -> Result<Aircraft> {
         alpha_deg: Some(alpha),
         coeffs,
     };
-    build_form1(common, form)
+    (common, form)
 }
 
 #[cfg(test)]

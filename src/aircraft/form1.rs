@@ -220,32 +220,34 @@ fn coefficients(
         );
     }
     if unit == AngleUnit::Deg {
-        let mut done = Vec::new();
-        for n in PER_ANGLE {
-            if let Some(c) = co.get_mut(n) {
-                *c = c.scaled(1.0 / DEG);
-                done.push(*n);
-            }
-        }
         notes.push(format!(
             "angle_unit \"deg\": beta and control derivatives converted from per degree to per radian (x 180/pi): {}",
-            if done.is_empty() { "none given".to_string() } else { done.join(", ") }
+            scale_named(&mut co, PER_ANGLE, 1.0 / DEG)
         ));
     }
     if sign < 0.0 {
-        let mut done = Vec::new();
-        for n in AILERON {
-            if let Some(c) = co.get_mut(n) {
-                *c = c.scaled(-1.0);
-                done.push(*n);
-            }
-        }
         notes.push(format!(
             "aileron_sign -1: aileron derivatives negated to the paper's convention (positive aileron, positive roll rate): {}",
-            if done.is_empty() { "none given".to_string() } else { done.join(", ") }
+            scale_named(&mut co, AILERON, -1.0)
         ));
     }
     Ok((co, missing))
+}
+
+/// Multiply the coefficients `names` that are given by `k`; the list of them for a note.
+fn scale_named(co: &mut CoefMap<&'static str>, names: &[&'static str], k: f64) -> String {
+    let mut done = Vec::new();
+    for n in names {
+        if let Some(c) = co.get_mut(n) {
+            *c = c.scaled(k);
+            done.push(*n);
+        }
+    }
+    if done.is_empty() {
+        "none given".to_string()
+    } else {
+        done.join(", ")
+    }
 }
 
 /// With an Ixz: check it, rotate the coefficients, the grid, the alpha range and

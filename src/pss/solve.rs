@@ -12,6 +12,17 @@ use crate::{Error, Result};
 use nalgebra::{Matrix5, Vector5};
 use serde::{Deserialize, Serialize};
 
+mod bracket;
+mod newton;
+#[cfg(test)]
+mod tests;
+
+use bracket::{alpha_grid, scan, slope_step};
+use newton::{near_fold_direction, newton_deflated};
+
+pub(crate) use newton::residuals_at;
+pub use newton::{newton, newton_with, scaled_residual, scaled_residual_from};
+
 /// Options of the PSS search.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -277,8 +288,6 @@ pub(crate) fn find_all_presampled(
     if ![u.de_rad, u.da_rad, u.dr_rad].iter().all(|x| x.is_finite()) {
         return Err(Error::option("controls", "must be finite"));
     }
-    let lo = po.alpha_range_deg.0 * DEG;
-    let hi = po.alpha_range_deg.1 * DEG;
     let grid = &sc.grid;
     let mirror = is_mirror_symmetric(model, u);
     let mut evals = 0usize;
@@ -286,7 +295,6 @@ pub(crate) fn find_all_presampled(
     let pre = pre.filter(|p| !mirror && p.v.len() == grid.len());
     let u_ref = pre.as_ref().map(|p| p.u_ref);
 
-    let elim_with = |c: &Coeffs, a: f64| -> Elimination { eliminate(model, mopts, c, a, u) };
     // R~ with its spurious factor divided out (`spurious_factors`)
     let resultant_at = |e: &Pair| -> f64 {
         if mirror {
@@ -345,11 +353,51 @@ pub(crate) fn find_all_presampled(
     // two sign changes closer than rounding (a pair at a spurious zero of D)
     // give the same guesses twice
     roots.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * (1.0 + b.abs()));
-    let mut cands: Vec<State5> = Vec::new();
     let p_lim = po.p_max_radps * 1.05 + 0.1;
-    for &alpha in &roots {
+    let mut cands = candidates_at(&src, model, mopts, u, &roots, p_lim);
+    if mirror {
+        trim_candidates(sc, &src, model, mopts, u, &mut cands);
+    }
+
+    let mut found = polish(&src, mopts, u, po, cands, mirror);
+    if mirror {
+        symmetrise(&mut found);
+    }
+    crate::sort::sort_by(&mut found, |a, b| {
+        a.0.p
+            .total_cmp(&b.0.p)
+            .then(a.0.alpha.total_cmp(&b.0.alpha))
+    });
+    let states = found
+        .into_iter()
+        .map(|(x, residual)| {
+            let near = nearest(neighbours, &x).map_or(&[][..], |n| &n.eigenvalues[..]);
+            make_pss_near(&src, mopts, u, x, residual, &po.stability, near)
+        })
+        .collect();
+    Ok(PssSet {
+        states,
+        alpha_samples: grid.len(),
+        resultant_evals: evals,
+    })
+}
+
+/// The PSS candidates at the zeros `roots` of the scan function: p from the common-root
+/// guesses of (10) and (11)/(12), and from the roots of (11)/(12) where the five
+/// equations nearly hold; (q, r, beta) from (7)-(9).
+#[inline(never)]
+fn candidates_at(
+    src: &CoeffSource,
+    model: &Model,
+    mopts: &ModelOptions,
+    u: &Controls,
+    roots: &[f64],
+    p_lim: f64,
+) -> Vec<State5> {
+    let mut cands: Vec<State5> = Vec::new();
+    for &alpha in roots {
         let c = src.coeffs(alpha);
-        let e = elim_with(&c, alpha);
+        let e = eliminate(model, mopts, &c, alpha, u);
         let guesses = common_root_guesses(&e, p_lim);
         let push = |p: f64, cands: &mut Vec<State5>| {
             let (q, r, beta) = e.qrb(p)?;
@@ -386,33 +434,59 @@ pub(crate) fn find_all_presampled(
             }
         }
     }
-    if mirror {
-        // The symmetric trims p = r = beta = 0: roots of T(alpha), Eqs. (2)-(3).
-        let trim = |c: &Coeffs| {
-            let m0 = c.m0 + c.m_de * u.de_rad;
-            let z0 = c.z0 + c.z_de * u.de_rad + mopts.pss_gravity(model);
-            let scale = (m0 * m0 + (c.m_q * z0).powi(2)).sqrt();
-            (m0 - c.m_q * z0) / if scale > 0.0 { scale } else { 1.0 }
-        };
-        let (tv, tg_r, tg_l) = sc.sample(&|c, _, _| trim(c));
-        let mut g = |a: f64| trim(&src.coeffs(a));
-        roots = scan(&mut g, grid, &tv, &tg_r, &tg_l);
-        for &alpha in &roots {
-            let c = src.coeffs(alpha);
-            let z0 = c.z0 + c.z_de * u.de_rad + mopts.pss_gravity(model);
-            cands.push(State5 {
-                r: 0.0,
-                q: -z0,
-                alpha,
-                beta: 0.0,
-                p: 0.0,
-            });
-        }
-    }
+    cands
+}
 
+/// With mirror symmetry: the symmetric trims p = r = beta = 0, roots of T(alpha),
+/// Eqs. (2)-(3), as candidates.
+#[inline(never)]
+fn trim_candidates(
+    sc: &AlphaScan,
+    src: &CoeffSource,
+    model: &Model,
+    mopts: &ModelOptions,
+    u: &Controls,
+    cands: &mut Vec<State5>,
+) {
+    // The symmetric trims p = r = beta = 0: roots of T(alpha), Eqs. (2)-(3).
+    let trim = |c: &Coeffs| {
+        let m0 = c.m0 + c.m_de * u.de_rad;
+        let z0 = c.z0 + c.z_de * u.de_rad + mopts.pss_gravity(model);
+        let scale = (m0 * m0 + (c.m_q * z0).powi(2)).sqrt();
+        (m0 - c.m_q * z0) / if scale > 0.0 { scale } else { 1.0 }
+    };
+    let (tv, tg_r, tg_l) = sc.sample(&|c, _, _| trim(c));
+    let mut g = |a: f64| trim(&src.coeffs(a));
+    let roots = scan(&mut g, &sc.grid, &tv, &tg_r, &tg_l);
+    for &alpha in &roots {
+        let c = src.coeffs(alpha);
+        let z0 = c.z0 + c.z_de * u.de_rad + mopts.pss_gravity(model);
+        cands.push(State5 {
+            r: 0.0,
+            q: -z0,
+            alpha,
+            beta: 0.0,
+            p: 0.0,
+        });
+    }
+}
+
+/// Newton on (1)-(5) from every candidate, kept inside the search box and once
+/// each, and the partners of near-fold pairs by deflated Newton.
+#[inline(never)]
+fn polish(
+    src: &CoeffSource,
+    mopts: &ModelOptions,
+    u: &Controls,
+    po: &PssOptions,
+    cands: Vec<State5>,
+    mirror: bool,
+) -> Vec<(State5, f64)> {
+    let lo = po.alpha_range_deg.0 * DEG;
+    let hi = po.alpha_range_deg.1 * DEG;
     let mut found: Vec<(State5, f64)> = Vec::new();
     for x0 in cands {
-        let Some((x, res)) = newton_with(&src, mopts, u, x0, po.residual_tol) else {
+        let Some((x, res)) = newton_with(src, mopts, u, x0, po.residual_tol) else {
             continue;
         };
         let tol_a = 1e-9;
@@ -431,13 +505,13 @@ pub(crate) fn find_all_presampled(
     // look for the partner by deflated Newton from both sides.
     let mut partners = Vec::new();
     for (x, _) in &found {
-        let Some(v) = near_fold_direction(&src, mopts, u, x) else {
+        let Some(v) = near_fold_direction(src, mopts, u, x) else {
             continue;
         };
         for sgn in [1.0, -1.0] {
             let xa = x.to_array();
             let x0 = State5::from_array(std::array::from_fn(|k| xa[k] + sgn * 1e-4 * v[k]));
-            if let Some((y, res)) = newton_deflated(&src, mopts, u, x0, x, po.residual_tol) {
+            if let Some((y, res)) = newton_deflated(src, mopts, u, x0, x, po.residual_tol) {
                 let inside =
                     y.alpha >= lo - 1e-9 && y.alpha <= hi + 1e-9 && y.p.abs() <= po.p_max_radps;
                 if inside
@@ -450,26 +524,7 @@ pub(crate) fn find_all_presampled(
         }
     }
     found.extend(partners);
-    if mirror {
-        symmetrise(&mut found);
-    }
-    crate::sort::sort_by(&mut found, |a, b| {
-        a.0.p
-            .total_cmp(&b.0.p)
-            .then(a.0.alpha.total_cmp(&b.0.alpha))
-    });
-    let states = found
-        .into_iter()
-        .map(|(x, residual)| {
-            let near = nearest(neighbours, &x).map_or(&[][..], |n| &n.eigenvalues[..]);
-            make_pss_near(&src, mopts, u, x, residual, &po.stability, near)
-        })
-        .collect();
-    Ok(PssSet {
-        states,
-        alpha_samples: grid.len(),
-        resultant_evals: evals,
-    })
+    found
 }
 
 /// For a sweep over the controls `us` (values `lam` of the swept control, with
@@ -781,750 +836,4 @@ fn common_root_guesses(e: &Elimination, p_lim: f64) -> Vec<f64> {
         }
     }
     out
-}
-
-/// Sample points: uniform in [lo, hi] plus every table breakpoint inside.
-fn alpha_grid(model: &Model, lo: f64, hi: f64, step: f64) -> Vec<f64> {
-    let n = ((hi - lo) / step).ceil().max(1.0) as usize;
-    let mut g: Vec<f64> = (0..=n)
-        .map(|i| lo + (hi - lo) * i as f64 / n as f64)
-        .collect();
-    g.extend(
-        model
-            .breakpoints()
-            .into_iter()
-            .filter(|a| *a > lo && *a < hi),
-    );
-    g.sort_by(f64::total_cmp);
-    g.dedup_by(|a, b| (*a - *b).abs() < 1e-10);
-    g
-}
-
-/// All zeros of a continuous scalar function sampled on `grid` (values `v`).
-///
-/// On every interval the cubic Hermite interpolant of the sampled values and
-/// one-sided slopes (forward / backward differences, so that table kinks at
-/// grid points are respected) predicts the function. The interval is accepted
-/// as it is (one zero for a sign change, none otherwise) only when that cubic
-/// agrees: no extra sign changes, and for equal signs no dip towards zero.
-/// Otherwise the interval is bisected with real evaluations (depth-limited)
-/// and, at the finest level, minimised: so pairs and triples of zeros closer
-/// than the grid, and tangencies (folds), are found. Cubic Hermite data are
-/// exact for the local cubic shape of three merging zeros; a pair beside a
-/// zero that the cubic does not show is found by deflating the zero
-/// ([`refine_beside`]).
-pub(crate) fn scan(
-    f: &mut dyn FnMut(f64) -> f64,
-    grid: &[f64],
-    v: &[f64],
-    g_r: &[f64],
-    g_l: &[f64],
-) -> Vec<f64> {
-    let n = grid.len().min(v.len()).min(g_r.len()).min(g_l.len());
-    let mut out = Vec::new();
-    if n == 0 {
-        return out;
-    }
-    for i in 0..n {
-        if v[i] == 0.0 {
-            out.push(grid[i]);
-        }
-    }
-    for i in 0..n.saturating_sub(1) {
-        if !(v[i].is_finite() && v[i + 1].is_finite()) {
-            continue;
-        }
-        let iv = Interval {
-            a: grid[i],
-            b: grid[i + 1],
-            fa: v[i],
-            fb: v[i + 1],
-            ga: g_r[i],
-            gb: g_l[i + 1],
-        };
-        refine(f, iv, 6, &mut out);
-    }
-    out.sort_by(f64::total_cmp);
-    out.dedup_by(|x, y| (*x - *y).abs() < 1e-13);
-    out
-}
-
-/// Finite-difference step for the slopes (radians).
-fn slope_step(a: f64) -> f64 {
-    1e-7 * (1.0 + a.abs())
-}
-
-#[derive(Clone, Copy)]
-struct Interval {
-    a: f64,
-    b: f64,
-    fa: f64,
-    fb: f64,
-    ga: f64,
-    gb: f64,
-}
-
-/// Sign changes of the cubic Hermite interpolant on the interval, and the
-/// minimum of sign(fa) * H (meaningful when fa and fb share a sign).
-fn hermite_check(iv: &Interval) -> (usize, f64) {
-    let h = iv.b - iv.a;
-    let sgn = iv.fa.signum();
-    let mut changes = 0;
-    let mut prev = iv.fa;
-    let mut hmin = f64::INFINITY;
-    const K: usize = 24;
-    for k in 1..=K {
-        let t = k as f64 / K as f64;
-        let t2 = t * t;
-        let t3 = t2 * t;
-        let val = if k == K {
-            iv.fb
-        } else {
-            (2.0 * t3 - 3.0 * t2 + 1.0) * iv.fa
-                + (t3 - 2.0 * t2 + t) * h * iv.ga
-                + (-2.0 * t3 + 3.0 * t2) * iv.fb
-                + (t3 - t2) * h * iv.gb
-        };
-        if val * prev < 0.0 {
-            changes += 1;
-        }
-        if val != 0.0 {
-            prev = val;
-        }
-        hmin = hmin.min(sgn * val);
-    }
-    (changes, hmin)
-}
-
-/// For ends of equal sign: true when the Hermite cubic provably stays above half
-/// the smaller end value in magnitude, so that [`hermite_check`] would find no
-/// sign change and a minimum above `0.5 * small`. With the basis functions
-/// h00 + h01 = 1 (both in [0, 1]) and |h10|, |h11| <= 4/27 on [0, 1],
-/// sign(fa) H >= small - (4/27) h (|ga| + |gb|).
-#[inline]
-fn hermite_surely_clean(iv: &Interval, small: f64) -> bool {
-    let bound = (4.0 / 27.0) * (iv.b - iv.a) * (iv.ga.abs() + iv.gb.abs());
-    iv.fa * iv.fb > 0.0 && bound * (1.0 + 1e-6) < 0.5 * small
-}
-
-fn refine(f: &mut dyn FnMut(f64) -> f64, iv: Interval, depth: u32, out: &mut Vec<f64>) {
-    let opposite = iv.fa * iv.fb < 0.0;
-    let small = iv.fa.abs().min(iv.fb.abs());
-    // A dip can also hide next to an end where the function is small and
-    // heading towards zero: the tangent line there reaches zero inside the
-    // interval (the Hermite cubic of the whole interval can be too stiff to show it).
-    let h = iv.b - iv.a;
-    let tangent_dips =
-        (iv.ga * iv.fa < 0.0 && -iv.fa / iv.ga < h) || (iv.gb * iv.fb > 0.0 && iv.fb / iv.gb < h);
-    let clean = if opposite {
-        hermite_check(&iv).0 <= 1
-    } else if tangent_dips {
-        false
-    } else if hermite_surely_clean(&iv, small) {
-        true
-    } else {
-        let (changes, hmin) = hermite_check(&iv);
-        changes == 0 && hmin > 0.5 * small
-    };
-    if clean || depth == 0 {
-        if opposite {
-            let x = brent_root(f, iv.a, iv.b, iv.fa, iv.fb);
-            out.push(x);
-            refine_beside(f, &iv, x, depth, out);
-        } else if !clean {
-            let s = iv.fa.signum();
-            let (xm, fm) = golden_min(&mut |x| s * f(x), iv.a, iv.b);
-            if fm < 0.0 {
-                let fmv = s * fm;
-                out.push(brent_root(f, iv.a, xm, iv.fa, fmv));
-                out.push(brent_root(f, xm, iv.b, fmv, iv.fb));
-            } else if fm < 0.1 * small {
-                // possible tangency: Newton on the full equations decides
-                out.push(xm);
-            }
-        }
-        return;
-    }
-    let m = 0.5 * (iv.a + iv.b);
-    let fm = f(m);
-    if !fm.is_finite() {
-        return;
-    }
-    if fm == 0.0 {
-        out.push(m);
-    }
-    let hs = slope_step(m);
-    let gm = (f(m + hs) - fm) / hs;
-    let left = Interval {
-        b: m,
-        fb: fm,
-        gb: gm,
-        ..iv
-    };
-    let right = Interval {
-        a: m,
-        fa: fm,
-        ga: gm,
-        ..iv
-    };
-    refine(f, left, depth - 1, out);
-    refine(f, right, depth - 1, out);
-}
-
-/// After the zero `x` of an interval whose ends have opposite signs: two
-/// more zeros beside it (a pair of PSS close to a fold a few hundredths of a
-/// degree from a third PSS, or three PSS within 0.08 deg: the regressions
-/// 0e95... and cb24... of tests/properties.rs) leave the ends' signs as they
-/// are and need not show in the interval's cubic. f / (alpha - x) has no zero
-/// at x, ends of equal sign, and the pair's zeros: [`refine`]'s checks for
-/// equal signs (a dip towards zero) find them. The check uses the interval's
-/// data only; it evaluates f only where it flags the interval.
-fn refine_beside(
-    f: &mut dyn FnMut(f64) -> f64,
-    iv: &Interval,
-    x: f64,
-    depth: u32,
-    out: &mut Vec<f64>,
-) {
-    let (da, db) = (iv.a - x, iv.b - x);
-    if !(da < 0.0 && db > 0.0) {
-        return;
-    }
-    let (fa, fb) = (iv.fa / da, iv.fb / db);
-    // (f / (alpha - x))' = (f' - f / (alpha - x)) / (alpha - x)
-    let g = Interval {
-        fa,
-        fb,
-        ga: (iv.ga - fa) / da,
-        gb: (iv.gb - fb) / db,
-        ..*iv
-    };
-    if ![g.fa, g.fb, g.ga, g.gb].iter().all(|v| v.is_finite()) {
-        return;
-    }
-    let mut deflated = |y: f64| {
-        let d = y - x;
-        if d == 0.0 {
-            f64::NAN
-        } else {
-            f(y) / d
-        }
-    };
-    refine(&mut deflated, g, depth, out);
-}
-
-/// Brent's root finder on a bracket with f(a) f(b) < 0.
-fn brent_root(
-    f: &mut dyn FnMut(f64) -> f64,
-    mut a: f64,
-    mut b: f64,
-    mut fa: f64,
-    mut fb: f64,
-) -> f64 {
-    if fa.abs() < fb.abs() {
-        std::mem::swap(&mut a, &mut b);
-        std::mem::swap(&mut fa, &mut fb);
-    }
-    let (mut c, mut fc) = (a, fa);
-    let mut mflag = true;
-    let mut d = 0.0;
-    for _ in 0..200 {
-        // Newton on the five equations polishes afterwards: 1e-10 rad is plenty
-        if fb == 0.0 || (b - a).abs() < 1e-10 * (1.0 + b.abs()) {
-            break;
-        }
-        let mut s = if fa != fc && fb != fc {
-            a * fb * fc / ((fa - fb) * (fa - fc))
-                + b * fa * fc / ((fb - fa) * (fb - fc))
-                + c * fa * fb / ((fc - fa) * (fc - fb))
-        } else {
-            b - fb * (b - a) / (fb - fa)
-        };
-        let q = (3.0 * a + b) / 4.0;
-        let cond1 = !((s > q.min(b)) && (s < q.max(b)));
-        let cond2 = mflag && (s - b).abs() >= (b - c).abs() / 2.0;
-        let cond3 = !mflag && (s - b).abs() >= (c - d).abs() / 2.0;
-        if cond1 || cond2 || cond3 || !s.is_finite() {
-            s = 0.5 * (a + b);
-            mflag = true;
-        } else {
-            mflag = false;
-        }
-        let fs = f(s);
-        // An interpolation step this short means b is already that close to
-        // the root (superlinear convergence); waiting for the bracket itself
-        // to shrink costs several more evaluations when one end stays put.
-        let tiny = !mflag && (s - b).abs() < 1e-11 * (1.0 + b.abs());
-        d = c;
-        c = b;
-        fc = fb;
-        if fa * fs < 0.0 {
-            b = s;
-            fb = fs;
-        } else {
-            a = s;
-            fa = fs;
-        }
-        if fa.abs() < fb.abs() {
-            std::mem::swap(&mut a, &mut b);
-            std::mem::swap(&mut fa, &mut fb);
-        }
-        if tiny {
-            break;
-        }
-    }
-    b
-}
-
-/// Minimum of f on [a, b] by Brent's method (golden section with parabolic
-/// steps), stopping early as soon as a negative value is seen (then a sign
-/// change is bracketed and that is all the caller needs).
-fn golden_min(f: &mut dyn FnMut(f64) -> f64, a: f64, b: f64) -> (f64, f64) {
-    let cg = 0.5 * (3.0 - 5f64.sqrt());
-    let (mut a, mut b) = (a.min(b), a.max(b));
-    let mut x = a + cg * (b - a);
-    let (mut w, mut v) = (x, x);
-    let mut fx = f(x);
-    let (mut fw, mut fv) = (fx, fx);
-    let (mut d, mut e): (f64, f64) = (0.0, 0.0);
-    for _ in 0..100 {
-        if fx < 0.0 {
-            break;
-        }
-        let m = 0.5 * (a + b);
-        let tol = 1e-10 * (1.0 + x.abs());
-        if (x - m).abs() <= 2.0 * tol - 0.5 * (b - a) {
-            break;
-        }
-        let mut golden = true;
-        if e.abs() > tol {
-            let r = (x - w) * (fx - fv);
-            let q0 = (x - v) * (fx - fw);
-            let mut p = (x - v) * q0 - (x - w) * r;
-            let mut q = 2.0 * (q0 - r);
-            if q > 0.0 {
-                p = -p;
-            }
-            q = q.abs();
-            if p.abs() < (0.5 * q * e).abs() && p > q * (a - x) && p < q * (b - x) {
-                e = d;
-                d = p / q;
-                let u = x + d;
-                if u - a < 2.0 * tol || b - u < 2.0 * tol {
-                    d = if x < m { tol } else { -tol };
-                }
-                golden = false;
-            }
-        }
-        if golden {
-            e = if x < m { b - x } else { a - x };
-            d = cg * e;
-        }
-        let u = if d.abs() >= tol {
-            x + d
-        } else {
-            x + tol.copysign(d)
-        };
-        let fu = f(u);
-        if fu <= fx {
-            if u < x {
-                b = x;
-            } else {
-                a = x;
-            }
-            v = w;
-            fv = fw;
-            w = x;
-            fw = fx;
-            x = u;
-            fx = fu;
-        } else {
-            if u < x {
-                a = u;
-            } else {
-                b = u;
-            }
-            if fu <= fw || w == x {
-                v = w;
-                fv = fw;
-                w = u;
-                fw = fu;
-            } else if fu <= fv || v == x || v == w {
-                v = u;
-                fv = fu;
-            }
-        }
-    }
-    (x, fx)
-}
-
-/// Scaled residual: max over equations of |f_i| / max(sum |terms_i|, floor_i).
-pub fn scaled_residual(model: &Model, mopts: &ModelOptions, x: &State5, u: &Controls) -> f64 {
-    residual_eval(&CoeffSource::plain(model), mopts, x, u).1
-}
-
-/// [`scaled_residual`] with the coefficients from `src`.
-pub fn scaled_residual_from(
-    src: &CoeffSource,
-    mopts: &ModelOptions,
-    x: &State5,
-    u: &Controls,
-) -> f64 {
-    residual_eval(src, mopts, x, u).1
-}
-
-/// The five residuals and the scaled residual, with one coefficient evaluation.
-fn residual_eval(
-    src: &CoeffSource,
-    mopts: &ModelOptions,
-    x: &State5,
-    u: &Controls,
-) -> ([f64; 5], f64) {
-    residuals_at(src.model, mopts, &src.coeffs(x.alpha), x, u)
-}
-
-/// [`residual_eval`] with the coefficients at `x.alpha` given.
-pub(crate) fn residuals_at(
-    model: &Model,
-    mopts: &ModelOptions,
-    c: &Coeffs,
-    x: &State5,
-    u: &Controls,
-) -> ([f64; 5], f64) {
-    let (f, s) = pss_residual_at(model, mopts, c, x, u);
-    // floor: the size of the terms for a 1e-9 rad (rad/s) perturbation
-    let fl = [
-        c.n_b.abs() + c.n_p.abs() + c.n_r.abs() + c.n_q.abs() + model.jz.abs(),
-        c.m_q.abs() + model.jy.abs() + c.m0.abs(),
-        1.0 + c.z0.abs(),
-        c.y_b.abs() + c.y_p.abs() + c.y_r.abs() + 1.0,
-        c.l_b.abs() + c.l_p.abs() + c.l_r.abs() + c.l_q.abs() + model.jx.abs(),
-    ];
-    let r = (0..5)
-        .map(|i| f[i].abs() / s[i].max(1e-9 * fl[i]).max(f64::MIN_POSITIVE))
-        .fold(0.0, f64::max);
-    (f, r)
-}
-
-/// When the PSS Jacobian at `x` is nearly singular (a fold is close), the unit
-/// direction of its smallest singular value.
-#[inline(never)]
-fn near_fold_direction(
-    src: &CoeffSource,
-    mopts: &ModelOptions,
-    u: &Controls,
-    x: &State5,
-) -> Option<[f64; 5]> {
-    let j = pss_jacobian(src, mopts, x, u);
-    let m = Matrix5::from_fn(|i, k| j[i][k]);
-    // Cheap exact test first: smin >= 1 / |J^-1|_F and smax <= |J|_F, so a
-    // Frobenius condition number below 1e3 proves smin > 1e-3 smax (no SVD).
-    if let Some(inv) = m.try_inverse() {
-        if inv.iter().all(|v| v.is_finite()) && m.norm() * inv.norm() < 1e3 {
-            return None;
-        }
-    }
-    let svd = nalgebra::linalg::SVD::try_new(m, false, true, f64::EPSILON, 200)?;
-    let sv = &svd.singular_values;
-    let (imin, smin) = sv.iter().enumerate().min_by(|a, b| a.1.total_cmp(b.1))?;
-    let smax = sv.iter().copied().fold(0.0, f64::max);
-    if smax.is_nan() || smax <= 0.0 || *smin > 1e-3 * smax {
-        return None;
-    }
-    let vt = svd.v_t?;
-    Some(std::array::from_fn(|k| vt[(imin, k)]))
-}
-
-/// Newton on the deflated system M(x) F(x) = 0, M = 1/|x - avoid|^2 + 1, which
-/// has the roots of F except `avoid`: finds a second PSS next to a known one.
-#[inline(never)]
-fn newton_deflated(
-    src: &CoeffSource,
-    mopts: &ModelOptions,
-    u: &Controls,
-    x0: State5,
-    avoid: &State5,
-    tol: f64,
-) -> Option<(State5, f64)> {
-    let av = avoid.to_array();
-    let mut x = x0;
-    for _ in 0..60 {
-        let (f, r) = residual_eval(src, mopts, &x, u);
-        let xa = x.to_array();
-        let d: [f64; 5] = std::array::from_fn(|k| xa[k] - av[k]);
-        let nd2: f64 = d.iter().map(|v| v * v).sum();
-        if nd2 < 1e-24 {
-            return None;
-        }
-        if r < tol * 1e-4 {
-            break;
-        }
-        let m = 1.0 / nd2 + 1.0;
-        let gm: [f64; 5] = std::array::from_fn(|k| -2.0 * d[k] / (nd2 * nd2));
-        let j = pss_jacobian(src, mopts, &x, u);
-        let jg = Matrix5::from_fn(|i, k| m * j[i][k] + f[i] * gm[k]);
-        let rhs = Vector5::from_fn(|i, _| -m * f[i]);
-        let dx = crate::linalg::solve_mat(&jg, &rhs)?;
-        if dx.iter().any(|v| !v.is_finite()) {
-            return None;
-        }
-        x = State5::from_array(std::array::from_fn(|k| xa[k] + dx[k]));
-    }
-    let (_, r) = residual_eval(src, mopts, &x, u);
-    (r < tol && !same_state(&x, avoid)).then_some((x, r))
-}
-
-/// The PSS Jacobian with the coefficients from `src`.
-fn pss_jacobian(
-    src: &CoeffSource,
-    mopts: &ModelOptions,
-    x: &State5,
-    u: &Controls,
-) -> [[f64; 5]; 5] {
-    let (c, d) = src.coeffs_with_slopes(x.alpha);
-    jacobian_at(src.model, mopts, &c, &d, x, u, JacobianKind::Pss)
-}
-
-/// Newton's method on the five PSS equations (1)-(5) with the analytic
-/// Jacobian and step halving. Returns the state and its scaled residual when
-/// it is below `tol`.
-pub fn newton(
-    model: &Model,
-    mopts: &ModelOptions,
-    u: &Controls,
-    x0: State5,
-    tol: f64,
-) -> Option<(State5, f64)> {
-    newton_with(&CoeffSource::plain(model), mopts, u, x0, tol)
-}
-
-/// [`newton`] with the coefficients from `src`.
-pub fn newton_with(
-    src: &CoeffSource,
-    mopts: &ModelOptions,
-    u: &Controls,
-    x0: State5,
-    tol: f64,
-) -> Option<(State5, f64)> {
-    let mut x = x0;
-    let res = |x: &State5| -> (Vector5<f64>, f64) {
-        let (f, r) = residual_eval(src, mopts, x, u);
-        (Vector5::from_column_slice(&f), r)
-    };
-    let (mut f, mut r) = res(&x);
-    // residuals of the last ten iterations (a ring)
-    let mut hist = [f64::INFINITY; 10];
-    for it in 0..60 {
-        if !r.is_finite() {
-            return None;
-        }
-        if r < tol * 1e-4 {
-            break;
-        }
-        // Stalled: less than halved in ten iterations, far from converged
-        // (damped steps creeping along a valley of |F|). Starts that end so
-        // were a third of a search's Newton work and found nothing.
-        let ten_ago = std::mem::replace(&mut hist[it % 10], r);
-        if r > 0.5 * ten_ago && r > 1e3 * tol {
-            break;
-        }
-        let j = pss_jacobian(src, mopts, &x, u);
-        let jm = Matrix5::from_fn(|i, k| j[i][k]);
-        let dx = crate::linalg::solve_mat(&jm, &(-f))?;
-        if dx.iter().any(|v| !v.is_finite()) {
-            return None;
-        }
-        let mut t = 1.0;
-        let mut improved = false;
-        for _ in 0..12 {
-            let xa = x.to_array();
-            let xn = State5::from_array(std::array::from_fn(|k| xa[k] + t * dx[k]));
-            let (fnew, rnew) = res(&xn);
-            if rnew.is_finite() && (rnew < r || fnew.norm() < f.norm()) {
-                x = xn;
-                f = fnew;
-                r = rnew;
-                improved = true;
-                break;
-            }
-            t *= 0.5;
-        }
-        if !improved {
-            break;
-        }
-        let step = dx.amax();
-        if step < 1e-15 * (1.0 + x.to_array().iter().fold(0.0f64, |m, v| m.max(v.abs()))) {
-            break;
-        }
-    }
-    if r < tol {
-        Some((x, r))
-    } else {
-        None
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// A zero with a close pair of zeros beside it, all in one interval whose
-    /// ends have opposite signs: the interval's cubic shows one sign change,
-    /// and only the deflated check (`refine_beside`) finds the pair.
-    #[test]
-    fn a_close_pair_beside_a_zero_in_one_interval_is_found() {
-        let f = |x: f64| (x - 0.7) * ((x - 0.6).powi(2) - 1e-6);
-        let df = |x: f64| ((x - 0.6).powi(2) - 1e-6) + 2.0 * (x - 0.7) * (x - 0.6);
-        let grid = [0.5, 1.0];
-        let (v, g) = (grid.map(f), grid.map(df));
-        let iv = Interval {
-            a: grid[0],
-            b: grid[1],
-            fa: v[0],
-            fb: v[1],
-            ga: g[0],
-            gb: g[1],
-        };
-        assert!(v[0] * v[1] < 0.0);
-        assert_eq!(hermite_check(&iv).0, 1, "the cubic shows one sign change");
-        let mut evals = 0;
-        let mut counted = |x: f64| {
-            evals += 1;
-            f(x)
-        };
-        let roots = scan(&mut counted, &grid, &v, &g, &g);
-        assert_eq!(roots.len(), 3, "{roots:?}");
-        for (r, want) in roots.iter().zip([0.599, 0.601, 0.7]) {
-            assert!((r - want).abs() < 1e-9, "{r} vs {want} in {roots:?}");
-        }
-        assert!(evals < 300, "{evals} evaluations");
-    }
-
-    /// A sweep's interpolated scan-function samples find the same PSS as the
-    /// direct search at every setting, for each swept control, with and
-    /// without the qr term; and they equal direct evaluations of the same function.
-    #[test]
-    fn presampled_sweep_finds_the_same_pss_as_direct_searches() {
-        let ac = crate::parse_aircraft(crate::presets::preset("paper-fighter").unwrap()).unwrap();
-        // and with no yaw due to aileron: the spurious factor then does not
-        // depend on the aileron, and an aileron sweep interpolates R~ itself
-        let mut no_yaw_da = ac.model.clone();
-        no_yaw_da.yaw.da = Curve::Const(0.0);
-        let (u0, u1) = (
-            Controls::from_deg(4.0, 0.0, 0.0),
-            Controls::from_deg(4.0, 30.0, 0.0),
-        );
-        let degree = |m: &Model| {
-            let c = m.coeffs(0.2);
-            SpuriousAlongSweep::new(m, &ModelOptions::default(), &c, &u0, &u1).degree()
-        };
-        assert_eq!((degree(&ac.model), degree(&no_yaw_da)), (2, 0));
-        for m in [&ac.model, &no_yaw_da] {
-            presampled_matches_direct(m, ac.alpha_range_deg);
-        }
-    }
-
-    fn presampled_matches_direct(m: &Model, alpha_range_deg: (f64, f64)) {
-        let po = PssOptions {
-            alpha_range_deg,
-            ..Default::default()
-        };
-        let sc = AlphaScan::new(m, &po).unwrap();
-        let cases: [(usize, Controls, f64, f64, f64); 5] = [
-            (1, Controls::from_deg(4.0, 0.0, 0.0), 0.0, 30.0, 0.5),
-            (1, Controls::from_deg(-10.8, 0.0, 2.0), 0.0, 30.0, 0.5),
-            (0, Controls::from_deg(0.0, 12.0, 0.0), -12.0, 6.0, 0.4),
-            (2, Controls::from_deg(-2.8, 10.0, 0.0), -10.0, 10.0, 0.5),
-            (1, Controls::from_deg(-2.8, 0.0, 0.0), -30.0, 30.0, 1.0),
-        ];
-        let mut compared = 0;
-        for qr in [false, true] {
-            let mo = ModelOptions {
-                qr_term: qr,
-                ..Default::default()
-            };
-            for (which, base, from, to, step) in cases {
-                let at = |l: f64| {
-                    let mut u = base;
-                    match which {
-                        0 => u.de_rad = l,
-                        1 => u.da_rad = l,
-                        _ => u.dr_rad = l,
-                    }
-                    u
-                };
-                let n = ((to - from) / step).round() as usize;
-                let lam: Vec<f64> = (0..=n).map(|k| (from + step * k as f64) * DEG).collect();
-                let pre = presample_sweep(&sc, m, &mo, &lam, &at);
-                assert!(pre.iter().filter(|p| p.is_some()).count() + 1 >= lam.len() - 1);
-                for (&l, p) in lam.iter().zip(pre) {
-                    let u = at(l);
-                    let direct = find_all_in(&sc, m, &mo, &u, &po).unwrap();
-                    if let Some(p) = &p {
-                        // the samples times the spurious factor equal direct
-                        // evaluations of the scaled resultant
-                        let src = sc.coeff_source(m);
-                        let pair = |a: f64, u: &Controls| {
-                            eliminate_pair(m, &mo, &src.coeffs(a), a, a.sin_cos(), u)
-                        };
-                        let undivided: Vec<f64> = (sc.grid.iter().zip(&p.v))
-                            .map(|(&a, v)| v * pair(a, &u).spurious[0])
-                            .collect();
-                        let scale = undivided.iter().fold(0.0f64, |s, x| s.max(x.abs()));
-                        for i in (0..sc.grid.len()).step_by(7) {
-                            let a = sc.grid[i];
-                            let want =
-                                pair(a, &u).resultant_scaled(pair(a, &p.u_ref).norm_factors());
-                            assert!(
-                                (want - undivided[i]).abs() <= 1e-11 * scale,
-                                "qr {qr} case {which} lambda {l} alpha {a}: {want} vs {}",
-                                undivided[i]
-                            );
-                        }
-                    }
-                    let got = find_all_presampled(&sc, m, &mo, &u, &po, p, &[]).unwrap();
-                    assert_eq!(
-                        got.states.len(),
-                        direct.states.len(),
-                        "qr {qr} case {which} lambda {l}"
-                    );
-                    for (x, y) in got.states.iter().zip(&direct.states) {
-                        assert!(
-                            same_state(&x.state, &y.state),
-                            "{:?} {:?}",
-                            x.state,
-                            y.state
-                        );
-                        assert_eq!(x.stability, y.stability);
-                    }
-                    compared += got.states.len();
-                }
-            }
-        }
-        assert!(compared > 500, "{compared}");
-    }
-
-    #[test]
-    fn an_all_zero_model_is_refused_quickly() {
-        let m = Model {
-            jx: 0.7,
-            jy: 0.9,
-            jz: 0.7,
-            g_over_v: 0.03,
-            roll: Default::default(),
-            pitch: Default::default(),
-            yaw: Default::default(),
-            alpha: Default::default(),
-            beta: Default::default(),
-        };
-        let e = find_all(
-            &m,
-            &ModelOptions::default(),
-            &Controls::from_deg(1.0, 5.0, 0.0),
-            &PssOptions::default(),
-        )
-        .unwrap_err();
-        assert_eq!(e.kind(), "InvalidValue");
-        assert!(e.to_string().contains("not isolated"), "{e}");
-    }
 }

@@ -86,9 +86,9 @@ const PSS_KEYS: &[&str] = &[
     "p_max_radps",
     "paper_matrix",
 ];
-const SWEEP_KEYS: &[&str] = &["swept", "from_deg", "to_deg", "step_deg"];
+pub(super) const SWEEP_KEYS: &[&str] = &["swept", "from_deg", "to_deg", "step_deg"];
 const SENSITIVITY_KEYS: &[&str] = &["jump", "fd_relative_step"];
-const CYCLE_KEYS: &[&str] = &["max_orbits"];
+pub(super) const CYCLE_KEYS: &[&str] = &["max_orbits"];
 const ENVELOPE_KEYS: &[&str] = &[
     "pair",
     "c1",
@@ -100,7 +100,12 @@ const ENVELOPE_KEYS: &[&str] = &[
 
 impl JsAircraft {
     /// Decode `args` allowing the PSS keys plus `extra` key groups.
-    fn args(&self, what: &str, args: JsValue, extra: &[&[&str]]) -> Result<AnalysisArgs, JsValue> {
+    pub(super) fn args(
+        &self,
+        what: &str,
+        args: JsValue,
+        extra: &[&[&str]],
+    ) -> Result<AnalysisArgs, JsValue> {
         let mut allowed = PSS_KEYS.to_vec();
         for group in extra {
             allowed.extend_from_slice(group);
@@ -162,7 +167,7 @@ impl JsAircraft {
         Ok((mo, po, Controls::from_deg(de, a.da_deg, a.dr_deg)))
     }
 
-    fn sweep_options(a: &AnalysisArgs, po: PssOptions) -> SweepOptions {
+    pub(super) fn sweep_options(a: &AnalysisArgs, po: PssOptions) -> SweepOptions {
         let d = SweepOptions::default();
         SweepOptions {
             swept: a.swept.unwrap_or(d.swept),
@@ -207,39 +212,6 @@ impl JsAircraft {
         let so = Self::sweep_options(&a, po);
         let r = crate::branch::sweep(&self.inner.model, &mo, &u, &so).map_err(|e| js_error(&e))?;
         to_js(&SweepReport::new(&u, &r))
-    }
-
-    /// The limit-cycle families of a sweep (docs/cycles.md): the `sweep`
-    /// settings plus `max_orbits` (orbits per family, default 100) -> `{ sweep,
-    /// cycles: { families: [{ curve, hopf_control_deg, hopf_frequency_radps,
-    /// criticality, end, orbits: [{ control_deg, period_s, p_min_radps, ...,
-    /// stable, multipliers }], events, warnings }], warnings }, envelopes: {
-    /// p_radps, alpha_deg, beta_deg } }`: `sweep` and `cycles` are the JSON of
-    /// `jumpcalc sweep --cycles --json`, `envelopes` the plot series (for
-    /// `plot`) of the orbits' max and min on each of the diagram's plots.
-    pub fn cycles(&self, args: JsValue) -> Result<JsValue, JsValue> {
-        let a = self.args("cycles", args, &[SWEEP_KEYS, CYCLE_KEYS])?;
-        let (mo, po, u) = self.options(&a, true)?;
-        let so = Self::sweep_options(&a, po);
-        let mut co = crate::cycles::CycleOptions::default();
-        if let Some(n) = a.max_orbits {
-            co.max_orbits = n;
-        }
-        co.validate().map_err(|e| js_error(&e))?;
-        let m = &self.inner.model;
-        let r = crate::branch::sweep(m, &mo, &u, &so).map_err(|e| js_error(&e))?;
-        let c = crate::cycles::aircraft::sweep_cycles(m, &mo, &u, &so, &r, &co)
-            .map_err(|e| js_error(&e))?;
-        use crate::plot::cycles::{cycle_series, CycleVar};
-        to_js(&CyclesResult {
-            sweep: SweepReport::new(&u, &r),
-            envelopes: Envelopes {
-                p_radps: cycle_series(&c, CycleVar::P),
-                alpha_deg: cycle_series(&c, CycleVar::Alpha),
-                beta_deg: cycle_series(&c, CycleVar::Beta),
-            },
-            cycles: c,
-        })
     }
 
     /// A critical-control map over two controls (docs/envelope.md): the PSS
@@ -309,22 +281,6 @@ impl JsAircraft {
             b: SweepReport::new(&u, &rb),
         })
     }
-}
-
-#[derive(Serialize)]
-struct CyclesResult {
-    sweep: SweepReport,
-    cycles: crate::cycles::aircraft::CyclesReport,
-    envelopes: Envelopes,
-}
-
-/// Plot series of the orbit envelopes for the branch diagram's three plots
-/// (src/plot/cycles.rs), keyed like the sweep points' fields.
-#[derive(Serialize)]
-struct Envelopes {
-    p_radps: Vec<crate::plot::Series>,
-    alpha_deg: Vec<crate::plot::Series>,
-    beta_deg: Vec<crate::plot::Series>,
 }
 
 #[derive(Serialize)]

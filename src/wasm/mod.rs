@@ -14,13 +14,14 @@
 //!
 //! Submodules: `aircraft` (the `Aircraft` class: loading, summary,
 //! derivatives, CSV import, parameter scaling), `analysis` (PSS, sweeps,
-//! maps, sensitivity, comparison), `sim` (time histories), `plot` (SVG),
+//! maps, sensitivity, comparison), `cycles` (limit-cycle families), `sim` (time histories), `plot` (SVG),
 //! `cases` (the paper's three cases), `state` (workspace files, permalinks),
 //! `import` (model files: DAVE-ML).
 
 mod aircraft;
 mod analysis;
 mod cases;
+mod cycles;
 mod import;
 mod plot;
 mod sim;

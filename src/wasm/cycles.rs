@@ -1,0 +1,62 @@
+//! Limit cycles of a sweep (docs/cycles.md): the second `Aircraft` impl
+//! block, apart from `analysis` so that the cycles entry point can grow
+//! (progress, jump destinations) without touching the other analyses.
+
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+
+use super::analysis::{CYCLE_KEYS, SWEEP_KEYS};
+use super::{js_error, to_js, JsAircraft};
+use crate::plot::cycles::{cycle_series, CycleVar};
+use crate::report::SweepReport;
+
+#[wasm_bindgen(js_class = Aircraft)]
+impl JsAircraft {
+    /// The limit-cycle families of a sweep (docs/cycles.md): the `sweep`
+    /// settings plus `max_orbits` (orbits per family, default 100) -> `{ sweep,
+    /// cycles: { families: [{ curve, hopf_control_deg, hopf_frequency_radps,
+    /// criticality, end, orbits: [{ control_deg, period_s, p_min_radps, ...,
+    /// stable, multipliers }], events, warnings }], warnings }, envelopes: {
+    /// p_radps, alpha_deg, beta_deg } }`: `sweep` and `cycles` are the JSON of
+    /// `jumpcalc sweep --cycles --json`, `envelopes` the plot series (for
+    /// `plot`) of the orbits' max and min on each of the diagram's plots.
+    pub fn cycles(&self, args: JsValue) -> Result<JsValue, JsValue> {
+        let a = self.args("cycles", args, &[SWEEP_KEYS, CYCLE_KEYS])?;
+        let (mo, po, u) = self.options(&a, true)?;
+        let so = Self::sweep_options(&a, po);
+        let mut co = crate::cycles::CycleOptions::default();
+        if let Some(n) = a.max_orbits {
+            co.max_orbits = n;
+        }
+        co.validate().map_err(|e| js_error(&e))?;
+        let m = &self.inner.model;
+        let r = crate::branch::sweep(m, &mo, &u, &so).map_err(|e| js_error(&e))?;
+        let c = crate::cycles::aircraft::sweep_cycles(m, &mo, &u, &so, &r, &co)
+            .map_err(|e| js_error(&e))?;
+        to_js(&CyclesResult {
+            sweep: SweepReport::new(&u, &r),
+            envelopes: Envelopes {
+                p_radps: cycle_series(&c, CycleVar::P),
+                alpha_deg: cycle_series(&c, CycleVar::Alpha),
+                beta_deg: cycle_series(&c, CycleVar::Beta),
+            },
+            cycles: c,
+        })
+    }
+}
+
+#[derive(Serialize)]
+struct CyclesResult {
+    sweep: SweepReport,
+    cycles: crate::cycles::aircraft::CyclesReport,
+    envelopes: Envelopes,
+}
+
+/// Plot series of the orbit envelopes for the branch diagram's three plots
+/// (src/plot/cycles.rs), keyed like the sweep points' fields.
+#[derive(Serialize)]
+struct Envelopes {
+    p_radps: Vec<crate::plot::Series>,
+    alpha_deg: Vec<crate::plot::Series>,
+    beta_deg: Vec<crate::plot::Series>,
+}

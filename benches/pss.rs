@@ -1,5 +1,6 @@
 //! Standard workloads W1-W3, W5 and W6 (benches/common/workloads.rs) on the
-//! default aircraft. W4 (time history) is in benches/sim.rs.
+//! default aircraft, and W7 (a 100-orbit limit-cycle family of the F-16). W4
+//! (time history) is in benches/sim.rs.
 //! Run `cargo bench --bench pss`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
@@ -34,6 +35,13 @@ fn benches(c: &mut Criterion) {
     g.sample_size(10);
     g.bench_function("W6 da-de map 31x19 with fold and Hopf curves", |b| {
         b.iter(|| workloads::w6(black_box(&s)))
+    });
+    g.finish();
+    let cs = workloads::CyclesSetup::new();
+    let mut g = c.benchmark_group("W7");
+    g.sample_size(10);
+    g.bench_function("W7 F-16 limit-cycle family, 100 orbits", |b| {
+        b.iter(|| workloads::w7(black_box(&cs)))
     });
     g.finish();
 }

@@ -387,7 +387,7 @@ fn f16_subcritical_hopf_turns_at_a_fold_of_cycles_and_gains_stability() {
     assert!(f.orbits.last().unwrap().stable);
     for o in &f.orbits {
         assert!(
-            o.trivial_multiplier_error < 1e-3,
+            o.trivial_multiplier_error < 1e-6,
             "{}",
             o.trivial_multiplier_error
         );

@@ -132,3 +132,54 @@ pub fn w6(s: &Setup) -> usize {
     let e = envelope(&s.ac.model, &s.mo, &Controls::default(), &eo).expect("W6");
     e.grid.len() + e.fold_curves.len() + e.hopf_curves.len()
 }
+
+/// W7's inputs: the F-16's aileron diagram at de = 0 from 22 to 60 deg (qr term
+/// kept) and its sweep, whose one Hopf point, near 24 deg, starts a subcritical
+/// orbit family that turns at a fold of cycles (tests/cycles.rs) and crosses
+/// the alpha table's breakpoints on every orbit.
+pub struct CyclesSetup {
+    pub ac: Aircraft,
+    pub mo: ModelOptions,
+    pub base: Controls,
+    pub so: SweepOptions,
+    pub sweep: jumpcalc::branch::SweepResult,
+}
+
+impl CyclesSetup {
+    pub fn new() -> CyclesSetup {
+        let text = jumpcalc::presets::preset("f16").expect("preset");
+        let ac = jumpcalc::parse_aircraft(text).expect("preset parses");
+        let mo = ModelOptions {
+            qr_term: true,
+            ..Default::default()
+        };
+        let base = Controls::from_deg(0.0, 0.0, 0.0);
+        let so = SweepOptions {
+            from_deg: 22.0,
+            to_deg: 60.0,
+            ..Default::default()
+        };
+        let sweep = sweep(&ac.model, &mo, &base, &so).expect("sweep");
+        CyclesSetup {
+            ac,
+            mo,
+            base,
+            so,
+            sweep,
+        }
+    }
+}
+
+/// W7: the limit-cycle family of [`CyclesSetup`]'s sweep, 100 orbits (the
+/// arclength step at most 0.05, half the default, so that the family has 100
+/// orbits before it leaves the alpha range): the orbit count.
+pub fn w7(s: &CyclesSetup) -> usize {
+    let co = jumpcalc::cycles::CycleOptions {
+        ds_max: 0.05,
+        ..Default::default()
+    };
+    let rep =
+        jumpcalc::cycles::aircraft::sweep_cycles(&s.ac.model, &s.mo, &s.base, &s.so, &s.sweep, &co)
+            .expect("W7");
+    rep.families.iter().map(|f| f.orbits.len()).sum()
+}

@@ -13,7 +13,7 @@
 
 use super::{family, CycleOptions, EventKind, Family, FamilyEnd, Field};
 use crate::branch::{StabilityChangeKind, SweepResult, Swept};
-use crate::model::equations::{jacobian_at, rates7_from, JacobianKind};
+use crate::model::equations::{jacobian_at, rates5_at, JacobianKind};
 use crate::model::{CoeffSource, Controls, Gravity, Model, ModelOptions, State5, DEG};
 use serde::Serialize;
 
@@ -28,6 +28,8 @@ pub struct AircraftField<'a> {
     pub p_max: f64,
     /// The model's table breakpoints in alpha, rad.
     breakpoints: Vec<f64>,
+    /// g/V cos(theta0) in (A3) (0 without gravity), as `rates7_from` computes it.
+    gz: f64,
 }
 
 impl<'a> AircraftField<'a> {
@@ -36,8 +38,13 @@ impl<'a> AircraftField<'a> {
             Gravity::None => Gravity::None,
             _ => Gravity::Constant,
         };
+        let gz = match gravity {
+            Gravity::None => 0.0,
+            _ => model.g_over_v * (mopts.theta0_deg * DEG).cos(),
+        };
         AircraftField {
             src: CoeffSource::plain(model),
+            gz,
             opts: ModelOptions { gravity, ..*mopts },
             base,
             swept,
@@ -63,10 +70,12 @@ impl<'a> AircraftField<'a> {
     }
 }
 
-impl Field for AircraftField<'_> {
-    fn rhs(&self, x: &[f64; 5], lambda: f64) -> [f64; 5] {
-        let x7 = [x[0], x[1], x[2], x[3], x[4], 0.0, 0.0];
-        let r = rates7_from(&self.src, &self.opts, &x7, &self.controls(lambda));
+impl AircraftField<'_> {
+    /// The rates at `x` with the coefficients `c` at its alpha.
+    #[inline]
+    fn rates_with(&self, c: &crate::model::Coeffs, x: &[f64; 5], u: &Controls) -> [f64; 5] {
+        let s = State5::from_array(*x);
+        let r = rates5_at(self.src.model, &self.opts, c, &s, u, self.gz);
         // (A5) always has -Jx q r; the PSS without the qr term do not
         let qr = if self.opts.qr_term {
             0.0
@@ -75,19 +84,17 @@ impl Field for AircraftField<'_> {
         };
         [r[0], r[1], r[2], r[3], r[4] + qr]
     }
-    fn jac(&self, x: &[f64; 5], lambda: f64) -> [[f64; 5]; 5] {
-        let (c, d) = self.src.coeffs_with_slopes(x[2]);
+
+    /// The Jacobian at `x` from the coefficients and slopes at its alpha.
+    fn jac_with(
+        &self,
+        c: &crate::model::Coeffs,
+        d: &crate::model::Coeffs,
+        x: &[f64; 5],
+        u: &Controls,
+    ) -> [[f64; 5]; 5] {
         let s = State5::from_array(*x);
-        let u = self.controls(lambda);
-        let mut a = jacobian_at(
-            self.src.model,
-            &self.opts,
-            &c,
-            &d,
-            &s,
-            &u,
-            JacobianKind::Exact,
-        );
+        let mut a = jacobian_at(self.src.model, &self.opts, c, d, &s, u, JacobianKind::Exact);
         if !self.opts.qr_term {
             let jx = self.src.model.jx;
             a[4][0] += jx * x[1];
@@ -95,11 +102,54 @@ impl Field for AircraftField<'_> {
         }
         a
     }
+
     /// The rates are affine in the controls (linear control derivatives, also
     /// through the alpha-dot term), so a unit difference is exact up to rounding.
-    fn d_lambda(&self, x: &[f64; 5], lambda: f64) -> [f64; 5] {
-        let (a, b) = (self.rhs(x, lambda + 1.0), self.rhs(x, lambda));
+    #[inline]
+    fn d_lambda_with(&self, c: &crate::model::Coeffs, x: &[f64; 5], lambda: f64) -> [f64; 5] {
+        let a = self.rates_with(c, x, &self.controls(lambda + 1.0));
+        let b = self.rates_with(c, x, &self.controls(lambda));
         std::array::from_fn(|i| a[i] - b[i])
+    }
+}
+
+impl Field for AircraftField<'_> {
+    fn rhs(&self, x: &[f64; 5], lambda: f64) -> [f64; 5] {
+        self.rates_with(&self.src.coeffs(x[2]), x, &self.controls(lambda))
+    }
+    fn jac(&self, x: &[f64; 5], lambda: f64) -> [[f64; 5]; 5] {
+        let (c, d) = self.src.coeffs_with_slopes(x[2]);
+        self.jac_with(&c, &d, x, &self.controls(lambda))
+    }
+    fn d_lambda(&self, x: &[f64; 5], lambda: f64) -> [f64; 5] {
+        self.d_lambda_with(&self.src.coeffs(x[2]), x, lambda)
+    }
+    fn rhs_and_d_lambda(&self, x: &[f64; 5], lambda: f64) -> ([f64; 5], [f64; 5]) {
+        let c = self.src.coeffs(x[2]);
+        let f = self.rates_with(&c, x, &self.controls(lambda));
+        let a = self.rates_with(&c, x, &self.controls(lambda + 1.0));
+        (f, std::array::from_fn(|i| a[i] - f[i]))
+    }
+    fn aug_terms(
+        &self,
+        x: &[f64; 5],
+        xj: &[f64; 5],
+        lambda: f64,
+    ) -> ([f64; 5], [[f64; 5]; 5], [f64; 5]) {
+        let u = self.controls(lambda);
+        let (c, d) = self.src.coeffs_with_slopes(xj[2]);
+        let cx = if xj[2] == x[2] {
+            c
+        } else {
+            self.src.coeffs(x[2])
+        };
+        let f = self.rates_with(&cx, x, &u);
+        let a = self.rates_with(&cx, x, &self.controls(lambda + 1.0));
+        (
+            f,
+            self.jac_with(&c, &d, xj, &u),
+            std::array::from_fn(|i| a[i] - f[i]),
+        )
     }
     fn kinks(&self) -> (usize, &[f64]) {
         (2, &self.breakpoints)
@@ -296,7 +346,38 @@ pub fn sweep_cycles(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::equations::{pss_residual, tests::wiggly_model};
+    use crate::model::equations::{pss_residual, rates7_from, tests::wiggly_model};
+
+    #[test]
+    fn field_rates_are_the_seven_state_rates_at_phi_zero_bit_for_bit() {
+        let m = wiggly_model();
+        for (qr, gravity) in [
+            (true, Gravity::Constant),
+            (true, Gravity::None),
+            (false, Gravity::Varying),
+        ] {
+            let mo = ModelOptions {
+                qr_term: qr,
+                gravity,
+                theta0_deg: 7.0,
+                ..Default::default()
+            };
+            let f = AircraftField::new(&m, &mo, Controls::from_deg(2.0, 0.0, 3.0), Swept::Aileron);
+            let x = [0.3, -0.1, 0.2, 0.05, 1.2];
+            let l = 10.0 * DEG;
+            let x7 = [x[0], x[1], x[2], x[3], x[4], 0.0, 0.0];
+            let r = rates7_from(&f.src, f.model_options(), &x7, &f.controls(l));
+            let qr_add = if qr { 0.0 } else { m.jx * x[1] * x[0] };
+            let want = [r[0], r[1], r[2], r[3], r[4] + qr_add];
+            assert_eq!(f.rhs(&x, l), want);
+            let (a, b) = (f.rhs_and_d_lambda(&x, l), f.aug_terms(&x, &x, l));
+            assert_eq!(a.0, want);
+            assert_eq!(b.0, want);
+            assert_eq!(a.1, f.d_lambda(&x, l));
+            assert_eq!(b.2, a.1);
+            assert_eq!(b.1, f.jac(&x, l));
+        }
+    }
 
     #[test]
     fn field_jacobian_matches_finite_differences_and_equilibria_are_pss() {

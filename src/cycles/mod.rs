@@ -36,6 +36,21 @@ pub trait Field {
     fn jac(&self, x: &[f64; 5], lambda: f64) -> [[f64; 5]; 5];
     /// d f / d lambda.
     fn d_lambda(&self, x: &[f64; 5], lambda: f64) -> [f64; 5];
+    /// f and d f / d lambda together (a field may share the work).
+    fn rhs_and_d_lambda(&self, x: &[f64; 5], lambda: f64) -> ([f64; 5], [f64; 5]) {
+        (self.rhs(x, lambda), self.d_lambda(x, lambda))
+    }
+    /// f(x), the Jacobian at `xj` (x itself, or x moved onto one side of a
+    /// kink) and d f / d lambda at x: the variational equations' terms.
+    fn aug_terms(
+        &self,
+        x: &[f64; 5],
+        xj: &[f64; 5],
+        lambda: f64,
+    ) -> ([f64; 5], [[f64; 5]; 5], [f64; 5]) {
+        let (f, fl) = self.rhs_and_d_lambda(x, lambda);
+        (f, self.jac(xj, lambda), fl)
+    }
     /// True when an orbit with these state extremes has left the region where
     /// the model is valid (e.g. outside the aerodynamic tables).
     fn out_of_bounds(&self, _lo: &[f64; 5], _hi: &[f64; 5]) -> bool {

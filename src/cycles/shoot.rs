@@ -57,6 +57,31 @@ fn matmul(a: &Mat5, b: &Mat5) -> Mat5 {
     std::array::from_fn(|i| std::array::from_fn(|j| (0..5).map(|k| a[i][k] * b[k][j]).sum()))
 }
 
+/// Which side of a kink the Jacobian of a step's stages is taken on: the
+/// Jacobian jumps across a table breakpoint, and a stage point that rounding
+/// or the landing puts on the wrong side of it would give the variational
+/// equations an O(h) error (a stage weight times the jump).
+#[derive(Clone, Copy)]
+struct Side {
+    /// The state index, the kink, and +1 / -1 for the side above / below it.
+    state: usize,
+    kink: f64,
+    sign: f64,
+}
+
+impl Side {
+    /// `x` with the kinked state moved just onto this side when it is not on it.
+    #[inline]
+    fn place(&self, x: &[f64; 5]) -> [f64; 5] {
+        let mut y = *x;
+        let v = x[self.state];
+        if (v - self.kink) * self.sign <= 0.0 {
+            y[self.state] = self.kink + self.sign * 1e-12 * (1.0 + self.kink.abs());
+        }
+        y
+    }
+}
+
 /// Right-hand side of the augmented (state, Y, z) system.
 #[inline]
 fn aug<F: Field>(
@@ -65,10 +90,12 @@ fn aug<F: Field>(
     y: &Mat5,
     z: &[f64; 5],
     l: f64,
+    side: Option<Side>,
 ) -> ([f64; 5], Mat5, [f64; 5]) {
-    let fx = f.rhs(x, l);
-    let j = f.jac(x, l);
-    let fl = f.d_lambda(x, l);
+    let (fx, j, fl) = match side {
+        Some(s) => f.aug_terms(x, &s.place(x), l),
+        None => f.aug_terms(x, x, l),
+    };
     let jz = matvec(&j, z);
     (fx, matmul(&j, y), std::array::from_fn(|i| jz[i] + fl[i]))
 }
@@ -81,7 +108,7 @@ fn axpy25(x: &Mat5, h: f64, k: &Mat5) -> Mat5 {
     std::array::from_fn(|i| std::array::from_fn(|j| x[i][j] + h * k[i][j]))
 }
 
-/// One RK4 step of the augmented system.
+/// One RK4 step of the augmented system; `side` as in [`aug`] for every stage.
 fn rk4<F: Field>(
     f: &F,
     x: &[f64; 5],
@@ -89,14 +116,16 @@ fn rk4<F: Field>(
     z: &[f64; 5],
     l: f64,
     h: f64,
+    side: [Option<Side>; 4],
 ) -> ([f64; 5], Mat5, [f64; 5]) {
-    let (k1x, k1y, k1z) = aug(f, x, y, z, l);
+    let (k1x, k1y, k1z) = aug(f, x, y, z, l, side[0]);
     let (k2x, k2y, k2z) = aug(
         f,
         &axpy5(x, h / 2.0, &k1x),
         &axpy25(y, h / 2.0, &k1y),
         &axpy5(z, h / 2.0, &k1z),
         l,
+        side[1],
     );
     let (k3x, k3y, k3z) = aug(
         f,
@@ -104,6 +133,7 @@ fn rk4<F: Field>(
         &axpy25(y, h / 2.0, &k2y),
         &axpy5(z, h / 2.0, &k2z),
         l,
+        side[2],
     );
     let (k4x, k4y, k4z) = aug(
         f,
@@ -111,6 +141,7 @@ fn rk4<F: Field>(
         &axpy25(y, h, &k3y),
         &axpy5(z, h, &k3z),
         l,
+        side[3],
     );
     let xn =
         std::array::from_fn(|i| x[i] + h / 6.0 * (k1x[i] + 2.0 * k2x[i] + 2.0 * k3x[i] + k4x[i]));
@@ -122,6 +153,15 @@ fn rk4<F: Field>(
         })
     });
     (xn, yn, zn)
+}
+
+/// One RK4 step of the state alone.
+fn rk4_state<F: Field>(f: &F, x: &[f64; 5], l: f64, h: f64) -> [f64; 5] {
+    let k1 = f.rhs(x, l);
+    let k2 = f.rhs(&axpy5(x, h / 2.0, &k1), l);
+    let k3 = f.rhs(&axpy5(x, h / 2.0, &k2), l);
+    let k4 = f.rhs(&axpy5(x, h, &k3), l);
+    std::array::from_fn(|i| x[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]))
 }
 
 /// The first kink of `kinks` strictly between a and b, nearest to a.
@@ -138,11 +178,38 @@ fn kink_between(kinks: &[f64], a: f64, b: f64) -> Option<f64> {
 
 /// Integrate one segment of duration `t` from `x0` with `n` RK4 steps, with the
 /// variational equations. A step over a kink of the field (a table breakpoint
-/// in the state [`Field::kinks`] names) is split where the linear interpolant
-/// of that state meets it, so that RK4 keeps its order there (the Jacobian
-/// jumps, f does not: the flow stays C1 and the split costs no saltation term).
+/// in the state [`Field::kinks`] names) is split where it meets it (the linear
+/// interpolant of that state, then one secant correction of the split), so
+/// that RK4 keeps its order there: the Jacobian jumps, f does not, so the flow
+/// stays C1 and the split costs no saltation term. The split step's stages take
+/// the Jacobian on the near side of the kink and the next step's first stage on
+/// the far side, so that the variational equations stay the derivative of the
+/// flow (the stage weight times the jump otherwise: errors of 1e-2 on the F-16).
 /// None when a value becomes non-finite or the kinks need more than 4 n steps.
 pub fn flow<F: Field>(f: &F, x0: &[f64; 5], lambda: f64, t: f64, n: usize) -> Option<Segment> {
+    integrate(f, x0, lambda, t, n, true)
+}
+
+/// [`flow`] without the variational equations (`y` and `z` stay the identity
+/// and zero): the same steps and the same end point, about a quarter of the work.
+pub fn flow_state<F: Field>(
+    f: &F,
+    x0: &[f64; 5],
+    lambda: f64,
+    t: f64,
+    n: usize,
+) -> Option<Segment> {
+    integrate(f, x0, lambda, t, n, false)
+}
+
+fn integrate<F: Field>(
+    f: &F,
+    x0: &[f64; 5],
+    lambda: f64,
+    t: f64,
+    n: usize,
+    variational: bool,
+) -> Option<Segment> {
     let n = n.max(1);
     let h = t / n as f64;
     let mut x = *x0;
@@ -153,6 +220,8 @@ pub fn flow<F: Field>(f: &F, x0: &[f64; 5], lambda: f64, t: f64, n: usize) -> Op
     let ks = ks.min(4);
     let mut done = 0.0;
     let mut steps = 0usize;
+    // the side of the kink just landed on, for the next step's first stage
+    let mut after: Option<Side> = None;
     while done < t {
         steps += 1;
         if steps > 4 * n + 8 {
@@ -160,13 +229,45 @@ pub fn flow<F: Field>(f: &F, x0: &[f64; 5], lambda: f64, t: f64, n: usize) -> Op
         }
         let hs = h.min(t - done);
         let last = hs == t - done;
-        let (mut xn, mut yn, mut zn) = rk4(f, &x, &y, &z, lambda, hs);
+        let first = [after, None, None, None];
+        let step = |h: f64, sides: [Option<Side>; 4]| {
+            if variational {
+                rk4(f, &x, &y, &z, lambda, h, sides)
+            } else {
+                (rk4_state(f, &x, lambda, h), y, z)
+            }
+        };
+        let (mut xn, mut yn, mut zn) = step(hs, first);
         let mut taken = hs;
+        after = None;
         if let Some(k) = kink_between(kinks, x[ks], xn[ks]) {
             let th = (k - x[ks]) / (xn[ks] - x[ks]);
             if th > 1e-3 && th < 1.0 - 1e-3 {
-                taken = th * hs;
-                (xn, yn, zn) = rk4(f, &x, &y, &z, lambda, taken);
+                let sign = if xn[ks] > x[ks] { 1.0 } else { -1.0 };
+                let near = Some(Side {
+                    state: ks,
+                    kink: k,
+                    sign: -sign,
+                });
+                let sides = [first[0], near, near, near];
+                // two secant steps on the landing point's distance from the kink
+                let mut tk = th * hs;
+                for _ in 0..2 {
+                    let land = rk4_state(f, &x, lambda, tk);
+                    let rate = (land[ks] - x[ks]) / tk;
+                    let tc = tk - (land[ks] - k) / rate;
+                    if !(tc.is_finite() && tc > 1e-3 * hs && tc < (1.0 - 1e-3) * hs) {
+                        break;
+                    }
+                    tk = tc;
+                }
+                taken = tk;
+                (xn, yn, zn) = step(taken, sides);
+                after = Some(Side {
+                    state: ks,
+                    kink: k,
+                    sign,
+                });
             }
         }
         (x, y, z) = (xn, yn, zn);
@@ -271,12 +372,15 @@ pub fn system<F: Field>(
 /// Result of a converged corrector.
 pub struct Converged {
     pub x: DVector<f64>,
+    /// The system at the last iterate before `x` (within the tolerance of it:
+    /// Newton converges quadratically, so its segments, Jacobian and extremes
+    /// are those of `x` to that accuracy, and no extra integration is needed).
     pub sys: System,
     pub iterations: usize,
 }
 
 /// Newton on the shooting system from `x0`. `tol` bounds the last update
-/// (infinity norm) and the final residual.
+/// (infinity norm) and, times 1e3, the residual it was computed from.
 pub fn newton<F: Field>(
     f: &F,
     mesh: &Mesh,
@@ -294,16 +398,13 @@ pub fn newton<F: Field>(
             return None;
         }
         x -= &dx;
-        let step = dx.amax();
-        if step <= tol * (1.0 + x.amax()) {
-            let sys = system(f, mesh, &x, ph, cl)?;
-            if sys.r.amax() <= 1e3 * tol * (1.0 + x.amax()) {
-                return Some(Converged {
-                    x,
-                    sys,
-                    iterations: it + 1,
-                });
-            }
+        let scale = 1.0 + x.amax();
+        if dx.amax() <= tol * scale && sys.r.amax() <= 1e3 * tol * scale {
+            return Some(Converged {
+                x,
+                sys,
+                iterations: it + 1,
+            });
         }
     }
     None
@@ -356,7 +457,7 @@ pub fn fd_monodromy<F: Field>(
     let run = |x: [f64; 5]| -> Option<[f64; 5]> {
         let mut x = x;
         for _ in 0..mesh.segments {
-            x = flow(f, &x, lambda, period / mesh.segments as f64, mesh.steps)?.x;
+            x = flow_state(f, &x, lambda, period / mesh.segments as f64, mesh.steps)?.x;
         }
         Some(x)
     };
@@ -418,6 +519,66 @@ mod tests {
         fn d_lambda(&self, x: &[f64; 5], _l: f64) -> [f64; 5] {
             [0.0, 1.0, 0.0, x[4], 0.0]
         }
+    }
+
+    /// A rotation in (x0, x2) whose x2-column jumps at x2 = 0.1 (f continuous,
+    /// the Jacobian not), as a table breakpoint in alpha does.
+    struct Kinked;
+    const KINKS: [f64; 1] = [0.1];
+    impl Field for Kinked {
+        fn rhs(&self, x: &[f64; 5], l: f64) -> [f64; 5] {
+            let k = 3.0 * (x[2] - 0.1).max(0.0);
+            [
+                -x[2] - k + 0.1 * x[1],
+                -x[1] + l * x[0],
+                x[0] - 0.05 * x[2],
+                -x[3] + x[2] * x[0],
+                -0.3 * x[4] + k,
+            ]
+        }
+        fn jac(&self, x: &[f64; 5], l: f64) -> Mat5 {
+            let dk = if x[2] > 0.1 { 3.0 } else { 0.0 };
+            [
+                [0.0, 0.1, -1.0 - dk, 0.0, 0.0],
+                [l, -1.0, 0.0, 0.0, 0.0],
+                [1.0, 0.0, -0.05, 0.0, 0.0],
+                [x[2], 0.0, x[0], -1.0, 0.0],
+                [0.0, 0.0, dk, 0.0, -0.3],
+            ]
+        }
+        fn d_lambda(&self, x: &[f64; 5], _l: f64) -> [f64; 5] {
+            [0.0, x[0], 0.0, 0.0, 0.0]
+        }
+        fn kinks(&self) -> (usize, &[f64]) {
+            (2, &KINKS)
+        }
+    }
+
+    #[test]
+    fn variational_equations_stay_the_derivative_across_a_kink() {
+        // the orbit crosses x2 = 0.1 several times; the stages taken on the
+        // wrong side of it once gave errors of the order of h times the jump
+        let x0 = [0.4, 0.1, 0.0, 0.2, 0.1];
+        let (l, t, n) = (0.5, 6.0, 150);
+        let s = flow(&Kinked, &x0, l, t, n).unwrap();
+        let st = flow_state(&Kinked, &x0, l, t, n).unwrap();
+        assert_eq!(s.x, st.x, "the state-only flow takes the same steps");
+        let h = 1e-6;
+        let mut worst = 0.0f64;
+        for j in 0..5 {
+            let (mut xp, mut xm) = (x0, x0);
+            xp[j] += h;
+            xm[j] -= h;
+            let (a, b) = (
+                flow_state(&Kinked, &xp, l, t, n).unwrap(),
+                flow_state(&Kinked, &xm, l, t, n).unwrap(),
+            );
+            for i in 0..5 {
+                let fd = (a.x[i] - b.x[i]) / (2.0 * h);
+                worst = worst.max((fd - s.y[i][j]).abs() / (1.0 + fd.abs()));
+            }
+        }
+        assert!(worst < 1e-6, "worst relative error of Y {worst:.3e}");
     }
 
     #[test]

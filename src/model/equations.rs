@@ -94,6 +94,32 @@ pub fn rates7_from(
     [r_dot, q_dot, alpha_dot, beta_dot, p_dot, phi_dot, theta_dot]
 }
 
+/// The first five rates of [`rates7_from`] at phi = 0 with the coefficients
+/// `c` at `x.alpha` already evaluated and the gravity term of (A3) given
+/// (`gz` = g/V cos(theta0) for `Gravity::Constant`, 0 for none): the same
+/// numbers as `rates7_from` at phi = 0, for the limit-cycle field
+/// (src/cycles/aircraft.rs), which evaluates the coefficients once for the
+/// rates, their control derivative and the Jacobian.
+#[inline]
+pub fn rates5_at(
+    model: &Model,
+    opts: &ModelOptions,
+    c: &Coeffs,
+    x: &State5,
+    u: &Controls,
+    gz: f64,
+) -> [f64; 5] {
+    let t = aero_terms(c, x, u);
+    let (sa, ca, _, _) = kin(opts.kinematics, x.alpha);
+    let (r, q, b, p) = (x.r, x.q, x.beta, x.p);
+    let alpha_dot = q - p * b + t[2] + gz; // (A3)
+    let r_dot = -model.jz * p * q + t[0]; // (A1)
+    let q_dot = model.jy * p * r + t[1] + c.m_ad * alpha_dot; // (A2), alpha' substituted
+    let beta_dot = -r * ca + p * sa + t[3] + 0.0; // (A4), phi = 0
+    let p_dot = -model.jx * q * r + t[4]; // (A5)
+    [r_dot, q_dot, alpha_dot, beta_dot, p_dot]
+}
+
 /// Residuals of the PSS equations (1)-(5), written as the first five rate
 /// equations with all derivatives zero, phi = 0 and theta = theta0 frozen.
 /// Order (r', q', alpha', beta', p'), units rad/s^2 and rad/s. The qr product

@@ -393,3 +393,75 @@ fn f16_subcritical_hopf_turns_at_a_fold_of_cycles_and_gains_stability() {
         );
     }
 }
+
+/// The F-104 (JSBSim gallery, reduced; a preset) at de = +2 deg with the qr
+/// term: the basic solution ends at a fold near da = 15.6 deg and the only PSS
+/// beyond it is oscillatory, while the family of the Hopf point near 16.2 deg is
+/// stable there: that cycle is named as the jump's destination.
+#[test]
+fn a_stable_cycle_is_named_as_the_destination_of_a_jump_to_an_oscillatory_pss() {
+    let ac = jumpcalc::parse_aircraft(jumpcalc::presets::preset("f104-jsbsim").expect("preset"))
+        .unwrap();
+    let mo = ModelOptions {
+        qr_term: true,
+        ..Default::default()
+    };
+    let base = Controls::from_deg(2.0, 0.0, 0.0);
+    let so = SweepOptions {
+        from_deg: 0.0,
+        to_deg: 20.0,
+        ..Default::default()
+    };
+    let r = sweep(&ac.model, &mo, &base, &so).unwrap();
+    let j = &r.critical.jumps[0];
+    assert!((j.control_deg - 15.63).abs() < 0.05, "{}", j.control_deg);
+    assert!(!j.destinations.is_empty());
+    assert!(j
+        .destinations
+        .iter()
+        .all(|d| d.1.stability != jumpcalc::pss::Stability::Stable));
+    let rep = sweep_cycles(&ac.model, &mo, &base, &so, &r, &CycleOptions::default()).unwrap();
+    eprintln!("{:?}", rep.jump_destinations);
+    assert_eq!(rep.jump_destinations.len(), 1);
+    let d = &rep.jump_destinations[0];
+    assert_eq!(
+        d.reason,
+        jumpcalc::cycles::jumps::DestinationReason::PssUnstable
+    );
+    let f = &rep.families[d.family];
+    assert!((f.hopf_control_deg - 16.25).abs() < 0.05);
+    assert!((d.control_deg - j.probe_control_deg).abs() < 1e-12);
+    // between two stable orbits of the family, interpolated
+    let (a, b) = (&f.orbits[d.after_orbit], &f.orbits[d.after_orbit + 1]);
+    assert!(a.stable && b.stable);
+    let (lo, hi) = (a.period_s.min(b.period_s), a.period_s.max(b.period_s));
+    assert!(d.period_s >= lo && d.period_s <= hi);
+    assert!((d.period_s - 18.36).abs() < 0.1, "{}", d.period_s);
+    assert!(d.p_amplitude_radps > 0.3 && d.p_max_radps > d.p_min_radps);
+    // the CLI says so in its text output, and the JSON carries the list
+    let args = [
+        "sweep",
+        "--aircraft",
+        "f104-jsbsim",
+        "--de",
+        "2",
+        "--da",
+        "0:20:0.5",
+        "--qr",
+        "--cycles",
+    ];
+    let (code, text, err) = cli_support::jumpcalc(&args);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        text.contains("can settle on the STABLE LIMIT CYCLE"),
+        "{text}"
+    );
+    let mut json = args.to_vec();
+    json.push("--json");
+    let (code, out, _) = cli_support::jumpcalc(&json);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let jd = v["cycles"]["jump_destinations"].as_array().unwrap();
+    assert_eq!(jd.len(), 1);
+    assert_eq!(jd[0]["reason"], "pss_unstable");
+}

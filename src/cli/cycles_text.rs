@@ -56,6 +56,31 @@ pub fn write(s: &mut String, c: &CyclesReport, ctl: &str) {
             let _ = writeln!(s, "  warning: {w}");
         }
     }
+    for d in &c.jump_destinations {
+        let why = match d.reason {
+            jumpcalc::cycles::jumps::DestinationReason::NoPss => "no PSS beyond the fold",
+            jumpcalc::cycles::jumps::DestinationReason::PssUnstable => {
+                "every PSS beyond it unstable"
+            }
+        };
+        let _ = writeln!(
+            s,
+            "JUMP at {ctl} = {:.4} deg ({why}): can settle on the STABLE LIMIT CYCLE of the family \
+             from the Hopf point on curve {} at {:.4} deg: at {ctl} = {:.4} deg T {:.3} s, \
+             p {:.3} .. {:.3} rad/s, alpha {:.2} .. {:.2} deg, beta {:.2} .. {:.2} deg",
+            d.jump_control_deg,
+            d.family_curve,
+            d.hopf_control_deg,
+            d.control_deg,
+            d.period_s,
+            d.p_min_radps,
+            d.p_max_radps,
+            d.alpha_min_deg,
+            d.alpha_max_deg,
+            d.beta_min_deg,
+            d.beta_max_deg
+        );
+    }
     for w in &c.warnings {
         let _ = writeln!(s, "warning: {w}");
     }

@@ -221,6 +221,9 @@ pub struct FamilyReport {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct CyclesReport {
     pub families: Vec<FamilyReport>,
+    /// Stable limit cycles named as the destinations of the sweep's jumps
+    /// whose PSS destinations are all unstable or absent (src/cycles/jumps.rs).
+    pub jump_destinations: Vec<super::jumps::JumpDestination>,
     /// Hopf points whose family could not be started, with the reason.
     pub warnings: Vec<String>,
 }
@@ -316,6 +319,7 @@ pub fn sweep_cycles(
     co.validate()?;
     let mut out = CyclesReport {
         families: Vec::new(),
+        jump_destinations: Vec::new(),
         warnings: Vec::new(),
     };
     for sc in &r.critical.stability_changes {
@@ -340,6 +344,7 @@ pub fn sweep_cycles(
             )),
         }
     }
+    out.jump_destinations = super::jumps::jump_destinations(&r.critical.jumps, &out.families);
     Ok(out)
 }
 

@@ -18,6 +18,7 @@
 pub mod aircraft;
 pub mod floquet;
 pub mod hopf;
+pub mod jumps;
 pub mod modes;
 pub mod shoot;
 #[cfg(test)]

@@ -149,6 +149,7 @@ mod tests {
                 events: Vec::new(),
                 warnings: Vec::new(),
             }],
+            jump_destinations: Vec::new(),
             warnings: Vec::new(),
         }
     }
@@ -188,6 +189,7 @@ mod tests {
     fn no_families_no_series() {
         let c = CyclesReport {
             families: Vec::new(),
+            jump_destinations: Vec::new(),
             warnings: vec!["x".into()],
         };
         assert!(cycle_series(&c, CycleVar::P).is_empty());

@@ -64,3 +64,21 @@ test("cycles: envelope series for the three plots draw with markers and the lege
   const top = r.envelopes.p_radps.find((x) => x.points.length > 0);
   assert.ok(Math.abs(top.points[0][1] - f.orbits[0].p_max_radps) < 1e-12);
 });
+
+test("cycles: a stable limit cycle is named as the destination of a jump whose PSS destinations are unstable", () => {
+  // the F-104 preset at de = +2 deg with the qr term (tests/cycles.rs): the jump
+  // near da = 15.6 deg has only an oscillatory PSS beyond it
+  const f104 = jc.Aircraft.preset("f104-jsbsim");
+  const r = f104.cycles({ de_deg: 2, qr_term: true, swept: "aileron", from_deg: 0, to_deg: 20, step_deg: 0.5 });
+  const j = r.sweep.critical.jumps[0];
+  assert.ok(j.destinations.every(([, d]) => d.stability !== "stable"));
+  const named = r.cycles.jump_destinations;
+  assert.equal(named.length, 1);
+  const d = named[0];
+  assert.equal(d.jump, 0);
+  assert.equal(d.reason, "pss_unstable");
+  assert.ok(Math.abs(d.period_s - 18.36) < 0.1, `T ${d.period_s}`);
+  assert.ok(d.p_amplitude_radps > 0.3, `${d.p_amplitude_radps}`);
+  const fam = r.cycles.families[d.family];
+  assert.ok(fam.orbits[d.after_orbit].stable && fam.orbits[d.after_orbit + 1].stable);
+});

@@ -4,7 +4,7 @@
 import { $, el, setStatus, errorParts, fmt, shorten, num, numTag, afterPaint } from "./dom.js";
 import { PlotView, warmPlots } from "./plots.js";
 import { plotExports, sweepCsv, criticalCsv, json } from "./exports.js";
-import { sweepMethod, splitResult, cycleSeries, renderCycles, nearestOrbit, orbitReadout } from "./cycles.js";
+import { sweepMethod, splitResult, cycleSeries, renderCycles, nearestOrbit, orbitReadout, jumpCycleText } from "./cycles.js";
 
 const STYLE_OF = { stable: "solid", oscillatory: "dashed", divergent: "dotted" };
 const LEGEND_OF = { stable: "stable", oscillatory: "oscillatory (unstable)", divergent: "divergent (unstable)" };
@@ -395,15 +395,17 @@ export class BranchPanel {
     const c = CONTROL_NAME[report.swept_control] ?? report.swept_control;
     const sym = `\u03b4${report.swept_control.slice(1)}`;
     const items = [];
-    for (const j of report.critical.jumps) {
+    report.critical.jumps.forEach((j, index) => {
       const dests = j.destinations
         .map(([n, s]) => `curve ${n} (p = ${fmt(s.p_radps)} rad/s, \u03b1 = ${fmt(s.alpha_deg, 1)} deg, ${s.stability})`)
         .join("; ");
+      const cycle = jumpCycleText(this.cycles, index, sym); // a stable limit cycle there (cycles.js)
       items.push(
         `Jump at ${sym} = ${fmt(j.control_deg)} deg: the basic solution ends (p = ${fmt(j.basic_at_fold.p_radps)} rad/s)` +
-          (dests ? `; candidate destinations: ${dests}` : "; no stable destination found"),
+          (dests ? `; candidate destinations: ${dests}` : cycle ? "" : "; no stable destination found") +
+          cycle,
       );
-    }
+    });
     if (report.critical.jumps.length === 0) items.push(`No jump of the basic solution in this ${c} range.`);
     const ca = report.critical.closest_approach;
     if (ca) {

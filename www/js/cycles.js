@@ -88,6 +88,23 @@ export function cyclesText(cycles, sym) {
   return lines;
 }
 
+/**
+ * The stable limit cycles named as the destination of jump `index` (the
+ * result's `jump_destinations`, src/cycles/jumps.rs) as text to append to that
+ * jump's line of the critical-inputs list, or "" when there is none.
+ */
+export function jumpCycleText(cycles, index, sym) {
+  const named = ((cycles && cycles.jump_destinations) || []).filter((d) => d.jump === index);
+  return named
+    .map(
+      (d) =>
+        `; the motion can settle on the stable limit cycle of the family from the Hopf point at ${sym} = ${fmt(d.hopf_control_deg)} deg ` +
+        `(period ${fmt(d.period_s, 3)} s, p ${fmt(d.p_min_radps, 3)} to ${fmt(d.p_max_radps, 3)} rad/s, ` +
+        `amplitude ${fmt(d.p_amplitude_radps, 3)} rad/s in p, ${fmt(d.alpha_amplitude_deg)} deg in \u03b1, ${fmt(d.beta_amplitude_deg)} deg in \u03b2)`,
+    )
+    .join("");
+}
+
 /** Fill the list under the diagram (#branch-cycles); hidden when the box is off. */
 export function renderCycles(cycles, sym) {
   const box = $("branch-cycles");

@@ -465,3 +465,60 @@ fn a_stable_cycle_is_named_as_the_destination_of_a_jump_to_an_oscillatory_pss() 
     assert_eq!(jd.len(), 1);
     assert_eq!(jd[0]["reason"], "pss_unstable");
 }
+
+fn sim_verify(
+    name: &str,
+    de: f64,
+    sched: &str,
+    g: jumpcalc::model::Gravity,
+    t_end: f64,
+) -> jumpcalc::sim::verify::Verification {
+    use jumpcalc::sim::{simulate, Initial, Scenario, Schedule, SimOptions, Theta0};
+    let ac = jumpcalc::parse_aircraft(jumpcalc::presets::preset(name).expect("preset")).unwrap();
+    let po = jumpcalc::pss::PssOptions {
+        alpha_range_deg: ac.alpha_range_deg,
+        ..Default::default()
+    };
+    let mo = ModelOptions {
+        gravity: g,
+        ..ac.defaults
+    };
+    let sc = Scenario {
+        base: Controls::from_deg(de, 0.0, 0.0),
+        schedule: Schedule::parse(sched).unwrap(),
+        initial: Initial::Trim(Theta0::Level),
+    };
+    let so = SimOptions {
+        t_end,
+        ..Default::default()
+    };
+    let res = simulate(&ac, &mo, &sc, &po, &so).unwrap();
+    jumpcalc::sim::verify::verify(&ac, &po, &res, &Default::default()).unwrap()
+}
+
+/// The F-104 at de = +2 deg stepped to da = 16 deg (past the jump near 15.6
+/// deg, gravity frozen as in the PSS): the run ends oscillating about the
+/// oscillatory PSS, on the stable limit cycle of the Hopf family near 16.25
+/// deg (period about 14.9 s); shooting from the end state finds it, and period
+/// and amplitudes agree. A run that settles on a PSS reports no cycle.
+#[test]
+fn time_history_recognises_a_periodic_end_state_as_the_predicted_limit_cycle() {
+    use jumpcalc::model::Gravity;
+    let v = sim_verify("f104-jsbsim", 2.0, "1:da=16", Gravity::Constant, 200.0);
+    let c = v.cycle.as_ref().expect("a periodic end state");
+    eprintln!("{}", c.text());
+    assert!(c.agrees, "{c:?}");
+    let p = c.predicted.as_ref().unwrap();
+    assert!(p.stable && p.max_multiplier < 1.0);
+    assert!((p.period_s - 14.89).abs() < 0.05, "{}", p.period_s);
+    assert!((c.simulated_period_s / p.period_s - 1.0).abs() < 0.02);
+    assert!((c.simulated_p_amplitude_radps / p.p_amplitude_radps - 1.0).abs() < 0.1);
+    assert!(p.trivial_multiplier_error < 1e-6);
+    assert!(c.text().starts_with("settles on a limit cycle: period"));
+    assert!(!c.gravity_frozen_in_prediction);
+    // a run that settles on a stable PSS (the paper fighter's Fig. 7 case without
+    // the second step): no cycle, the verdict as before
+    let v = sim_verify("paper-fighter", 4.0, "0:da=18", Gravity::Varying, 30.0);
+    assert_eq!(v.outcome, jumpcalc::sim::verify::Outcome::NearPss);
+    assert!(v.cycle.is_none());
+}

@@ -243,6 +243,7 @@ fn json_report(name: &str, res: &SimResult, v: &Verification) -> serde_json::Val
                 "beta_deg": b.state.beta / DEG,
             })),
             "final_pss": PssSetReport::new(&v.final_controls, &v.pss),
+            "cycle": v.cycle,
         },
     })
 }
@@ -321,6 +322,9 @@ fn summary(name: &str, res: &SimResult, v: &Verification) -> String {
                 );
             }
         }
+    }
+    if let Some(c) = &v.cycle {
+        let _ = writeln!(s, "{}", c.text());
     }
     if let Some(bl) = v.branch_lost {
         let _ = writeln!(

@@ -13,6 +13,7 @@
 //! are errors.
 
 pub mod dopri;
+pub mod periodic;
 pub mod schedule;
 pub mod verify;
 

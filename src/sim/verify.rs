@@ -24,6 +24,12 @@
 //! whole polyline (not just the current branch point) means the ordinary
 //! transient after a control step, which runs from the old branch point to
 //! the new one roughly along the branch, is not mistaken for a jump.
+//!
+//! **Periodic end state.** When the run finished without settling near a
+//! stable PSS, [`super::periodic::check`] looks for periodic motion over its
+//! second half and computes the limit cycle at the final controls by shooting
+//! from the simulated end state (`cycle`): "settles on a limit cycle: period
+//! T s (simulated T' s), amplitudes ..., agree / disagree, stable / unstable".
 
 use super::SimResult;
 use crate::model::{Controls, ModelOptions, State5, DEG};
@@ -133,6 +139,9 @@ pub struct Verification {
     pub max_branch_distance: f64,
     /// The PSS settled near is the continuation of the starting branch.
     pub settled_on_starting_branch: bool,
+    /// The periodic end state and the predicted limit cycle (None when the run
+    /// settled near a stable PSS, stopped early, or its end is not periodic).
+    pub cycle: Option<super::periodic::CycleCheck>,
 }
 
 impl Verification {
@@ -407,7 +416,16 @@ pub fn verify(
             (Some(p), Some(b)) => dist(&fol.p3(&p.state), &fol.p3(&b)) < 1e-6,
             _ => false,
         };
+    let settled_stable = settled_index
+        .and_then(|i| pss.states.get(i))
+        .is_some_and(|p| p.stability == crate::pss::Stability::Stable);
+    let cycle = if res.status == super::SimStatus::Finished && !settled_stable {
+        super::periodic::check(&ac.model, &mo, s)
+    } else {
+        None
+    };
     Ok(Verification {
+        cycle,
         final_controls: u_fin,
         pss,
         outcome,

@@ -85,6 +85,9 @@ struct VerifyReport {
     settled: Option<PssReport>,
     settled_on_starting_branch: bool,
     final_pss: PssSetReport,
+    /// A periodic end state and the limit cycle predicted there (src/sim/periodic.rs).
+    cycle: Option<crate::sim::periodic::CycleCheck>,
+    cycle_text: Option<String>,
 }
 
 #[wasm_bindgen(js_class = Aircraft)]
@@ -185,6 +188,8 @@ impl JsAircraft {
                 settled: ver.settled().map(PssReport::from),
                 settled_on_starting_branch: ver.settled_on_starting_branch,
                 final_pss: PssSetReport::new(&ver.final_controls, &ver.pss),
+                cycle_text: ver.cycle.as_ref().map(|c| c.text()),
+                cycle: ver.cycle,
             })
         } else {
             None

@@ -82,3 +82,14 @@ test("cycles: a stable limit cycle is named as the destination of a jump whose P
   const fam = r.cycles.families[d.family];
   assert.ok(fam.orbits[d.after_orbit].stable && fam.orbits[d.after_orbit + 1].stable);
 });
+
+test("simulate: a periodic end state is checked against the limit cycle shot from it", () => {
+  const f104 = jc.Aircraft.preset("f104-jsbsim");
+  const r = f104.simulate({ de_deg: 2, da_deg: 16, t_step_s: 1, t_end_s: 200, gravity: "constant", verify: true });
+  const c = r.verification.cycle;
+  assert.ok(c, "a cycle check");
+  assert.equal(c.agrees, true);
+  assert.ok(Math.abs(c.predicted.period_s - 14.89) < 0.05, `T ${c.predicted.period_s}`);
+  assert.equal(c.predicted.stable, true);
+  assert.match(r.verification.cycle_text, /^settles on a limit cycle: period/);
+});

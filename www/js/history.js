@@ -212,12 +212,15 @@ export class HistoryPanel {
       ["Stayed on the starting branch", v.settled_on_starting_branch ? "yes: no jump" : "no"],
       ["PSS at the final controls", `${v.final_pss.count}, of which ${v.final_pss.stable_count} stable`],
     ];
+    // a periodic end state and the limit cycle shot from it (src/sim/periodic.rs)
+    if (v.cycle_text) rows.push(["Limit cycle", v.cycle_text]);
     box.hidden = false;
     box.replaceChildren(
       el("h3", { textContent: "Prediction versus simulation" }),
       el("dl", {}, ...rows.flatMap(([k, t]) => [el("dt", { textContent: k }), el("dd", { textContent: t })])),
     );
     box.dataset.outcome = v.outcome;
+    box.dataset.cycle = v.cycle ? (v.cycle.agrees ? "agrees" : "disagrees") : "";
   }
 
   /** Hand the trajectory (swept control against p, alpha, beta) to the branch diagram. */

@@ -11,7 +11,7 @@
 //! keeps the qr partials, so the field's Hopf point is slightly elsewhere
 //! (0.3 deg of aileron on the paper fighter at de = -6 deg).
 
-use super::{family, CycleOptions, EventKind, Family, FamilyEnd, Field};
+use super::{family_with_progress, CycleOptions, EventKind, Family, FamilyEnd, Field};
 use crate::branch::{StabilityChangeKind, SweepResult, Swept};
 use crate::model::equations::{jacobian_at, rates5_at, JacobianKind};
 use crate::model::{CoeffSource, Controls, Gravity, Model, ModelOptions, State5, DEG};
@@ -307,6 +307,30 @@ pub fn sweep_cycles(
     r: &SweepResult,
     co: &CycleOptions,
 ) -> crate::Result<CyclesReport> {
+    sweep_cycles_with_progress(model, mopts, base, so, r, co, &mut |_| {})
+}
+
+/// Where [`sweep_cycles_with_progress`] is: family `family` (0-based) of
+/// `families` (the sweep's Hopf points), `orbits` of it done (at most `max_orbits`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct CyclesProgress {
+    pub family: usize,
+    pub families: usize,
+    pub orbits: usize,
+    pub max_orbits: usize,
+}
+
+/// [`sweep_cycles`], calling `progress` at the start of every family and
+/// after every orbit (the page's worker posts it; the core does no I/O).
+pub fn sweep_cycles_with_progress(
+    model: &Model,
+    mopts: &ModelOptions,
+    base: &Controls,
+    so: &crate::branch::SweepOptions,
+    r: &SweepResult,
+    co: &CycleOptions,
+    progress: &mut dyn FnMut(CyclesProgress),
+) -> crate::Result<CyclesReport> {
     // the piecewise-linear fast form of the curves: the same numbers, one interval search per alpha
     let fast = crate::model::FastCoeffs::new(model);
     let mut field = field_of_sweep(model, mopts, base, so);
@@ -322,10 +346,21 @@ pub fn sweep_cycles(
         jump_destinations: Vec::new(),
         warnings: Vec::new(),
     };
-    for sc in &r.critical.stability_changes {
-        if sc.kind != StabilityChangeKind::Hopf {
-            continue;
-        }
+    let hopfs: Vec<_> = r
+        .critical
+        .stability_changes
+        .iter()
+        .filter(|sc| sc.kind == StabilityChangeKind::Hopf)
+        .collect();
+    let families = hopfs.len();
+    for (fi, sc) in hopfs.into_iter().enumerate() {
+        let at = |orbits| CyclesProgress {
+            family: fi,
+            families,
+            orbits,
+            max_orbits: co.max_orbits,
+        };
+        progress(at(0));
         let s = &sc.state;
         let x = [
             s.r_radps,
@@ -334,7 +369,9 @@ pub fn sweep_cycles(
             s.beta_deg * DEG,
             s.p_radps,
         ];
-        match family(&field, &x, sc.control_deg * DEG, &co) {
+        match family_with_progress(&field, &x, sc.control_deg * DEG, &co, &mut |k| {
+            progress(at(k))
+        }) {
             Ok(f) => out.families.push(FamilyReport::new(sc.curve, &f)),
             Err(e) => out.warnings.push(format!(
                 "Hopf point on curve {} at {:.4} deg: no orbit family ({}: {e})",

@@ -322,6 +322,17 @@ fn deviation_dot(a: &DVector<f64>, b: &DVector<f64>, m: usize) -> f64 {
 
 /// Continue the family of periodic orbits from the Hopf point near (x0, lambda0).
 pub fn family<F: Field>(f: &F, x0: &[f64; 5], lambda0: f64, o: &CycleOptions) -> Result<Family> {
+    family_with_progress(f, x0, lambda0, o, &mut |_| {})
+}
+
+/// [`family`], calling `progress(orbits so far)` after every orbit kept.
+pub fn family_with_progress<F: Field>(
+    f: &F,
+    x0: &[f64; 5],
+    lambda0: f64,
+    o: &CycleOptions,
+    progress: &mut dyn FnMut(usize),
+) -> Result<Family> {
     o.validate()?;
     let hp = hopf::refine(f, x0, lambda0).ok_or(Error::NoConvergence {
         what: "Hopf point refinement (equilibrium Newton and critical pair)",
@@ -451,6 +462,7 @@ pub fn family<F: Field>(f: &F, x0: &[f64; 5], lambda0: f64, o: &CycleOptions) ->
             d_ref: f.rhs(&orb.start, orb.lambda),
         };
         orbits.push(orb);
+        progress(orbits.len());
         xprev = c.x;
         tau = tnew;
         if period > period_limit {

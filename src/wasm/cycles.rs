@@ -20,7 +20,15 @@ impl JsAircraft {
     /// p_radps, alpha_deg, beta_deg } }`: `sweep` and `cycles` are the JSON of
     /// `jumpcalc sweep --cycles --json`, `envelopes` the plot series (for
     /// `plot`) of the orbits' max and min on each of the diagram's plots.
-    pub fn cycles(&self, args: JsValue) -> Result<JsValue, JsValue> {
+    /// `progress` (optional) is called as `progress(done, total, label)` at the
+    /// start of every family and after every orbit: done = family *
+    /// max_orbits + orbits, total = families * max_orbits, label "family f of
+    /// F, orbit k" (the worker posts it as the job's progress).
+    pub fn cycles(
+        &self,
+        args: JsValue,
+        progress: Option<js_sys::Function>,
+    ) -> Result<JsValue, JsValue> {
         let a = self.args("cycles", args, &[SWEEP_KEYS, CYCLE_KEYS])?;
         let (mo, po, u) = self.options(&a, true)?;
         let so = Self::sweep_options(&a, po);
@@ -31,8 +39,35 @@ impl JsAircraft {
         co.validate().map_err(|e| js_error(&e))?;
         let m = &self.inner.model;
         let r = crate::branch::sweep(m, &mo, &u, &so).map_err(|e| js_error(&e))?;
-        let c = crate::cycles::aircraft::sweep_cycles(m, &mo, &u, &so, &r, &co)
-            .map_err(|e| js_error(&e))?;
+        let mut report = |p: crate::cycles::aircraft::CyclesProgress| {
+            if let Some(f) = &progress {
+                let done = (p.family * p.max_orbits + p.orbits) as f64;
+                let total = (p.families * p.max_orbits) as f64;
+                let label = format!(
+                    "family {} of {}, orbit {}",
+                    p.family + 1,
+                    p.families,
+                    p.orbits
+                );
+                // a throwing callback does not stop the computation
+                let _ = f.call3(
+                    &JsValue::NULL,
+                    &JsValue::from_f64(done),
+                    &JsValue::from_f64(total),
+                    &JsValue::from_str(&label),
+                );
+            }
+        };
+        let c = crate::cycles::aircraft::sweep_cycles_with_progress(
+            m,
+            &mo,
+            &u,
+            &so,
+            &r,
+            &co,
+            &mut report,
+        )
+        .map_err(|e| js_error(&e))?;
         to_js(&CyclesResult {
             sweep: SweepReport::new(&u, &r),
             envelopes: Envelopes {

@@ -6,6 +6,7 @@
 // point on the basic curve near da = 25 deg.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
+import { readFile } from "node:fs/promises";
 import { openReady, sameOrigin, assertClean, screenshot, startServed, stopServed } from "./harness.mjs";
 
 let server;
@@ -28,6 +29,15 @@ function screenOf(page, panelId, x, y) {
     },
     [panelId, x, y],
   );
+}
+
+/** Click export `label` of the bar `barId` and read the download (as views.test.mjs). */
+async function exportOf(page, barId, label) {
+  const [dl] = await Promise.all([
+    page.waitForEvent("download"),
+    page.locator(`#${barId} button`, { hasText: new RegExp(`^${label}$`) }).click(),
+  ]);
+  return { name: dl.suggestedFilename(), text: (await readFile(await dl.path())).toString("utf8") };
 }
 
 const PLOTS = ["branch-plot", "branch-plot-alpha", "branch-plot-beta"];
@@ -80,6 +90,15 @@ test("limit cycles: the switch draws the orbit envelopes and lists the family; o
   assert.match(readout, /Floquet multipliers: [-\d.]+/, readout);
   await screenshot(page, "limit-cycles");
   await page.mouse.move(5, 5);
+  // the exports: a CSV row per orbit, and the JSON carries the families
+  const n = await page.evaluate(() => window.jumpcalc.app.branch.cycles.families.reduce((k, f) => k + f.orbits.length, 0));
+  const cyc = await exportOf(page, "branch-exports", "limit cycles CSV");
+  assert.match(cyc.name, /-cycles\.csv$/);
+  const lines = cyc.text.trim().split("\n");
+  assert.match(lines[0], /^family,curve,hopf_da_deg,criticality,orbit,da_deg,period_s,p_min_radps/);
+  assert.equal(lines.length, n + 1);
+  const js = JSON.parse((await exportOf(page, "branch-exports", "JSON")).text);
+  assert.equal(js.cycles.families.length >= 1, true);
 
   await newSweep(page, () => page.uncheck("#sw-cycles"));
   for (const id of PLOTS) assert.doesNotMatch(await svgOf(page, id), /limit cycle/, `${id} after`);

@@ -93,3 +93,17 @@ test("simulate: a periodic end state is checked against the limit cycle shot fro
   assert.equal(c.predicted.stable, true);
   assert.match(r.verification.cycle_text, /^settles on a limit cycle: period/);
 });
+
+test("cycles: the optional progress function is called per orbit, ending at the orbit count", () => {
+  const calls = [];
+  const r = paper.cycles({ ...CASE, max_orbits: 5 }, (done, total, label) => calls.push({ done, total, label }));
+  const fams = r.cycles.families.length + r.cycles.warnings.length;
+  const orbits = r.cycles.families.reduce((k, f) => k + f.orbits.length, 0);
+  assert.ok(calls.length >= orbits + fams, `${calls.length} calls for ${orbits} orbits`);
+  assert.ok(calls.every((c) => c.total === 5 * fams && c.done <= c.total));
+  assert.match(calls[calls.length - 1].label, /^family \d+ of \d+, orbit \d+$/);
+  // done never goes back
+  assert.ok(calls.every((c, i) => i === 0 || c.done >= calls[i - 1].done));
+  // without the function: the same result
+  assert.deepEqual(paper.cycles({ ...CASE, max_orbits: 5 }).cycles, r.cycles);
+});

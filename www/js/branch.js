@@ -4,7 +4,7 @@
 import { $, el, setStatus, errorParts, fmt, shorten, num, numTag, afterPaint } from "./dom.js";
 import { PlotView, warmPlots } from "./plots.js";
 import { plotExports, sweepCsv, criticalCsv, json } from "./exports.js";
-import { sweepMethod, splitResult, cycleSeries, renderCycles, nearestOrbit, orbitReadout, jumpCycleText } from "./cycles.js";
+import { sweepMethod, splitResult, cycleSeries, renderCycles, nearestOrbit, orbitReadout, jumpCycleText, cyclesCsv } from "./cycles.js";
 
 const STYLE_OF = { stable: "solid", oscillatory: "dashed", divergent: "dotted" };
 const LEGEND_OF = { stable: "stable", oscillatory: "oscillatory (unstable)", divergent: "divergent (unstable)" };
@@ -108,6 +108,7 @@ export class BranchPanel {
       [
         { label: "curves CSV", make: () => this.report && { suffix: "-curves.csv", text: sweepCsv(this.report), type: "text/csv" } },
         { label: "critical inputs CSV", make: () => this.report && { suffix: "-critical.csv", text: criticalCsv(this.report), type: "text/csv" } },
+        { label: "limit cycles CSV", make: () => this.report && this.cycles && { suffix: "-cycles.csv", text: cyclesCsv(this.cycles, this.report.swept_control), type: "text/csv" } },
         { label: "JSON", make: () => this.report && { suffix: ".json", text: json({ settings: this.args, result: this.report, ...(this.cycles ? { cycles: this.cycles } : {}) }), type: "application/json" } },
       ],
     );

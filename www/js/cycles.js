@@ -4,6 +4,7 @@
 // the plots get the orbit envelopes (series drawn in Rust, src/plot/cycles.rs)
 // and a list says what each family does.
 import { $, el, fmt } from "./dom.js";
+import { csv } from "./exports.js";
 
 /** Whether the "limit cycles" box is ticked. */
 export function cyclesOn() {
@@ -151,4 +152,32 @@ export function orbitReadout(hit, sym) {
       `\u03b2 ${fmt(o.beta_min_deg)} to ${fmt(o.beta_max_deg)} deg; ${o.stable ? "stable" : `unstable (${o.unstable_multipliers} multiplier${o.unstable_multipliers === 1 ? "" : "s"} outside the unit circle)`}. ` +
       `Floquet multipliers: ${mu}.`,
   ];
+}
+
+/**
+ * The orbit families as CSV, one row per orbit (the branch panel's "limit
+ * cycles CSV" export): family, its curve and Hopf point, the orbit's control
+ * (`swept` the sweep's control name, e.g. "da"), period, extremes of p, alpha
+ * and beta, stability, the largest multiplier modulus and |mu_1 - 1|.
+ */
+export function cyclesCsv(cycles, swept) {
+  const rows = [];
+  cycles.families.forEach((f, i) => {
+    f.orbits.forEach((o, k) => {
+      const mu = o.multipliers.reduce((m, z) => Math.max(m, z.modulus), 0);
+      rows.push([
+        i + 1, f.curve, f.hopf_control_deg, f.criticality, k, o.control_deg, o.period_s,
+        o.p_min_radps, o.p_max_radps, o.alpha_min_deg, o.alpha_max_deg, o.beta_min_deg, o.beta_max_deg,
+        o.stable ? "stable" : "unstable", mu, o.trivial_multiplier_error,
+      ]);
+    });
+  });
+  return csv(
+    [
+      "family", "curve", `hopf_${swept}_deg`, "criticality", "orbit", `${swept}_deg`, "period_s",
+      "p_min_radps", "p_max_radps", "alpha_min_deg", "alpha_max_deg", "beta_min_deg", "beta_max_deg",
+      "stability", "max_multiplier_modulus", "trivial_multiplier_error",
+    ],
+    rows,
+  );
 }

@@ -71,7 +71,8 @@ function casesJob(ac, args, progress) {
 export const JOBS = {
   findAll: (ac, args) => ac.findAll(args),
   sweep: (ac, args) => ac.sweep(args),
-  cycles: (ac, args) => ac.cycles(args), // { sweep, cycles, envelopes } (cycles.js)
+  // { sweep, cycles, envelopes } (cycles.js); progress after every orbit ("family f of F, orbit k")
+  cycles: (ac, args, progress) => ac.cycles(args, progress),
   simulate: (ac, args) => ac.simulate(args),
   sensitivity: (ac, args) => ac.sensitivity(args),
   envelope: envelopeJob,

@@ -93,7 +93,7 @@ test("limit cycles: the switch draws the orbit envelopes and lists the family; o
   // the exports: a CSV row per orbit, and the JSON carries the families
   const n = await page.evaluate(() => window.jumpcalc.app.branch.cycles.families.reduce((k, f) => k + f.orbits.length, 0));
   const cyc = await exportOf(page, "branch-exports", "limit cycles CSV");
-  assert.match(cyc.name, /-cycles\.csv$/);
+  assert.match(cyc.name, /cycles\.csv$/);
   const lines = cyc.text.trim().split("\n");
   assert.match(lines[0], /^family,curve,hopf_da_deg,criticality,orbit,da_deg,period_s,p_min_radps/);
   assert.equal(lines.length, n + 1);

@@ -330,25 +330,13 @@ fn field_jacobian_matches_finite_differences_on_the_preset() {
             1.0 + t,
         ];
         let l = 25.0 * DEG;
-        let a = field.jac(&x, l);
-        let h = 1e-7;
-        for j in 0..5 {
-            let (mut xp, mut xm) = (x, x);
-            xp[j] += h;
-            xm[j] -= h;
-            let (fp, fm) = (field.rhs(&xp, l), field.rhs(&xm, l));
-            for i in 0..5 {
-                let fd = (fp[i] - fm[i]) / (2.0 * h);
-                let e = (fd - a[i][j]).abs() / (1.0 + fd.abs());
-                if e > worst {
-                    worst = e;
-                    eprintln!(
-                        "alpha {:.3} deg d{i}/d{j}: {} vs fd {fd}",
-                        x[2] / DEG,
-                        a[i][j]
-                    );
-                }
-            }
+        let e = jumpcalc::cycles::derivative_error(&field, &x, l, 1e-7);
+        if e > worst {
+            worst = e;
+            eprintln!(
+                "alpha {:.3} deg: relative derivative error {e:.3e}",
+                x[2] / DEG
+            );
         }
     }
     assert!(worst < 1e-4, "worst relative Jacobian error {worst}");

@@ -433,26 +433,8 @@ mod tests {
             let f = AircraftField::new(&m, &mo, Controls::from_deg(2.0, 0.0, 3.0), Swept::Aileron);
             let x = [0.3, -0.1, 0.2, 0.05, 1.2];
             let l = 10.0 * DEG;
-            let a = f.jac(&x, l);
-            let h = 1e-6;
-            for j in 0..5 {
-                let (mut xp, mut xm) = (x, x);
-                xp[j] += h;
-                xm[j] -= h;
-                let (fp, fm) = (f.rhs(&xp, l), f.rhs(&xm, l));
-                for i in 0..5 {
-                    let fd = (fp[i] - fm[i]) / (2.0 * h);
-                    assert!(
-                        (fd - a[i][j]).abs() < 1e-6 * (1.0 + fd.abs()),
-                        "qr {qr} d{i}/d{j}"
-                    );
-                }
-            }
-            let (fp, fm) = (f.rhs(&x, l + h), f.rhs(&x, l - h));
-            let dl = f.d_lambda(&x, l);
-            for i in 0..5 {
-                assert!(((fp[i] - fm[i]) / (2.0 * h) - dl[i]).abs() < 1e-6);
-            }
+            let e = super::super::derivative_error(&f, &x, l, 1e-6);
+            assert!(e < 1e-6, "qr {qr}: relative derivative error {e:.3e}");
             // where the PSS residual (1)-(5) is r, the rates are r too, except
             // q' which adds m_ad alpha' (so r_q + m_ad r_alpha)
             let s = State5::from_array(x);

@@ -63,6 +63,31 @@ pub trait Field {
     }
 }
 
+/// The largest relative error |fd - a| / (1 + |fd|) of the field's Jacobian
+/// and d f / d lambda at (x, lambda) against central differences with step
+/// `h`: the one check of a [`Field`]'s derivatives (unit tests of the
+/// aircraft field and tests/cycles.rs on the presets).
+pub fn derivative_error<F: Field>(f: &F, x: &[f64; 5], lambda: f64, h: f64) -> f64 {
+    let a = f.jac(x, lambda);
+    let mut worst = 0.0f64;
+    let rel = |fd: f64, an: f64| (fd - an).abs() / (1.0 + fd.abs());
+    for j in 0..5 {
+        let (mut xp, mut xm) = (*x, *x);
+        xp[j] += h;
+        xm[j] -= h;
+        let (fp, fm) = (f.rhs(&xp, lambda), f.rhs(&xm, lambda));
+        for i in 0..5 {
+            worst = worst.max(rel((fp[i] - fm[i]) / (2.0 * h), a[i][j]));
+        }
+    }
+    let (fp, fm) = (f.rhs(x, lambda + h), f.rhs(x, lambda - h));
+    let dl = f.d_lambda(x, lambda);
+    for i in 0..5 {
+        worst = worst.max(rel((fp[i] - fm[i]) / (2.0 * h), dl[i]));
+    }
+    worst
+}
+
 /// Options of a family continuation.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CycleOptions {

@@ -324,25 +324,13 @@ fn field_jacobian_matches_finite_differences_on_the_preset() {
             1.0 + t,
         ];
         let l = 25.0 * DEG;
-        let a = field.jac(&x, l);
-        let h = 1e-7;
-        for j in 0..5 {
-            let (mut xp, mut xm) = (x, x);
-            xp[j] += h;
-            xm[j] -= h;
-            let (fp, fm) = (field.rhs(&xp, l), field.rhs(&xm, l));
-            for i in 0..5 {
-                let fd = (fp[i] - fm[i]) / (2.0 * h);
-                let e = (fd - a[i][j]).abs() / (1.0 + fd.abs());
-                if e > worst {
-                    worst = e;
-                    eprintln!(
-                        "alpha {:.3} deg d{i}/d{j}: {} vs fd {fd}",
-                        x[2] / DEG,
-                        a[i][j]
-                    );
-                }
-            }
+        let e = jumpcalc::cycles::derivative_error(&field, &x, l, 1e-7);
+        if e > worst {
+            worst = e;
+            eprintln!(
+                "alpha {:.3} deg: relative derivative error {e:.3e}",
+                x[2] / DEG
+            );
         }
     }
     assert!(worst < 1e-4, "worst relative Jacobian error {worst}");
@@ -381,9 +369,138 @@ fn f16_subcritical_hopf_turns_at_a_fold_of_cycles_and_gains_stability() {
     assert!(f.orbits.last().unwrap().stable);
     for o in &f.orbits {
         assert!(
-            o.trivial_multiplier_error < 1e-3,
+            o.trivial_multiplier_error < 1e-6,
             "{}",
             o.trivial_multiplier_error
         );
     }
+}
+
+/// The F-104 (JSBSim gallery, reduced; a preset) at de = +2 deg with the qr
+/// term: the basic solution ends at a fold near da = 15.6 deg and the only PSS
+/// beyond it is oscillatory, while the family of the Hopf point near 16.2 deg is
+/// stable there: that cycle is named as the jump's destination.
+#[test]
+fn a_stable_cycle_is_named_as_the_destination_of_a_jump_to_an_oscillatory_pss() {
+    let ac = jumpcalc::parse_aircraft(jumpcalc::presets::preset("f104-jsbsim").expect("preset"))
+        .unwrap();
+    let mo = ModelOptions {
+        qr_term: true,
+        ..Default::default()
+    };
+    let base = Controls::from_deg(2.0, 0.0, 0.0);
+    let so = SweepOptions {
+        from_deg: 0.0,
+        to_deg: 20.0,
+        ..Default::default()
+    };
+    let r = sweep(&ac.model, &mo, &base, &so).unwrap();
+    let j = &r.critical.jumps[0];
+    assert!((j.control_deg - 15.63).abs() < 0.05, "{}", j.control_deg);
+    assert!(!j.destinations.is_empty());
+    assert!(j
+        .destinations
+        .iter()
+        .all(|d| d.1.stability != jumpcalc::pss::Stability::Stable));
+    let rep = sweep_cycles(&ac.model, &mo, &base, &so, &r, &CycleOptions::default()).unwrap();
+    eprintln!("{:?}", rep.jump_destinations);
+    assert_eq!(rep.jump_destinations.len(), 1);
+    let d = &rep.jump_destinations[0];
+    assert_eq!(
+        d.reason,
+        jumpcalc::cycles::jumps::DestinationReason::PssUnstable
+    );
+    let f = &rep.families[d.family];
+    assert!((f.hopf_control_deg - 16.25).abs() < 0.05);
+    assert!((d.control_deg - j.probe_control_deg).abs() < 1e-12);
+    // between two stable orbits of the family, interpolated
+    let (a, b) = (&f.orbits[d.after_orbit], &f.orbits[d.after_orbit + 1]);
+    assert!(a.stable && b.stable);
+    let (lo, hi) = (a.period_s.min(b.period_s), a.period_s.max(b.period_s));
+    assert!(d.period_s >= lo && d.period_s <= hi);
+    assert!((d.period_s - 18.36).abs() < 0.1, "{}", d.period_s);
+    assert!(d.p_amplitude_radps > 0.3 && d.p_max_radps > d.p_min_radps);
+    // the CLI says so in its text output, and the JSON carries the list
+    let args = [
+        "sweep",
+        "--aircraft",
+        "f104-jsbsim",
+        "--de",
+        "2",
+        "--da",
+        "0:20:0.5",
+        "--qr",
+        "--cycles",
+    ];
+    let (code, text, err) = cli_support::jumpcalc(&args);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        text.contains("can settle on the STABLE LIMIT CYCLE"),
+        "{text}"
+    );
+    let mut json = args.to_vec();
+    json.push("--json");
+    let (code, out, _) = cli_support::jumpcalc(&json);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let jd = v["cycles"]["jump_destinations"].as_array().unwrap();
+    assert_eq!(jd.len(), 1);
+    assert_eq!(jd[0]["reason"], "pss_unstable");
+}
+
+fn sim_verify(
+    name: &str,
+    de: f64,
+    sched: &str,
+    g: jumpcalc::model::Gravity,
+    t_end: f64,
+) -> jumpcalc::sim::verify::Verification {
+    use jumpcalc::sim::{simulate, Initial, Scenario, Schedule, SimOptions, Theta0};
+    let ac = jumpcalc::parse_aircraft(jumpcalc::presets::preset(name).expect("preset")).unwrap();
+    let po = jumpcalc::pss::PssOptions {
+        alpha_range_deg: ac.alpha_range_deg,
+        ..Default::default()
+    };
+    let mo = ModelOptions {
+        gravity: g,
+        ..ac.defaults
+    };
+    let sc = Scenario {
+        base: Controls::from_deg(de, 0.0, 0.0),
+        schedule: Schedule::parse(sched).unwrap(),
+        initial: Initial::Trim(Theta0::Level),
+    };
+    let so = SimOptions {
+        t_end,
+        ..Default::default()
+    };
+    let res = simulate(&ac, &mo, &sc, &po, &so).unwrap();
+    jumpcalc::sim::verify::verify(&ac, &po, &res, &Default::default()).unwrap()
+}
+
+/// The F-104 at de = +2 deg stepped to da = 16 deg (past the jump near 15.6
+/// deg, gravity frozen as in the PSS): the run ends oscillating about the
+/// oscillatory PSS, on the stable limit cycle of the Hopf family near 16.25
+/// deg (period about 14.9 s); shooting from the end state finds it, and period
+/// and amplitudes agree. A run that settles on a PSS reports no cycle.
+#[test]
+fn time_history_recognises_a_periodic_end_state_as_the_predicted_limit_cycle() {
+    use jumpcalc::model::Gravity;
+    let v = sim_verify("f104-jsbsim", 2.0, "1:da=16", Gravity::Constant, 200.0);
+    let c = v.cycle.as_ref().expect("a periodic end state");
+    eprintln!("{}", c.text());
+    assert!(c.agrees, "{c:?}");
+    let p = c.predicted.as_ref().unwrap();
+    assert!(p.stable && p.max_multiplier < 1.0);
+    assert!((p.period_s - 14.89).abs() < 0.05, "{}", p.period_s);
+    assert!((c.simulated_period_s / p.period_s - 1.0).abs() < 0.02);
+    assert!((c.simulated_p_amplitude_radps / p.p_amplitude_radps - 1.0).abs() < 0.1);
+    assert!(p.trivial_multiplier_error < 1e-6);
+    assert!(c.text().starts_with("settles on a limit cycle: period"));
+    assert!(!c.gravity_frozen_in_prediction);
+    // a run that settles on a stable PSS (the paper fighter's Fig. 7 case without
+    // the second step): no cycle, the verdict as before
+    let v = sim_verify("paper-fighter", 4.0, "0:da=18", Gravity::Varying, 30.0);
+    assert_eq!(v.outcome, jumpcalc::sim::verify::Outcome::NearPss);
+    assert!(v.cycle.is_none());
 }

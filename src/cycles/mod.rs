@@ -18,6 +18,7 @@
 pub mod aircraft;
 pub mod floquet;
 pub mod hopf;
+pub mod jumps;
 pub mod modes;
 pub mod shoot;
 #[cfg(test)]
@@ -36,6 +37,21 @@ pub trait Field {
     fn jac(&self, x: &[f64; 5], lambda: f64) -> [[f64; 5]; 5];
     /// d f / d lambda.
     fn d_lambda(&self, x: &[f64; 5], lambda: f64) -> [f64; 5];
+    /// f and d f / d lambda together (a field may share the work).
+    fn rhs_and_d_lambda(&self, x: &[f64; 5], lambda: f64) -> ([f64; 5], [f64; 5]) {
+        (self.rhs(x, lambda), self.d_lambda(x, lambda))
+    }
+    /// f(x), the Jacobian at `xj` (x itself, or x moved onto one side of a
+    /// kink) and d f / d lambda at x: the variational equations' terms.
+    fn aug_terms(
+        &self,
+        x: &[f64; 5],
+        xj: &[f64; 5],
+        lambda: f64,
+    ) -> ([f64; 5], [[f64; 5]; 5], [f64; 5]) {
+        let (f, fl) = self.rhs_and_d_lambda(x, lambda);
+        (f, self.jac(xj, lambda), fl)
+    }
     /// True when an orbit with these state extremes has left the region where
     /// the model is valid (e.g. outside the aerodynamic tables).
     fn out_of_bounds(&self, _lo: &[f64; 5], _hi: &[f64; 5]) -> bool {
@@ -45,6 +61,31 @@ pub trait Field {
     fn kinks(&self) -> (usize, &[f64]) {
         (0, &[])
     }
+}
+
+/// The largest relative error |fd - a| / (1 + |fd|) of the field's Jacobian
+/// and d f / d lambda at (x, lambda) against central differences with step
+/// `h`: the one check of a [`Field`]'s derivatives (unit tests of the
+/// aircraft field and tests/cycles.rs on the presets).
+pub fn derivative_error<F: Field>(f: &F, x: &[f64; 5], lambda: f64, h: f64) -> f64 {
+    let a = f.jac(x, lambda);
+    let mut worst = 0.0f64;
+    let rel = |fd: f64, an: f64| (fd - an).abs() / (1.0 + fd.abs());
+    for j in 0..5 {
+        let (mut xp, mut xm) = (*x, *x);
+        xp[j] += h;
+        xm[j] -= h;
+        let (fp, fm) = (f.rhs(&xp, lambda), f.rhs(&xm, lambda));
+        for i in 0..5 {
+            worst = worst.max(rel((fp[i] - fm[i]) / (2.0 * h), a[i][j]));
+        }
+    }
+    let (fp, fm) = (f.rhs(x, lambda + h), f.rhs(x, lambda - h));
+    let dl = f.d_lambda(x, lambda);
+    for i in 0..5 {
+        worst = worst.max(rel((fp[i] - fm[i]) / (2.0 * h), dl[i]));
+    }
+    worst
 }
 
 /// Options of a family continuation.
@@ -306,6 +347,17 @@ fn deviation_dot(a: &DVector<f64>, b: &DVector<f64>, m: usize) -> f64 {
 
 /// Continue the family of periodic orbits from the Hopf point near (x0, lambda0).
 pub fn family<F: Field>(f: &F, x0: &[f64; 5], lambda0: f64, o: &CycleOptions) -> Result<Family> {
+    family_with_progress(f, x0, lambda0, o, &mut |_| {})
+}
+
+/// [`family`], calling `progress(orbits so far)` after every orbit kept.
+pub fn family_with_progress<F: Field>(
+    f: &F,
+    x0: &[f64; 5],
+    lambda0: f64,
+    o: &CycleOptions,
+    progress: &mut dyn FnMut(usize),
+) -> Result<Family> {
     o.validate()?;
     let hp = hopf::refine(f, x0, lambda0).ok_or(Error::NoConvergence {
         what: "Hopf point refinement (equilibrium Newton and critical pair)",
@@ -435,6 +487,7 @@ pub fn family<F: Field>(f: &F, x0: &[f64; 5], lambda0: f64, o: &CycleOptions) ->
             d_ref: f.rhs(&orb.start, orb.lambda),
         };
         orbits.push(orb);
+        progress(orbits.len());
         xprev = c.x;
         tau = tnew;
         if period > period_limit {

@@ -64,3 +64,46 @@ test("cycles: envelope series for the three plots draw with markers and the lege
   const top = r.envelopes.p_radps.find((x) => x.points.length > 0);
   assert.ok(Math.abs(top.points[0][1] - f.orbits[0].p_max_radps) < 1e-12);
 });
+
+test("cycles: a stable limit cycle is named as the destination of a jump whose PSS destinations are unstable", () => {
+  // the F-104 preset at de = +2 deg with the qr term (tests/cycles.rs): the jump
+  // near da = 15.6 deg has only an oscillatory PSS beyond it
+  const f104 = jc.Aircraft.preset("f104-jsbsim");
+  const r = f104.cycles({ de_deg: 2, qr_term: true, swept: "aileron", from_deg: 0, to_deg: 20, step_deg: 0.5 });
+  const j = r.sweep.critical.jumps[0];
+  assert.ok(j.destinations.every(([, d]) => d.stability !== "stable"));
+  const named = r.cycles.jump_destinations;
+  assert.equal(named.length, 1);
+  const d = named[0];
+  assert.equal(d.jump, 0);
+  assert.equal(d.reason, "pss_unstable");
+  assert.ok(Math.abs(d.period_s - 18.36) < 0.1, `T ${d.period_s}`);
+  assert.ok(d.p_amplitude_radps > 0.3, `${d.p_amplitude_radps}`);
+  const fam = r.cycles.families[d.family];
+  assert.ok(fam.orbits[d.after_orbit].stable && fam.orbits[d.after_orbit + 1].stable);
+});
+
+test("simulate: a periodic end state is checked against the limit cycle shot from it", () => {
+  const f104 = jc.Aircraft.preset("f104-jsbsim");
+  const r = f104.simulate({ de_deg: 2, da_deg: 16, t_step_s: 1, t_end_s: 200, gravity: "constant", verify: true });
+  const c = r.verification.cycle;
+  assert.ok(c, "a cycle check");
+  assert.equal(c.agrees, true);
+  assert.ok(Math.abs(c.predicted.period_s - 14.89) < 0.05, `T ${c.predicted.period_s}`);
+  assert.equal(c.predicted.stable, true);
+  assert.match(r.verification.cycle_text, /^settles on a limit cycle: period/);
+});
+
+test("cycles: the optional progress function is called per orbit, ending at the orbit count", () => {
+  const calls = [];
+  const r = paper.cycles({ ...CASE, max_orbits: 5 }, (done, total, label) => calls.push({ done, total, label }));
+  const fams = r.cycles.families.length + r.cycles.warnings.length;
+  const orbits = r.cycles.families.reduce((k, f) => k + f.orbits.length, 0);
+  assert.ok(calls.length >= orbits + fams, `${calls.length} calls for ${orbits} orbits`);
+  assert.ok(calls.every((c) => c.total === 5 * fams && c.done <= c.total));
+  assert.match(calls[calls.length - 1].label, /^family \d+ of \d+, orbit \d+$/);
+  // done never goes back
+  assert.ok(calls.every((c, i) => i === 0 || c.done >= calls[i - 1].done));
+  // without the function: the same result
+  assert.deepEqual(paper.cycles({ ...CASE, max_orbits: 5 }).cycles, r.cycles);
+});

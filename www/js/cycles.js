@@ -4,6 +4,7 @@
 // the plots get the orbit envelopes (series drawn in Rust, src/plot/cycles.rs)
 // and a list says what each family does.
 import { $, el, fmt } from "./dom.js";
+import { csv } from "./exports.js";
 
 /** Whether the "limit cycles" box is ticked. */
 export function cyclesOn() {
@@ -88,6 +89,23 @@ export function cyclesText(cycles, sym) {
   return lines;
 }
 
+/**
+ * The stable limit cycles named as the destination of jump `index` (the
+ * result's `jump_destinations`, src/cycles/jumps.rs) as text to append to that
+ * jump's line of the critical-inputs list, or "" when there is none.
+ */
+export function jumpCycleText(cycles, index, sym) {
+  const named = ((cycles && cycles.jump_destinations) || []).filter((d) => d.jump === index);
+  return named
+    .map(
+      (d) =>
+        `; the motion can settle on the stable limit cycle of the family from the Hopf point at ${sym} = ${fmt(d.hopf_control_deg)} deg ` +
+        `(period ${fmt(d.period_s, 3)} s, p ${fmt(d.p_min_radps, 3)} to ${fmt(d.p_max_radps, 3)} rad/s, ` +
+        `amplitude ${fmt(d.p_amplitude_radps, 3)} rad/s in p, ${fmt(d.alpha_amplitude_deg)} deg in \u03b1, ${fmt(d.beta_amplitude_deg)} deg in \u03b2)`,
+    )
+    .join("");
+}
+
 /** Fill the list under the diagram (#branch-cycles); hidden when the box is off. */
 export function renderCycles(cycles, sym) {
   const box = $("branch-cycles");
@@ -134,4 +152,32 @@ export function orbitReadout(hit, sym) {
       `\u03b2 ${fmt(o.beta_min_deg)} to ${fmt(o.beta_max_deg)} deg; ${o.stable ? "stable" : `unstable (${o.unstable_multipliers} multiplier${o.unstable_multipliers === 1 ? "" : "s"} outside the unit circle)`}. ` +
       `Floquet multipliers: ${mu}.`,
   ];
+}
+
+/**
+ * The orbit families as CSV, one row per orbit (the branch panel's "limit
+ * cycles CSV" export): family, its curve and Hopf point, the orbit's control
+ * (`swept` the sweep's control name, e.g. "da"), period, extremes of p, alpha
+ * and beta, stability, the largest multiplier modulus and |mu_1 - 1|.
+ */
+export function cyclesCsv(cycles, swept) {
+  const rows = [];
+  cycles.families.forEach((f, i) => {
+    f.orbits.forEach((o, k) => {
+      const mu = o.multipliers.reduce((m, z) => Math.max(m, z.modulus), 0);
+      rows.push([
+        i + 1, f.curve, f.hopf_control_deg, f.criticality, k, o.control_deg, o.period_s,
+        o.p_min_radps, o.p_max_radps, o.alpha_min_deg, o.alpha_max_deg, o.beta_min_deg, o.beta_max_deg,
+        o.stable ? "stable" : "unstable", mu, o.trivial_multiplier_error,
+      ]);
+    });
+  });
+  return csv(
+    [
+      "family", "curve", `hopf_${swept}_deg`, "criticality", "orbit", `${swept}_deg`, "period_s",
+      "p_min_radps", "p_max_radps", "alpha_min_deg", "alpha_max_deg", "beta_min_deg", "beta_max_deg",
+      "stability", "max_multiplier_modulus", "trivial_multiplier_error",
+    ],
+    rows,
+  );
 }

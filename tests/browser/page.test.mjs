@@ -199,7 +199,7 @@ test("the time history's trajectory is drawn only on a diagram of its own settin
 /** Click every export button of a bar; resolves to the suggested file names. */
 async function exportNames(page, barId) {
   const names = [];
-  const buttons = await page.locator(`#${barId} button`).all();
+  const buttons = await page.locator(`#${barId} button:visible`).all();
   for (const b of buttons) {
     // The history panel's first PNG once gave no download in about one run in five (no page
     // error). The likely cause: its export bar sat under the verdict and the status line,
@@ -218,6 +218,7 @@ async function exportNames(page, barId) {
 
 test("export names say aircraft, plot and setting, and are unique", async () => {
   const { page, problems } = await openAt(server.url);
+  assert.equal(await page.isVisible("#branch-export-cycles"), false, "no limit-cycles CSV without cycles");
   const branch = await exportNames(page, "branch-exports");
   const history = await exportNames(page, "history-exports");
   await newSweep(page, () => typeValue(page, "sw-de", 2));

@@ -7,6 +7,7 @@ export function exportButtons(container, items) {
     el("span", { className: "exports-label", textContent: "Export:" }),
     ...items.map((it) =>
       el("button", {
+        ...(it.id ? { id: it.id, hidden: true } : {}),
         type: "button",
         className: "link",
         textContent: it.label,
@@ -39,6 +40,7 @@ export function plotExports(container, base, plots, data) {
   }
   for (const d of data) {
     items.push({
+      id: d.id,
       label: d.label,
       run: () => {
         const f = d.make();

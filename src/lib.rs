@@ -6,6 +6,7 @@
 //! text and structs in, structs out. The only module that names
 //! wasm-bindgen is `wasm`, compiled for `wasm32` only.
 
+pub mod aeromodel;
 pub mod aircraft;
 pub mod api;
 pub mod atmosphere;

@@ -4,7 +4,7 @@
 //! Reads every `src/**/*.rs` of the library (not the binary: `src/main.rs`, `src/cli/`),
 //! collects the paths it names (`crate::a::b`, `super::b`, `use crate::{a, b::c}`), and
 //! builds the graph between modules: the top-level modules, and the submodules of
-//! `aircraft`, `pss`, `branch` and `import` (so `aircraft::convert` and `aircraft::principal` are
+//! `aircraft`, `pss` and `branch` (so `aircraft::convert` and `aircraft::principal` are
 //! two nodes). A file's own submodules belong to its node (`pss/solve/bracket.rs` is
 //! `pss::solve`). Comments and `#[cfg(test)]` code are skipped (a test may use a module
 //! the code under test does not).
@@ -12,18 +12,12 @@
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
-/// Modules whose submodules are nodes of their own. `import` too: its core (`AeroModel`
-/// in `import/mod.rs`, `order`, `reduce`) is used by `daveml` and `jsbsim`, and its `file`
-/// (format detection, one arm per format) uses them; as one node that is a cycle.
-const SPLIT: &[&str] = &["aircraft", "pss", "branch", "import"];
+/// Modules whose submodules are nodes of their own.
+const SPLIT: &[&str] = &["aircraft", "pss", "branch"];
 
-/// Edges left out, each with its reason. `import/mod.rs` re-exports `import::file`
-/// (`pub use file::{import_model, ..}`, the importers' entry for the CLI and the binding),
-/// while `daveml` and `jsbsim` use the `AeroModel` trait and `order` of `import`: the
-/// re-export closes daveml -> import -> import::file -> daveml. The fix (not made here):
-/// the trait in a submodule of its own (`import::aero`) that the readers name, or the
-/// format dispatch (`file`) as a module of its own above the readers.
-const KNOWN: &[(&str, &str)] = &[("import", "import::file")];
+/// Edges left out, each with its reason (none: the importers' core, `aeromodel`, is
+/// below the readers, and the format dispatch, `import`, above them).
+const KNOWN: &[(&str, &str)] = &[];
 
 type Graph = BTreeMap<String, BTreeSet<String>>;
 

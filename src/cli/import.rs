@@ -3,10 +3,10 @@
 //! an aircraft by the shared reduction (`jumpcalc::import::reduce`) at the
 //! flight condition and mass given by the options below. The options are the
 //! same for every model format; the format dispatch is
-//! `jumpcalc::import::file::read_model`.
+//! `jumpcalc::import::read_model`.
 
 use super::args::{parse_number, parse_range, Args};
-use jumpcalc::import::file::De0;
+use jumpcalc::import::De0;
 use jumpcalc::import::{ImportOptions, MassGeometry, Reduced};
 use jumpcalc::{Error, Result};
 

@@ -10,7 +10,7 @@
 //! `initialValue` must be given a value (e.g. the F-16's `xcg`).
 
 use super::DaveModel;
-use crate::import::{AeroModel, AeroState, BodyCoeffs, MassGeometry, ModelInfo};
+use crate::aeromodel::{AeroModel, AeroState, BodyCoeffs, MassGeometry, ModelInfo};
 use crate::model::DEG;
 use crate::{Error, Result};
 

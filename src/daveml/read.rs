@@ -736,7 +736,7 @@ impl<'a, 'i> Reader<'a, 'i> {
                 out
             })
             .collect();
-        crate::import::order::dependency_order(&deps).map_err(|cycle| {
+        crate::aeromodel::order::dependency_order(&deps).map_err(|cycle| {
             let w = cycle.last().copied().unwrap_or(0);
             let names: Vec<&str> = cycle.iter().map(|x| self.vars[*x].id.as_str()).collect();
             Error::Xml {

@@ -6,8 +6,8 @@
 use super::mass::MassState;
 use super::props::{derived, input_default, FlightState};
 use super::JsbsimFile;
+use crate::aeromodel::{AeroModel, AeroState, BodyCoeffs, MassGeometry, ModelInfo};
 use crate::atmosphere;
-use crate::import::{AeroModel, AeroState, BodyCoeffs, MassGeometry, ModelInfo};
 use crate::{Error, Result};
 
 /// The flight condition a user chooses.

@@ -2,7 +2,7 @@
 //! `<aerodynamics>` section, evaluated as JSBSim's `FGAerodynamics::Run`
 //! does (axis sums, wind/body/axial-normal force axes, moments moved from the
 //! aerodynamic reference point to the cg). [`aero::JsbsimAero`] is the
-//! [`crate::import::AeroModel`] at one flight condition.
+//! [`crate::aeromodel::AeroModel`] at one flight condition.
 //!
 //! Anything this reader does not evaluate is refused with an
 //! [`crate::Error::Xml`] naming the element and its line; nothing is dropped.
@@ -279,7 +279,7 @@ fn eval_order(funcs: &[Function]) -> Result<Vec<usize>> {
             d
         })
         .collect();
-    crate::import::order::dependency_order(&deps).map_err(|cycle| {
+    crate::aeromodel::order::dependency_order(&deps).map_err(|cycle| {
         // the cycle is w, ..., v, w: v needs w, which is on the path to v
         let w = cycle.last().copied().unwrap_or(0);
         let v = cycle.len().checked_sub(2).map_or(w, |i| cycle[i]);

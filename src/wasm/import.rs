@@ -6,7 +6,7 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use super::{check_keys, from_js, js_error, to_js};
-use crate::import::{file::import_option_fields, ImportOptions};
+use crate::import::{import_option_fields, ImportOptions};
 
 /// True when `file_name` (and for `.xml` its root element) names a model file.
 #[wasm_bindgen(js_name = isModelFile)]

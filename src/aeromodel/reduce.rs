@@ -498,7 +498,7 @@ pub fn reduce(model: &dyn AeroModel, opts: &ReduceOptions) -> Result<Reduced> {
         "name": name,
         "source": info.source,
         "notes": all_notes.join("\n"),
-        "provenance": format!("jumpcalc {} import: the shared reduction (src/import/reduce.rs)", env!("CARGO_PKG_VERSION")),
+        "provenance": format!("jumpcalc {} import: the shared reduction (src/aeromodel/reduce.rs)", env!("CARGO_PKG_VERSION")),
         "aileron_sign": 1,
         "alpha_range_deg": [lo, hi],
         "interpolation": "linear",

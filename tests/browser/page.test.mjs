@@ -201,11 +201,10 @@ async function exportNames(page, barId) {
   const names = [];
   const buttons = await page.locator(`#${barId} button:visible`).all();
   for (const b of buttons) {
-    // The history panel's first PNG once gave no download in about one run in five (no page
-    // error). The likely cause: its export bar sat under the verdict and the status line,
-    // whose text changes as the runs finish, so the bar could move between Playwright's hit
-    // check and the click. The bars now follow the plots (tested above); the one retry
-    // stays, reported, so that a recurrence shows in the log.
+    // The history panel's first PNG gives no download in about one run in five (no page
+    // error; open bug). Moving the export bars above the text that changes (tested above)
+    // did not stop it: it recurred in the clean-clone run of 2026-12-24. One retry,
+    // reported, so the names are still checked and the bug shows in the log.
     let dl = await Promise.all([page.waitForEvent("download", { timeout: 10000 }), b.click()]).then(([d]) => d, () => null);
     if (!dl) {
       console.log(`# ${barId} "${await b.textContent()}": no download on the first click; retried`);

@@ -201,9 +201,11 @@ async function exportNames(page, barId) {
   const names = [];
   const buttons = await page.locator(`#${barId} button:visible`).all();
   for (const b of buttons) {
-    // The history panel's first PNG gives no download in about one run in five (no page
-    // error; open bug). Moving the export bars above the text that changes (tested above)
-    // did not stop it: it recurred in the clean-clone run of 2026-12-24. One retry,
+    // The history panel's first PNG often gives no download (open bug). The page does its
+    // part: the PNG blob is made and download() called about 35 ms after the click. But
+    // Chromium starts no download when it comes right after the previous one: with 1 s
+    // between clicks a scratch loop saw no miss in 4 rounds, against 4 in 8 without the gap.
+    // A data: URL for the image and moving the export bars did not change it. One retry,
     // reported, so the names are still checked and the bug shows in the log.
     let dl = await Promise.all([page.waitForEvent("download", { timeout: 10000 }), b.click()]).then(([d]) => d, () => null);
     if (!dl) {

@@ -9,51 +9,9 @@ use wasm_bindgen::prelude::*;
 
 use super::{js_error, request, to_js, JsAircraft};
 use crate::api::{CompareRequest, EnvelopeRequest, PssRequest, SensitivityRequest, SweepRequest};
-use crate::branch::SweepOptions;
 use crate::envelope::{compare_sweeps, envelope, envelope_json, sensitivity};
-use crate::model::{Controls, ModelOptions};
-use crate::pss::PssOptions;
 use crate::report::{PssSetReport, SweepReport};
 use crate::Error;
-
-/// The options of the `cycles` method: a sweep request (its `cycles` key is
-/// implied).
-pub(super) type AnalysisArgs = crate::api::SweepRequest;
-
-impl JsAircraft {
-    /// Decode the sweep request of `cycles` (src/wasm/cycles.rs); its keys come
-    /// from the request itself (`crate::api::fields`).
-    pub(super) fn args(&self, what: &str, args: JsValue) -> Result<AnalysisArgs, JsValue> {
-        request(what, args)
-    }
-
-    /// Model options, PSS options and controls of the shared fields of `a`;
-    /// `need_de` makes `de_deg` required.
-    pub(super) fn options(
-        &self,
-        a: &AnalysisArgs,
-        need_de: bool,
-    ) -> Result<(ModelOptions, PssOptions, Controls), JsValue> {
-        let p = a
-            .pss()
-            .resolve_at(&self.inner, "", need_de)
-            .map_err(|e| js_error(&e))?;
-        Ok((p.model, p.options, p.controls))
-    }
-
-    /// The sweep options of `a` with the PSS options `po`.
-    pub(super) fn sweep_options(a: &AnalysisArgs, po: PssOptions) -> SweepOptions {
-        let (from_deg, to_deg, step_deg) = a.sweep_range_deg();
-        SweepOptions {
-            swept: a.swept.unwrap_or_default(),
-            from_deg,
-            to_deg,
-            step_deg,
-            pss: po,
-            ..Default::default()
-        }
-    }
-}
 
 #[wasm_bindgen(js_class = Aircraft)]
 impl JsAircraft {

@@ -5,7 +5,7 @@
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-use super::{js_error, to_js, JsAircraft};
+use super::{js_error, request, to_js, JsAircraft};
 use crate::plot::cycles::{cycle_series, CycleVar};
 use crate::report::SweepReport;
 
@@ -28,14 +28,11 @@ impl JsAircraft {
         args: JsValue,
         progress: Option<js_sys::Function>,
     ) -> Result<JsValue, JsValue> {
-        let a = self.args("cycles", args)?;
-        let (mo, po, u) = self.options(&a, true)?;
-        let so = Self::sweep_options(&a, po);
-        let mut co = crate::cycles::CycleOptions::default();
-        if let Some(n) = a.max_orbits {
-            co.max_orbits = n;
-        }
-        co.validate().map_err(|e| js_error(&e))?;
+        let mut req: crate::api::SweepRequest = request("cycles", args)?;
+        req.cycles = true; // the method implies it
+        let p = req.resolve(&self.inner).map_err(|e| js_error(&e))?;
+        let (mo, u, (so, co)) = (p.model, p.controls, p.options);
+        let co = co.unwrap_or_default();
         let m = &self.inner.model;
         let r = crate::branch::sweep(m, &mo, &u, &so).map_err(|e| js_error(&e))?;
         let mut report = |p: crate::cycles::aircraft::CyclesProgress| {

@@ -108,7 +108,7 @@ export class BranchPanel {
       [
         { label: "curves CSV", make: () => this.report && { suffix: "-curves.csv", text: sweepCsv(this.report), type: "text/csv" } },
         { label: "critical inputs CSV", make: () => this.report && { suffix: "-critical.csv", text: criticalCsv(this.report), type: "text/csv" } },
-        { id: "branch-export-cycles", label: "limit cycles CSV", make: () => this.report && this.cycles && { suffix: "-cycles.csv", text: cyclesCsv(this.cycles, this.report.swept_control), type: "text/csv" } },
+        { id: "branch-export-cycles", hidden: true, label: "limit cycles CSV", make: () => this.report && this.cycles && { suffix: "-cycles.csv", text: cyclesCsv(this.cycles, this.report.swept_control), type: "text/csv" } },
         { label: "JSON", make: () => this.report && { suffix: ".json", text: json({ settings: this.args, result: this.report, ...(this.cycles ? { cycles: this.cycles } : {}) }), type: "application/json" } },
       ],
     );

@@ -1,13 +1,14 @@
 // Export buttons and the CSV writers of every result the page shows.
 import { el, download, fileName } from "./dom.js";
 
-/** Fill `container` with buttons: items [{ label, title, run }]. */
+/** Fill `container` with buttons: items [{ label, title, run, id, hidden }]. */
 export function exportButtons(container, items) {
   container.replaceChildren(
     el("span", { className: "exports-label", textContent: "Export:" }),
     ...items.map((it) =>
       el("button", {
-        ...(it.id ? { id: it.id, hidden: true } : {}),
+        ...(it.id ? { id: it.id } : {}),
+        hidden: !!it.hidden,
         type: "button",
         className: "link",
         textContent: it.label,
@@ -41,6 +42,7 @@ export function plotExports(container, base, plots, data) {
   for (const d of data) {
     items.push({
       id: d.id,
+      hidden: d.hidden,
       label: d.label,
       run: () => {
         const f = d.make();

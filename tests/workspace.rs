@@ -6,11 +6,12 @@ use std::collections::BTreeSet;
 use std::fs;
 use std::path::Path;
 
+use jumpcalc::api::{EnvelopeRequest, SimulateRequest, SweepRequest};
 use jumpcalc::branch::Swept;
 use jumpcalc::envelope::{ControlPair, Range};
+use jumpcalc::model::Gravity;
 use jumpcalc::workspace::{
-    AircraftRef, GravitySetting, Panel, Workspace, MAX_INLINE_BYTES, MAX_JSON_BYTES,
-    MAX_QUERY_BYTES,
+    defaults, AircraftRef, Panel, Workspace, MAX_INLINE_BYTES, MAX_JSON_BYTES, MAX_QUERY_BYTES,
 };
 use proptest::prelude::*;
 
@@ -41,12 +42,19 @@ fn default_file_is_the_default_and_written_byte_for_byte() {
 fn good_files_load() {
     let every = Workspace::from_json(&read("good/everything.json")).unwrap();
     assert_eq!(every.aircraft, AircraftRef::Preset { name: "f16".into() });
-    assert_eq!(every.sweep.swept, Swept::Elevator);
-    assert_eq!(every.sweep.gravity, GravitySetting::None);
+    assert_eq!(every.sweep.swept, Some(Swept::Elevator));
+    assert_eq!(every.sweep.gravity, Some(Gravity::None));
+    assert_eq!(every.sweep.alpha_range_deg, Some((-20.0, 45.0)));
     assert!(every.sweep.cycles);
-    assert_eq!(every.sim.schedule, "0:da=18;5:da=24");
-    assert_eq!(every.envelope.pair, ControlPair::DaDr);
-    assert_eq!(every.envelope.c2, Range::new(-10.0, 10.0, 1.0));
+    assert_eq!(every.sim.schedule.as_deref(), Some("0:da=18;5:da=24"));
+    assert_eq!(every.envelope.pair, Some(ControlPair::DaDr));
+    assert_eq!(every.envelope.c2, Some(Range::new(-10.0, 10.0, 1.0)));
+    assert_eq!(every.envelope.de_deg, Some(-2.0));
+    // written back byte for byte
+    assert_eq!(
+        format!("{}\n", every.to_json()),
+        read("good/everything.json")
+    );
     assert_eq!(every.view.panel, Panel::Envelope);
     // The committed permalink of the same state.
     let q = read("good/everything.query");
@@ -56,8 +64,8 @@ fn good_files_load() {
     // A byte-order mark and only some fields.
     let p = Workspace::from_json(&read("good/partial.json")).unwrap();
     let mut want = Workspace::default();
-    want.sweep.de_deg = -2.8;
-    want.sweep.to_deg = 20.0;
+    want.sweep.de_deg = Some(-2.8);
+    want.sweep.to_deg = Some(20.0);
     want.view.embed = true;
     assert_eq!(p, want);
 
@@ -87,8 +95,8 @@ fn good_files_load() {
         }
     );
     assert_eq!(pk.view.panel, Panel::History);
-    assert_eq!(pk.sim.schedule, "0:da=18;5:da=24");
-    assert_eq!(pk.sim.t_end_s, 30.0);
+    assert_eq!(pk.sim.schedule.as_deref(), Some("0:da=18;5:da=24"));
+    assert_eq!(pk.sim.t_end_s, Some(30.0));
     assert_eq!(Workspace::from_query(&pk.to_query().unwrap()).unwrap(), pk);
 }
 
@@ -138,7 +146,7 @@ const BAD: &[(&str, &str, &str)] = &[
     (
         "newer_version",
         "InvalidValue",
-        "`version` = 2: this build reads version 1; the file is newer",
+        "`version` = 3: this build reads versions 1 to 2; the file is newer",
     ),
     ("unknown_section", "UnknownField", "unknown field `plots`"),
     (
@@ -220,27 +228,37 @@ const BAD: &[(&str, &str, &str)] = &[
     (
         "alpha_reversed",
         "InvalidValue",
-        "`sweep.alpha_max_deg` = -30: must be greater than alpha_min_deg (60)",
+        "`sweep.alpha_range_deg[1]` = -30: must be greater than sweep.alpha_range_deg[0] (60)",
+    ),
+    (
+        "v1_alpha_reversed",
+        "InvalidValue",
+        "`sweep.alpha_range_deg[1]` = -30: must be greater than sweep.alpha_range_deg[0] (60)",
     ),
     (
         "string_for_number",
         "InvalidValue",
-        "`sweep.de_deg`: expected a number, found the string \"4\"",
+        "`sweep.de_deg`: invalid type: string \"4\", expected f64",
     ),
     (
         "null_for_bool",
         "InvalidValue",
-        "`sweep.qr_term`: expected true or false, found null",
+        "`sweep.qr_term`: is null; leave the field out for its default",
     ),
     (
         "bad_swept",
         "InvalidValue",
-        "`sweep.swept`: `throttle` is not one of: aileron, elevator, rudder",
+        "`sweep.swept`: unknown variant `throttle`, expected one of `aileron`, `elevator`, `rudder`",
     ),
     (
         "bad_gravity",
         "InvalidValue",
-        "`sim.gravity`: `lunar` is not one of: file, varying, constant, none",
+        "`sim.gravity`: unknown variant `lunar`, expected one of `varying`, `constant`, `none`",
+    ),
+    (
+        "v1_bad_gravity",
+        "InvalidValue",
+        "`sim.gravity`: unknown variant `lunar`",
     ),
     (
         "bad_schedule",
@@ -271,12 +289,12 @@ const BAD: &[(&str, &str, &str)] = &[
     (
         "bad_pair",
         "InvalidValue",
-        "`envelope.pair`: `da-de` is not one of: da_de, da_dr, de_dr",
+        "`envelope.pair`: unknown variant `da-de`, expected one of `da_de`, `da_dr`, `de_dr`",
     ),
     (
         "bad_panel",
         "InvalidValue",
-        "`view.panel`: `3d` is not one of: aircraft, branch, history, envelope, derivatives",
+        "`view.panel`: unknown variant `3d`, expected one of `aircraft`, `branch`, `history`",
     ),
     (
         "section_not_object",
@@ -333,7 +351,7 @@ fn size_limits() {
 
     let inline = |n: usize| {
         format!(
-            r#"{{"format": "jumpcalc-workspace", "version": 1, "aircraft": {{"kind": "inline", "text": "{}"}}}}"#,
+            r#"{{"format": "jumpcalc-workspace", "version": 2, "aircraft": {{"kind": "inline", "text": "{}"}}}}"#,
             "x".repeat(n)
         )
     };
@@ -458,7 +476,7 @@ const HOSTILE: &[(&str, &str, &str)] = &[
     (
         "al=60:-30",
         "InvalidValue",
-        "`al (sweep.alpha_max_deg)` = -30",
+        "`al (sweep.alpha_range_deg[1])` = -30",
     ),
     ("al=-30:60:1", "InvalidValue", "is not MIN:MAX"),
     (
@@ -527,9 +545,9 @@ fn hostile_queries_that_are_fine() {
     // Empty pairs, case of %-escapes, a `+` for a space, 1e-300 (a finite
     // number within bounds), -0.
     let w = Workspace::from_query("&&de=1e-300&&sr=-0:30:0.5&ss=0%3ada%3d18,dr%3D2&").unwrap();
-    assert_eq!(w.sweep.de_deg, 1e-300);
-    assert_eq!(w.sweep.from_deg, 0.0);
-    assert_eq!(w.sim.schedule, "0:da=18,dr=2");
+    assert_eq!(w.sweep.de_deg, Some(1e-300));
+    assert_eq!(w.sweep.from_deg, Some(0.0));
+    assert_eq!(w.sim.schedule.as_deref(), Some("0:da=18,dr=2"));
     // 1 MB of garbage in one value is refused before it is decoded.
     let huge = format!("de={}", "%".repeat(1 << 20));
     assert_eq!(err(Workspace::from_query(&huge)).0, "LimitExceeded");
@@ -603,7 +621,7 @@ fn every_query_key_round_trips() {
             w.sweep.to_deg,
             w.sweep.step_deg
         ),
-        (-2.0, -12.0, 6.0, 0.25)
+        (Some(-2.0), Some(-12.0), Some(6.0), Some(0.25))
     );
     assert_eq!(w.view.panel, Panel::Envelope);
     assert_eq!(
@@ -634,12 +652,13 @@ fn range(max_steps: f64) -> impl Strategy<Value = (f64, f64, f64)> {
     })
 }
 
-fn gravity() -> impl Strategy<Value = GravitySetting> {
+/// A gravity override, or none (the aircraft file's).
+fn gravity() -> impl Strategy<Value = Option<Gravity>> {
     prop_oneof![
-        Just(GravitySetting::File),
-        Just(GravitySetting::Varying),
-        Just(GravitySetting::Constant),
-        Just(GravitySetting::None),
+        Just(None),
+        Just(Some(Gravity::Varying)),
+        Just(Some(Gravity::Constant)),
+        Just(Some(Gravity::None)),
     ]
 }
 
@@ -695,24 +714,25 @@ fn workspace() -> impl Strategy<Value = Workspace> {
         range(2000.0),
         any::<bool>(),
         gravity(),
-        (within(-90.0, 89.0), 0.001f64..1.0),
+        proptest::option::of((within(-90.0, 89.0), 0.001f64..1.0)),
     )
-        .prop_map(|(swept, (de, da, dr), (a, b, h), qr, g, (lo, t))| {
-            jumpcalc::workspace::SweepSettings {
-                swept,
-                de_deg: de,
-                da_deg: da,
-                dr_deg: dr,
-                from_deg: a,
-                to_deg: b,
-                step_deg: h,
-                qr_term: qr,
+        .prop_map(
+            |(swept, (de, da, dr), (a, b, h), qr, g, alpha)| SweepRequest {
+                swept: Some(swept),
+                de_deg: Some(de),
+                da_deg: Some(da),
+                dr_deg: Some(dr),
+                from_deg: Some(a),
+                to_deg: Some(b),
+                step_deg: Some(h),
+                qr_term: Some(qr),
                 gravity: g,
-                alpha_min_deg: lo,
-                alpha_max_deg: (lo + t * (90.0 - lo)).max(lo + 1e-9).min(90.0),
-                cycles: qr ^ (g == GravitySetting::Varying),
-            }
-        });
+                alpha_range_deg: alpha
+                    .map(|(lo, t)| (lo, (lo + t * (90.0 - lo)).max(lo + 1e-9).min(90.0))),
+                cycles: qr ^ (g == Some(Gravity::Varying)),
+                ..Default::default()
+            },
+        );
     let sim = (
         within(-90.0, 90.0),
         schedule(),
@@ -720,12 +740,13 @@ fn workspace() -> impl Strategy<Value = Workspace> {
         any::<bool>(),
         gravity(),
     )
-        .prop_map(|(de, s, t, qr, g)| jumpcalc::workspace::SimSettings {
-            de_deg: de,
-            schedule: s,
-            t_end_s: t,
-            qr_term: qr,
+        .prop_map(|(de, s, t, qr, g)| SimulateRequest {
+            de_deg: Some(de),
+            schedule: Some(s),
+            t_end_s: Some(t),
+            qr_term: Some(qr),
             gravity: g,
+            ..Default::default()
         });
     let env = (
         prop_oneof![
@@ -735,21 +756,28 @@ fn workspace() -> impl Strategy<Value = Workspace> {
         ],
         range(190.0),
         range(190.0),
-        within(-90.0, 90.0),
+        proptest::option::of(within(-90.0, 90.0)),
         any::<bool>(),
         any::<bool>(),
         gravity(),
     )
         .prop_map(|(pair, (a1, b1, h1), (a2, b2, h2), f, gc, qr, g)| {
-            jumpcalc::workspace::EnvelopeSettings {
-                pair,
-                c1: Range::new(a1, b1, h1),
-                c2: Range::new(a2, b2, h2),
-                fixed_deg: f,
-                grid_counts: gc,
-                qr_term: qr,
+            let mut r = EnvelopeRequest {
+                pair: Some(pair),
+                c1: Some(Range::new(a1, b1, h1)),
+                c2: Some(Range::new(a2, b2, h2)),
+                grid_counts: Some(gc),
+                qr_term: Some(qr),
                 gravity: g,
+                ..Default::default()
+            };
+            // the third control, the one the pair does not sweep
+            match pair {
+                ControlPair::DaDe => r.dr_deg = f,
+                ControlPair::DaDr => r.de_deg = f,
+                ControlPair::DeDr => r.da_deg = f,
             }
+            r
         });
     let view = (
         prop_oneof![
@@ -820,14 +848,20 @@ proptest! {
             Err(e) => prop_assert!(matches!(w.aircraft, AircraftRef::Inline { .. }), "{}", e),
         }
         // What the page hands to the solver is accepted there too.
-        prop_assert!(w.sweep.sweep_options().validate().is_ok());
-        prop_assert!(w.envelope.c1.values("c1").is_ok() && w.envelope.c2.values("c2").is_ok());
+        let ac = jumpcalc::aircraft::parse_aircraft(
+            jumpcalc::presets::preset("paper-fighter").unwrap(),
+        )
+        .unwrap();
+        let plan = w.sweep.resolve(&ac);
+        prop_assert!(plan.is_ok(), "{:?}", plan);
+        let map = w.envelope.resolve(&ac);
+        prop_assert!(map.is_ok(), "{:?}", map);
     }
 
     #[test]
     fn only_changed_settings_go_into_the_query(de in -90.0f64..90.0) {
         let mut w = Workspace::default();
-        w.sweep.de_deg = de;
+        w.sweep.de_deg = Some(de);
         let q = w.to_query().unwrap();
         if de == 4.0 {
             prop_assert_eq!(q, "");
@@ -837,9 +871,11 @@ proptest! {
     }
 }
 
-/// A file written by the page before the limit-cycles switch (byte for byte
-/// `to_json()` of that build, every section present) still loads, to the
-/// same state with the switch off.
+/// A file written by the page of format version 1 (byte for byte `to_json()`
+/// of that build, before the limit-cycles switch, every section present)
+/// still loads, to the same state as the version 2 file with the switch off:
+/// its alpha range is `alpha_range_deg`, its map's `fixed_deg` the pair's
+/// third control, its `"file"` gravity absent.
 #[test]
 fn a_file_saved_by_the_earlier_page_still_loads() {
     let w = Workspace::from_json(&read("good/saved-v1.json")).unwrap();
@@ -849,67 +885,56 @@ fn a_file_saved_by_the_earlier_page_still_loads() {
     want.compare.factor = 0.8;
     want.sweep.cycles = false;
     assert_eq!(w, want);
-    assert!(!w.sweep.cycles);
-    assert_eq!(w.sweep.alpha_max_deg, 45.0);
-    assert_eq!(w.envelope.fixed_deg, -2.0);
-    // Written again, it differs only by the new field.
-    let again = w.to_json();
-    assert_eq!(
-        again.replace(",\n    \"cycles\": false", "") + "\n",
-        read("good/saved-v1.json")
-    );
+    assert_eq!(w.sweep.alpha_range_deg, Some((-20.0, 45.0)));
+    assert_eq!(w.envelope.de_deg, Some(-2.0));
+    // Written again, it is a version 2 file.
+    assert!(w.to_json().contains("\"version\": 2"));
+    // "file" gravity and a default fixed control of version 1 are absent in 2
+    let v1 = r#"{"format": "jumpcalc-workspace", "version": 1,
+        "sweep": {"gravity": "file"}, "envelope": {"pair": "de_dr", "fixed_deg": 3}}"#;
+    let w = Workspace::from_json(v1).unwrap();
+    assert_eq!(w.sweep.gravity, None);
+    assert_eq!((w.envelope.da_deg, w.envelope.dr_deg), (Some(3.0), None));
 }
 
 /// The workspace's sections are the analysis requests of `jumpcalc::api`:
-/// what they resolve to on an aircraft is what the workspace's own helpers
-/// give, and a bad value fails with the request's message under the section.
+/// the page's defaults resolve on an aircraft to the solver's defaults, and a
+/// bad value fails with the request's message under the section.
 #[test]
 fn sections_resolve_through_the_api_requests() {
     let ac =
         jumpcalc::aircraft::parse_aircraft(jumpcalc::presets::preset("paper-fighter").unwrap())
             .unwrap();
-    let mut w = Workspace::from_json(&read("good/everything.json")).unwrap();
-    w.sweep.gravity = GravitySetting::File;
-    let plan = w.sweep.request().resolve(&ac).unwrap();
+    let w = Workspace::from_json(&read("good/everything.json")).unwrap();
+    let plan = w.sweep.resolve(&ac).unwrap();
     let (so, cycles) = plan.options;
-    let mine = w.sweep.sweep_options();
     assert_eq!(
         (so.swept, so.from_deg, so.to_deg, so.step_deg),
-        (mine.swept, mine.from_deg, mine.to_deg, mine.step_deg)
+        (Swept::Elevator, -12.0, 6.0, 0.25)
     );
     assert_eq!(so.pss.alpha_range_deg, (-20.0, 45.0));
     assert!(cycles.is_some(), "everything.json has the limit cycles on");
-    assert_eq!(plan.model, w.sweep.model_options(ac.defaults));
-    assert_eq!(plan.controls, w.sweep.controls());
-    w.sweep.cycles = false;
-    assert!(w.sweep.request().resolve(&ac).unwrap().options.1.is_none());
+    assert_eq!(plan.model.gravity, Gravity::None);
+    assert!(plan.model.qr_term);
 
-    let e = w.envelope.request().resolve(&ac).unwrap();
-    assert_eq!(e.controls, w.envelope.controls());
+    let e = w.envelope.resolve(&ac).unwrap();
+    assert_eq!(e.options.pair, ControlPair::DaDr);
     assert_eq!(
-        (
-            e.options.pair,
-            e.options.c1,
-            e.options.c2,
-            e.options.grid_counts
-        ),
-        (
-            w.envelope.pair,
-            w.envelope.c1,
-            w.envelope.c2,
-            w.envelope.grid_counts
-        )
+        e.controls,
+        jumpcalc::model::Controls::from_deg(-2.0, 0.0, 0.0)
     );
-    assert_eq!(e.model, w.envelope.model_options(ac.defaults));
+    assert_eq!(e.model.gravity, Gravity::Varying);
+    assert!(w.sim.resolve(&ac).is_ok());
 
-    let s = w.sim.request();
-    assert_eq!(s.schedule.as_deref(), Some("0:da=18;5:da=24"));
-    assert!(s.validate().is_ok());
+    // The defaults are the page's first analyses.
+    assert_eq!(defaults::sweep().de_deg, Some(4.0));
+    assert_eq!(defaults::sim().schedule.as_deref(), Some("1:da=25"));
+    assert_eq!(defaults::envelope().c2, Some(Range::new(-12.0, 6.0, 1.0)));
 
     // One message for one check, whoever asks.
     let mut bad = Workspace::default();
-    bad.sweep.de_deg = 100.0;
-    let api_msg = jumpcalc::api::SweepRequest {
+    bad.sweep.de_deg = Some(100.0);
+    let api_msg = SweepRequest {
         de_deg: Some(100.0),
         ..Default::default()
     }

@@ -80,9 +80,9 @@ class App {
     this.current = { source, summary: checked.summary, label };
     // A newly chosen aircraft brings its own alpha search range (the file's
     // alpha_range_deg, or its table limits with extrapolation "error"), as on
-    // the command line; a workspace or link (run: false) sets its own after this.
+    // the command line; a workspace or link that has its own sets it after this.
     const range = checked.summary.alphaRangeDeg;
-    if (opts.run !== false && Array.isArray(range)) this.branch.setAlphaRange(range);
+    if (Array.isArray(range)) this.branch.setAlphaRange(range);
     // The sweep is posted first. The first time, the aircraft panel waits for
     // the diagram to be painted (on two cores its plots would compete with the
     // sweep, and drawn at once they would hold that frame back), but not for

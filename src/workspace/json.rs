@@ -4,15 +4,16 @@
 
 use std::fmt;
 
+use serde::de::DeserializeOwned;
 use serde::de::{self, Deserializer, MapAccess, SeqAccess, Visitor};
 use serde::ser::{SerializeStruct, Serializer};
 use serde::Serialize;
 use serde_json::{Map, Value};
 
-use super::settings::Named;
+use super::settings::{Fields, ENVELOPE, SIM, SWEEP};
 use super::{
-    shorten, AircraftRef, CompareSettings, EnvelopeSettings, SimSettings, SweepSettings,
-    ViewSettings, Workspace, DEFAULT_FILE_NAME, FORMAT, MAX_JSON_BYTES, VERSION,
+    shorten, AircraftRef, CompareSettings, ViewSettings, Workspace, DEFAULT_FILE_NAME, FORMAT,
+    MAX_JSON_BYTES, VERSION,
 };
 use crate::aircraft::{from_str_seed, ExactNumbers};
 use crate::envelope::Range;
@@ -118,13 +119,13 @@ fn join(path: &str, name: &str) -> String {
 }
 
 /// An object whose keys have been checked against a list.
-struct Obj<'a> {
-    path: &'a str,
-    map: &'a Map<String, Value>,
+pub(super) struct Obj<'a> {
+    pub path: &'a str,
+    pub map: &'a Map<String, Value>,
 }
 
 impl<'a> Obj<'a> {
-    fn new(v: &'a Value, path: &'a str, allowed: &[&str]) -> Result<Obj<'a>> {
+    pub fn new(v: &'a Value, path: &'a str, allowed: &[&str]) -> Result<Obj<'a>> {
         let Value::Object(map) = v else {
             return Err(Error::invalid(
                 if path.is_empty() { "(top level)" } else { path },
@@ -141,7 +142,7 @@ impl<'a> Obj<'a> {
         Ok(Obj { path, map })
     }
 
-    fn get(&self, k: &str) -> Option<&'a Value> {
+    pub fn get(&self, k: &str) -> Option<&'a Value> {
         self.map.get(k)
     }
 
@@ -153,21 +154,14 @@ impl<'a> Obj<'a> {
         )
     }
 
-    fn num(&self, k: &str, default: f64) -> Result<f64> {
+    pub fn num(&self, k: &str, default: f64) -> Result<f64> {
         match self.get(k) {
             None => Ok(default),
             Some(v) => v.as_f64().ok_or_else(|| self.wrong(k, "a number", v)),
         }
     }
 
-    fn boolean(&self, k: &str, default: bool) -> Result<bool> {
-        match self.get(k) {
-            None => Ok(default),
-            Some(v) => v.as_bool().ok_or_else(|| self.wrong(k, "true or false", v)),
-        }
-    }
-
-    fn string(&self, k: &str) -> Result<Option<&'a str>> {
+    pub fn string(&self, k: &str) -> Result<Option<&'a str>> {
         match self.get(k) {
             None => Ok(None),
             Some(v) => v
@@ -181,23 +175,6 @@ impl<'a> Obj<'a> {
         self.string(k)?.ok_or_else(|| Error::MissingField {
             field: join(self.path, k),
         })
-    }
-
-    fn named<T: Named>(&self, k: &str, default: T) -> Result<T> {
-        match self.string(k)? {
-            None => Ok(default),
-            Some(s) => T::from_name(s).ok_or_else(|| {
-                Error::invalid(
-                    join(self.path, k),
-                    None,
-                    format!("`{}` is not one of: {}", shorten(s), T::names()),
-                )
-            }),
-        }
-    }
-
-    fn section(&self, k: &str) -> Option<&'a Value> {
-        self.get(k)
     }
 }
 
@@ -267,19 +244,10 @@ fn aircraft_from(v: &Value) -> Result<AircraftRef> {
     }
 }
 
-fn range_from(v: Option<&Value>, path: &str, d: Range) -> Result<Range> {
-    let Some(v) = v else { return Ok(d) };
-    let o = Obj::new(v, path, keys::<Range>())?;
-    Ok(Range::new(
-        o.num("from_deg", d.from_deg)?,
-        o.num("to_deg", d.to_deg)?,
-        o.num("step_deg", d.step_deg)?,
-    ))
-}
-
-/// `format` and `version` (required when `header` is set). Checked before
-/// anything else: a newer file's new fields deserve "newer", not "unknown".
-fn check_header(v: &Value, header: bool) -> Result<()> {
+/// `format` and `version` (required when `header` is set); the version (1 or
+/// 2; absent: 2). Checked before anything else: a newer file's new fields
+/// deserve "newer", not "unknown".
+fn check_header(v: &Value, header: bool) -> Result<u64> {
     let Value::Object(map) = v else {
         return Err(Error::invalid(
             "(top level)",
@@ -305,135 +273,131 @@ fn check_header(v: &Value, header: bool) -> Result<()> {
         }
     }
     match header_of("version") {
-        None if header => {
-            return Err(Error::MissingField {
-                field: "version".into(),
-            })
-        }
-        None => {}
-        Some(x) if x.as_u64() == Some(VERSION) => {}
-        Some(x) => {
-            let newer = x.as_u64().is_some_and(|n| n > VERSION);
-            return Err(Error::invalid(
+        None if header => Err(Error::MissingField {
+            field: "version".into(),
+        }),
+        None => Ok(VERSION),
+        Some(x) => match x.as_u64() {
+            Some(n @ 1..=VERSION) => Ok(n),
+            n => Err(Error::invalid(
                 "version",
                 x.as_f64(),
-                if newer {
-                    format!("this build reads version {VERSION}; the file is newer")
+                if n.is_some_and(|n| n > VERSION) {
+                    format!("this build reads versions 1 to {VERSION}; the file is newer")
                 } else {
-                    format!("expected the integer {VERSION}, found {}", describe(x))
+                    format!("expected the integer 1 or {VERSION}, found {}", describe(x))
                 },
+            )),
+        },
+    }
+}
+
+/// A section: the file's fields over the default's (an object member of
+/// both, such as a map's range, member by member), then decoded by serde.
+/// Unknown fields are `UnknownField`, `null` where the section has no
+/// absent value and values serde refuses are `InvalidValue`s naming the
+/// field.
+fn section<T: Serialize + DeserializeOwned + Clone>(
+    v: Option<&Value>,
+    path: &str,
+    fields: &Fields,
+    default: &T,
+) -> Result<T> {
+    let Some(v) = v else {
+        return Ok(default.clone());
+    };
+    let o = Obj::new(v, path, fields.fields)?;
+    let mut merged = match serde_json::to_value(default) {
+        Ok(Value::Object(m)) => m,
+        _ => Map::new(), // not reached: sections serialize as objects
+    };
+    for (k, x) in o.map {
+        if x.is_null() && !fields.optional.contains(&k.as_str()) {
+            return Err(Error::invalid(
+                join(path, k),
+                None,
+                "is null; leave the field out for its default",
             ));
         }
+        match (merged.get_mut(k), x) {
+            (Some(Value::Object(base)), Value::Object(m)) => {
+                base.extend(m.iter().map(|(a, b)| (a.clone(), b.clone())));
+            }
+            _ => {
+                merged.insert(k.clone(), x.clone());
+            }
+        }
     }
-    Ok(())
+    match serde_json::from_value::<T>(Value::Object(merged.clone())) {
+        Ok(t) => Ok(t),
+        Err(e) => {
+            // which field: every field has a default, so each decodes alone
+            let bad = o.map.keys().find(|k| {
+                let one = Map::from_iter(
+                    merged
+                        .get_key_value(*k)
+                        .map(|(a, b)| (a.clone(), b.clone())),
+                );
+                serde_json::from_value::<T>(Value::Object(one)).is_err()
+            });
+            let field = bad.map_or_else(|| path.to_string(), |k| join(path, k));
+            Err(Error::invalid(field, None, e.to_string()))
+        }
+    }
+}
+
+/// The section fields of a struct that is all the page keeps (compare, view).
+fn all_of<'de, T: serde::Deserialize<'de>>() -> Fields {
+    Fields {
+        fields: keys::<T>(),
+        optional: &[],
+    }
 }
 
 /// The workspace of a JSON tree; `format` and `version` are required when
 /// `header` is set (files) and checked when present otherwise (page objects).
 pub(super) fn from_tree(v: &Value, header: bool) -> Result<Workspace> {
-    check_header(v, header)?;
+    let upgraded;
+    let v = if check_header(v, header)? == 1 {
+        upgraded = super::v1::upgrade(v)?;
+        &upgraded
+    } else {
+        v
+    };
     let top = Obj::new(v, "", TOP_KEYS)?;
     let d = Workspace::default();
-    let aircraft = match top.section("aircraft") {
+    let aircraft = match top.get("aircraft") {
         None => d.aircraft,
         Some(a) => aircraft_from(a)?,
     };
-    let sweep = match top.section("sweep") {
-        None => d.sweep,
-        Some(s) => {
-            let o = Obj::new(s, "sweep", keys::<SweepSettings>())?;
-            let d = d.sweep;
-            SweepSettings {
-                swept: o.named("swept", d.swept)?,
-                de_deg: o.num("de_deg", d.de_deg)?,
-                da_deg: o.num("da_deg", d.da_deg)?,
-                dr_deg: o.num("dr_deg", d.dr_deg)?,
-                from_deg: o.num("from_deg", d.from_deg)?,
-                to_deg: o.num("to_deg", d.to_deg)?,
-                step_deg: o.num("step_deg", d.step_deg)?,
-                qr_term: o.boolean("qr_term", d.qr_term)?,
-                gravity: o.named("gravity", d.gravity)?,
-                alpha_min_deg: o.num("alpha_min_deg", d.alpha_min_deg)?,
-                alpha_max_deg: o.num("alpha_max_deg", d.alpha_max_deg)?,
-                cycles: o.boolean("cycles", d.cycles)?,
+    if let Some(Value::Object(m)) = top.get("envelope") {
+        for k in ["c1", "c2"] {
+            if let Some(r) = m.get(k) {
+                Obj::new(r, &format!("envelope.{k}"), keys::<Range>())?;
             }
         }
-    };
-    let sim = match top.section("sim") {
-        None => d.sim,
-        Some(s) => {
-            let o = Obj::new(s, "sim", keys::<SimSettings>())?;
-            let d = d.sim;
-            SimSettings {
-                de_deg: o.num("de_deg", d.de_deg)?,
-                schedule: match o.string("schedule")? {
-                    Some(t) => t.to_string(),
-                    None => d.schedule,
-                },
-                t_end_s: o.num("t_end_s", d.t_end_s)?,
-                qr_term: o.boolean("qr_term", d.qr_term)?,
-                gravity: o.named("gravity", d.gravity)?,
-            }
-        }
-    };
-    let envelope = match top.section("envelope") {
-        None => d.envelope,
-        Some(s) => {
-            let o = Obj::new(s, "envelope", keys::<EnvelopeSettings>())?;
-            let d = d.envelope;
-            EnvelopeSettings {
-                pair: o.named("pair", d.pair)?,
-                c1: range_from(o.get("c1"), "envelope.c1", d.c1)?,
-                c2: range_from(o.get("c2"), "envelope.c2", d.c2)?,
-                fixed_deg: o.num("fixed_deg", d.fixed_deg)?,
-                grid_counts: o.boolean("grid_counts", d.grid_counts)?,
-                qr_term: o.boolean("qr_term", d.qr_term)?,
-                gravity: o.named("gravity", d.gravity)?,
-            }
-        }
-    };
-    let compare = match top.section("compare") {
-        None => d.compare.clone(),
-        Some(s) => {
-            let o = Obj::new(s, "compare", keys::<CompareSettings>())?;
-            let d = d.compare.clone();
-            CompareSettings {
-                kind: o.named("kind", d.kind)?,
-                parameter: o
-                    .string("parameter")?
-                    .map(str::to_string)
-                    .unwrap_or(d.parameter),
-                factor: o.num("factor", d.factor)?,
-                preset: o.string("preset")?.map(str::to_string).unwrap_or(d.preset),
-            }
-        }
-    };
-    let view = match top.section("view") {
-        None => d.view,
-        Some(s) => {
-            let o = Obj::new(s, "view", keys::<ViewSettings>())?;
-            ViewSettings {
-                panel: o.named("panel", d.view.panel)?,
-                embed: o.boolean("embed", d.view.embed)?,
-            }
-        }
-    };
+    }
     let w = Workspace {
         aircraft,
-        sweep,
-        sim,
-        envelope,
-        compare,
-        view,
+        sweep: section(top.get("sweep"), "sweep", &SWEEP, &d.sweep)?,
+        sim: section(top.get("sim"), "sim", &SIM, &d.sim)?,
+        envelope: section(top.get("envelope"), "envelope", &ENVELOPE, &d.envelope)?,
+        compare: section(
+            top.get("compare"),
+            "compare",
+            &all_of::<CompareSettings>(),
+            &d.compare,
+        )?,
+        view: section(top.get("view"), "view", &all_of::<ViewSettings>(), &d.view)?,
     };
     w.validate()?;
     Ok(w)
 }
 
 impl Workspace {
-    /// Load a workspace file (`{"format": "jumpcalc-workspace", "version": 1, ...}`;
-    /// missing sections and fields take their defaults). A leading byte-order
-    /// mark is ignored.
+    /// Load a workspace file (`{"format": "jumpcalc-workspace", "version": 2, ...}`,
+    /// or a version 1 file of earlier builds; missing sections and fields
+    /// take their defaults). A leading byte-order mark is ignored.
     pub fn from_json(text: &str) -> Result<Workspace> {
         if text.len() > MAX_JSON_BYTES {
             return Err(Error::LimitExceeded {
@@ -464,7 +428,7 @@ impl Workspace {
         from_tree(&value, false)
     }
 
-    /// The workspace file text (pretty JSON, every field written).
+    /// The workspace file text (pretty JSON, every field given; absent ones left out).
     pub fn to_json(&self) -> String {
         // Cannot fail: only strings, numbers and booleans, string keys.
         serde_json::to_string_pretty(self).unwrap_or_default()

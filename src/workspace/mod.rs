@@ -14,28 +14,28 @@
 //! JavaScript); Rust only checks its alphabet and length and never inflates it.
 //!
 //! Files: `aircraft` (where the aircraft comes from), `settings` (the
-//! sections of the page's state), `json` (the strict file reader and the
-//! writer), `query` (the permalink).
+//! sections of the page's state: the analysis requests with the page's
+//! defaults and limits), `json` (the strict file reader and the writer),
+//! `v1` (files of the first format version), `query` (the permalink).
 
 mod aircraft;
 mod json;
 mod percent;
 mod query;
 mod settings;
+mod v1;
 
 pub use aircraft::AircraftRef;
 pub use query::query_keys;
-pub use settings::{
-    CompareKind, CompareSettings, EnvelopeSettings, GravitySetting, Panel, SimSettings,
-    SweepSettings, ViewSettings,
-};
+pub use settings::{defaults, parsed_schedule, CompareKind, CompareSettings, Panel, ViewSettings};
 
+use crate::api::{EnvelopeRequest, SimulateRequest, SweepRequest};
 use crate::Result;
 
 /// Value of the `format` field of a workspace file.
 pub const FORMAT: &str = "jumpcalc-workspace";
-/// The workspace format version this build reads and writes.
-pub const VERSION: u64 = 1;
+/// The workspace format version this build writes (it reads 1 and 2).
+pub const VERSION: u64 = 2;
 /// Largest workspace JSON text, bytes (an inline aircraft of 5 MiB, escaped).
 pub const MAX_JSON_BYTES: usize = 16 * 1024 * 1024;
 /// Largest inline aircraft text, bytes (the page's file limit).
@@ -61,15 +61,33 @@ pub const DEFAULT_FILE_NAME: &str = "aircraft.json";
 /// The page's default schedule: aileron 25 deg from t = 1 s.
 pub const DEFAULT_SCHEDULE: &str = "1:da=25";
 
-/// The whole state of the page.
-#[derive(Debug, Clone, PartialEq, Default)]
+/// The whole state of the page. Each analysis section is the analysis
+/// request itself (`crate::api`: what the page runs, what the command line
+/// and the binding take), restricted to the fields of the page's forms.
+#[derive(Debug, Clone, PartialEq)]
 pub struct Workspace {
     pub aircraft: AircraftRef,
-    pub sweep: SweepSettings,
-    pub sim: SimSettings,
-    pub envelope: EnvelopeSettings,
+    /// The branch diagram (and its "limit cycles" switch).
+    pub sweep: SweepRequest,
+    /// The time history.
+    pub sim: SimulateRequest,
+    /// The critical-control map.
+    pub envelope: EnvelopeRequest,
     pub compare: CompareSettings,
     pub view: ViewSettings,
+}
+
+impl Default for Workspace {
+    fn default() -> Self {
+        Workspace {
+            aircraft: AircraftRef::default(),
+            sweep: defaults::sweep(),
+            sim: defaults::sim(),
+            envelope: defaults::envelope(),
+            compare: CompareSettings::default(),
+            view: ViewSettings::default(),
+        }
+    }
 }
 
 impl Workspace {
@@ -77,9 +95,12 @@ impl Workspace {
     /// hand-built workspace can be checked too). Errors name the JSON path.
     pub fn validate(&self) -> Result<()> {
         self.aircraft.validate()?;
-        self.sweep.validate()?;
-        self.sim.validate()?;
-        self.envelope.validate()?;
+        settings::SWEEP.check("sweep", &self.sweep, &defaults::sweep())?;
+        settings::validate_sweep(&self.sweep)?;
+        settings::SIM.check("sim", &self.sim, &defaults::sim())?;
+        settings::validate_sim(&self.sim)?;
+        settings::ENVELOPE.check("envelope", &self.envelope, &defaults::envelope())?;
+        settings::validate_envelope(&self.envelope)?;
         self.compare.validate()
     }
 }

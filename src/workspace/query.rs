@@ -20,7 +20,8 @@ use crate::branch::Swept;
 use crate::envelope::ControlPair;
 use crate::{Error, Result};
 
-use super::settings::{CompareKind, GravitySetting, Panel};
+use super::settings::{fixed_field, CompareKind, Panel};
+use crate::model::Gravity;
 
 /// How a query value is read and written.
 #[derive(Clone, Copy)]
@@ -29,6 +30,13 @@ pub(super) enum Kind {
     Num,
     /// One number per path, separated by `:` (the form, for messages).
     Nums(&'static str),
+    /// Numbers separated by `:`, as one JSON array at the one path (the form).
+    Array(&'static str),
+    /// A gravity override by name, or `file`: absent (the aircraft file's).
+    Gravity,
+    /// A number at the path of the map's third control (the paths are the
+    /// three controls'; which one follows `envelope.pair`).
+    Third,
     /// `0` or `1` (`false`, `true` accepted).
     Bool,
     /// Text as it is.
@@ -66,7 +74,9 @@ fn name_of<T: Named>(s: &str) -> std::result::Result<(), String> {
 }
 
 const RANGE: Kind = Kind::Nums("FROM:TO:STEP");
-const GRAVITY: Kind = Kind::Name(name_of::<GravitySetting>);
+const GRAVITY: Kind = Kind::Gravity;
+/// The paths of the map's three controls (`Kind::Third`).
+const CONTROLS: &[&str] = &["envelope.de_deg", "envelope.da_deg", "envelope.dr_deg"];
 
 /// Every query key, in the order `to_query` writes them (docs/workspace.md).
 pub(super) const KEYS: &[Key] = &[
@@ -87,11 +97,7 @@ pub(super) const KEYS: &[Key] = &[
     ),
     key("qr", &["sweep.qr_term"], Kind::Bool),
     key("g", &["sweep.gravity"], GRAVITY),
-    key(
-        "al",
-        &["sweep.alpha_min_deg", "sweep.alpha_max_deg"],
-        Kind::Nums("MIN:MAX"),
-    ),
+    key("al", &["sweep.alpha_range_deg"], Kind::Array("MIN:MAX")),
     key("cy", &["sweep.cycles"], Kind::Bool),
     key("sde", &["sim.de_deg"], Kind::Num),
     key("ss", &["sim.schedule"], Kind::Text),
@@ -117,7 +123,7 @@ pub(super) const KEYS: &[Key] = &[
         ],
         RANGE,
     ),
-    key("ef", &["envelope.fixed_deg"], Kind::Num),
+    key("ef", CONTROLS, Kind::Third),
     key("egc", &["envelope.grid_counts"], Kind::Bool),
     key("eqr", &["envelope.qr_term"], Kind::Bool),
     key("eg", &["envelope.gravity"], GRAVITY),
@@ -137,7 +143,11 @@ pub fn query_keys() -> impl Iterator<Item = &'static str> {
 /// The query key of a JSON path (for messages): the key whose path is the
 /// field, lies under it (`envelope.c2` for e2) or above it.
 pub(super) fn query_key_of(field: &str) -> Option<&'static str> {
-    let under = |a: &str, b: &str| a.strip_prefix(b).is_some_and(|r| r.starts_with('.'));
+    // `a` lies under `b`: a member (`.`) or an element (`[`) of it
+    let under = |a: &str, b: &str| {
+        a.strip_prefix(b)
+            .is_some_and(|r| r.starts_with('.') || r.starts_with('['))
+    };
     KEYS.iter()
         .find(|k| {
             k.paths
@@ -204,11 +214,32 @@ impl QVal<'_> {
             })
     }
 
-    /// The value(s) of the key, one per path.
+    /// The value(s) of the key, one per path (`Kind::Third`: one, for the
+    /// path [`third_path`] picks).
     fn values(&self) -> Result<Vec<Value>> {
         let paths = self.key.paths;
         Ok(match self.key.kind {
-            Kind::Num => vec![self.num_of(self.text, paths[0])?],
+            Kind::Num | Kind::Third => vec![self.num_of(self.text, paths[0])?],
+            Kind::Array(form) => {
+                let parts: Vec<&str> = self.text.splitn(3, ':').collect();
+                if parts.len() != 2 {
+                    return Err(self.bad(format!("`{}` is not {form}", shorten(self.text))));
+                }
+                let mut out = Vec::with_capacity(2);
+                for p in parts {
+                    out.push(self.num_of(p, paths[0])?);
+                }
+                vec![Value::Array(out)]
+            }
+            Kind::Gravity => match self.text {
+                "file" => vec![Value::Null],
+                t => {
+                    name_of::<Gravity>(t).map_err(|names| {
+                        self.bad(format!("`{}` is not one of: file, {names}", shorten(t)))
+                    })?;
+                    vec![Value::from(t)]
+                }
+            },
             Kind::Nums(form) => {
                 let parts: Vec<&str> = self.text.splitn(paths.len() + 1, ':').collect();
                 if parts.len() != paths.len() {
@@ -328,6 +359,11 @@ impl Workspace {
         for (key, text) in KEYS.iter().zip(&vals) {
             let Some(text) = text else { continue };
             let values = QVal { key, text }.values()?;
+            if let Kind::Third = key.kind {
+                let path = third_path(&Value::Object(root.clone()));
+                values.into_iter().for_each(|v| insert(&mut root, path, v));
+                continue;
+            }
             for (path, v) in key.paths.iter().zip(values) {
                 insert(&mut root, path, v);
             }
@@ -359,16 +395,21 @@ impl Workspace {
         }
         let (w, d) = (tree(self)?, tree(&Workspace::default())?);
         let mut kv: Vec<String> = Vec::new();
+        let third = [third_path(&w)];
         for k in KEYS {
+            let paths = match k.kind {
+                Kind::Third => &third[..],
+                _ => k.paths,
+            };
             let at = |t: &Value| -> Vec<Value> {
-                k.paths
+                paths
                     .iter()
                     .filter_map(|p| t.pointer(&pointer(p)).cloned())
                     .collect()
             };
             let (mine, default) = (at(&w), at(&d));
-            if mine.len() != k.paths.len() {
-                continue; // not in this workspace (the other kind of aircraft)
+            if mine.len() != paths.len() {
+                continue; // not in this workspace (the other kind of aircraft, an absent field)
             }
             let text = write(&mine);
             let changed = if default.len() == mine.len() {
@@ -389,12 +430,30 @@ fn tree(w: &Workspace) -> Result<Value> {
     serde_json::to_value(w).map_err(|e| Error::option("workspace", e.to_string()))
 }
 
-/// The query text of the value(s) at a key's paths.
+/// The path of the map's third control in a workspace's JSON form (or the
+/// tree a query makes): the one its pair does not sweep.
+fn third_path(tree: &Value) -> &'static str {
+    let pair = tree
+        .pointer("/envelope/pair")
+        .and_then(Value::as_str)
+        .and_then(ControlPair::from_name)
+        .unwrap_or_default();
+    match fixed_field(pair) {
+        "de_deg" => CONTROLS[0],
+        "da_deg" => CONTROLS[1],
+        _ => CONTROLS[2],
+    }
+}
+
+/// The query text of the value(s) at a key's paths (an array: its numbers).
 fn write(vals: &[Value]) -> String {
-    let one = |v: &Value| match v {
-        Value::Bool(b) => fmt_bool(*b).to_string(),
-        Value::String(s) => s.clone(),
-        v => v.as_f64().map(fmt_num).unwrap_or_default(),
-    };
+    fn one(v: &Value) -> String {
+        match v {
+            Value::Bool(b) => fmt_bool(*b).to_string(),
+            Value::String(s) => s.clone(),
+            Value::Array(a) => a.iter().map(one).collect::<Vec<_>>().join(":"),
+            v => v.as_f64().map(fmt_num).unwrap_or_default(),
+        }
+    }
     vals.iter().map(one).collect::<Vec<_>>().join(":")
 }

@@ -158,6 +158,26 @@ test("permalink with the limit-cycles switch on: the box is ticked and the diagr
   await page.close();
 });
 
+test("a link without an alpha range searches the aircraft's own; one with it, that range; the map's third control follows its pair", async () => {
+  // workspace format 2: the sections are the requests, and an absent alpha range is the aircraft's own
+  const { page, problems } = await open("#ac=f16&de=-2&sde=-2");
+  await waitState(page, "branch-status", "ok");
+  const boxes = () => page.evaluate(() => [document.getElementById("sw-amin").value, document.getElementById("sw-amax").value].map(Number));
+  const own = await boxes();
+  assert.ok(own[0] < -11 && own[0] > -11.1 && own[1] > 43.9 && own[1] < 44, `F-16 range ${own}`);
+  assert.doesNotMatch(await page.evaluate(() => location.hash), /(^#|&)al=/, "the own range stays out of the link");
+  const set = await open("#ac=f16&de=-2&sde=-2&al=-5:40&ep=da_dr&ef=-3&v=envelope");
+  await waitState(set.page, "map-status", "ok");
+  assert.deepEqual(await set.page.evaluate(() => [document.getElementById("sw-amin").value, document.getElementById("sw-amax").value]), ["-5", "40"]);
+  assert.equal(await set.page.inputValue("#map-fixed"), "-3");
+  // the page writes the same state back
+  await set.page.waitForFunction(() => /al=-5:40/.test(location.hash) && /ef=-3/.test(location.hash) && /ep=da_dr/.test(location.hash), null, { timeout: 60000 });
+  assertClean(problems);
+  assertClean(set.problems);
+  await page.close();
+  await set.page.close();
+});
+
 test("a map permalink computes the map; bad links and bad workspace files change nothing", async () => {
   // a hand-made link may use the query instead of the fragment
   const { page, problems } = await open("?ep=da_de&e1=0:30:3&e2=-12:6:3&v=envelope");

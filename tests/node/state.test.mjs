@@ -22,7 +22,12 @@ test("workspace: a saved file and a permalink round-trip through the binding", a
   assert.equal(jc.workspaceToQuery(d), "", "defaults make an empty query");
   assert.deepEqual(d.aircraft, { kind: "preset", name: "paper-fighter" });
   assert.equal(d.sweep.de_deg, 4);
-  assert.equal(d.sweep.cycles, false, "the limit-cycles switch is off by default");
+  assert.notEqual(d.sweep.cycles, true, "the limit-cycles switch is off by default");
+  // the sections are the analysis requests: absent gravity and alpha range (the file's, the aircraft's own)
+  assert.equal(d.sweep.gravity, undefined);
+  assert.equal(d.sweep.alpha_range_deg, undefined);
+  assert.deepEqual(every.sweep.alpha_range_deg, [-20, 45]);
+  assert.equal(every.envelope.de_deg, -2, "the third control of da_dr");
   assert.equal(every.sweep.cycles, true);
   assert.match(q, /(^|&)cy=1(&|$)/);
   // a partial object from the page takes the defaults
@@ -33,10 +38,18 @@ test("workspace: a saved file and a permalink round-trip through the binding", a
   // the limit-cycles switch: its own short key, and a file saved before it existed loads with it off
   assert.equal(jc.workspaceToQuery({ sweep: { cycles: true } }), "cy=1");
   assert.equal(jc.workspaceFromQuery("cy=1").sweep.cycles, true);
-  assert.equal(jc.workspaceFromQuery("cy=0").sweep.cycles, false);
+  assert.notEqual(jc.workspaceFromQuery("cy=0").sweep.cycles, true);
+  // a version 1 file (alpha_min_deg / alpha_max_deg, fixed_deg, "file" gravity) loads as version 2
   const old = jc.workspaceFromJson(await repoText("tests/fixtures/workspace/good/saved-v1.json"));
-  assert.equal(old.sweep.cycles, false);
-  assert.equal(old.sweep.alpha_max_deg, 45);
+  assert.notEqual(old.sweep.cycles, true);
+  assert.deepEqual(old.sweep.alpha_range_deg, [-20, 45]);
+  assert.equal(old.envelope.de_deg, -2);
+  // the branch form's request runs as it is stored
+  const ac = jc.Aircraft.preset("paper-fighter");
+  const s = jc.workspaceFromJson(jc.workspaceToJson({ sweep: { de_deg: -2.8, alpha_range_deg: [-10, 40] } })).sweep;
+  const { cycles: _, ...req } = s;
+  assert.ok(ac.sweep(req).curves.length > 0);
+  ac.free();
 });
 
 test("workspace: hostile input is refused with the field named", async () => {

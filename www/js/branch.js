@@ -149,9 +149,12 @@ export class BranchPanel {
     $("sw-da-box").hidden = $("sw-swept").value === "aileron";
   }
 
-  /** The settings of the form (workspace "sweep" section). */
+  /**
+   * The form as the sweep request (`api::SweepRequest`, the workspace's
+   * "sweep" section): gravity left out for the aircraft file's.
+   */
   settings() {
-    return {
+    const s = {
       swept: $("sw-swept").value,
       de_deg: num("sw-de"),
       da_deg: num("sw-da", 0),
@@ -160,12 +163,16 @@ export class BranchPanel {
       to_deg: num("sw-to"),
       step_deg: num("sw-step"),
       qr_term: $("sw-qr").checked,
-      gravity: $("sw-gravity").value,
-      alpha_min_deg: num("sw-amin"),
-      alpha_max_deg: num("sw-amax"),
+      alpha_range_deg: [num("sw-amin"), num("sw-amax")],
     };
+    if ($("sw-gravity").value !== "file") s.gravity = $("sw-gravity").value;
+    return s;
   }
 
+  /**
+   * Set the form from a sweep request (a workspace's section, a paper case):
+   * absent fields keep their inputs, except gravity (absent: the file's).
+   */
   applySettings(s) {
     const set = (id, v) => {
       if (v !== undefined && v !== null) $(id).value = String(v);
@@ -179,8 +186,10 @@ export class BranchPanel {
     set("sw-to", s.to_deg);
     set("sw-step", s.step_deg);
     set("sw-gravity", s.gravity ?? "file");
-    set("sw-amin", s.alpha_min_deg);
-    set("sw-amax", s.alpha_max_deg);
+    if (Array.isArray(s.alpha_range_deg)) {
+      set("sw-amin", s.alpha_range_deg[0]);
+      set("sw-amax", s.alpha_range_deg[1]);
+    }
     if (typeof s.qr_term === "boolean") $("sw-qr").checked = s.qr_term;
     this.fixedInputs();
   }
@@ -194,24 +203,19 @@ export class BranchPanel {
   setAlphaRange([lo, hi]) {
     $("sw-amin").value = String(Math.ceil(lo * 1e6 - 1e-6) / 1e6);
     $("sw-amax").value = String(Math.floor(hi * 1e6 + 1e-6) / 1e6);
+    this.ownAlpha = [$("sw-amin").value, $("sw-amax").value];
   }
 
-  /** The binding's sweep arguments of the current settings. */
+  /** The alpha range is the aircraft's own (as setAlphaRange showed it). */
+  ownAlphaRange() {
+    return !!this.ownAlpha && $("sw-amin").value === this.ownAlpha[0] && $("sw-amax").value === this.ownAlpha[1];
+  }
+
+  /** The binding's sweep arguments of the current settings (the swept control's fixed value 0). */
   sweepArgs() {
     const s = this.settings();
-    const args = {
-      de_deg: s.de_deg,
-      da_deg: s.swept === "aileron" ? 0 : s.da_deg,
-      dr_deg: s.dr_deg,
-      swept: s.swept,
-      from_deg: s.from_deg,
-      to_deg: s.to_deg,
-      step_deg: s.step_deg,
-      qr_term: s.qr_term,
-      alpha_range_deg: [s.alpha_min_deg, s.alpha_max_deg],
-    };
-    if (s.gravity && s.gravity !== "file") args.gravity = s.gravity;
-    return args;
+    if (s.swept === "aileron") s.da_deg = 0;
+    return s;
   }
 
   /**

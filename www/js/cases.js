@@ -70,9 +70,7 @@ export class CasesPanel {
       to_deg: c.sweep.da_to_deg,
       step_deg: c.sweep.da_step_deg,
       qr_term: c.sweep.qr_term,
-      gravity: "file",
-      alpha_min_deg: c.sweep.alpha_range_deg[0],
-      alpha_max_deg: c.sweep.alpha_range_deg[1],
+      alpha_range_deg: c.sweep.alpha_range_deg,
     });
     this.active = id;
     for (const other of this.cases) {

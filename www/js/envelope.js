@@ -61,16 +61,27 @@ export class MapPanel {
     $("map-fixed-name").textContent = NAMES[fixed];
   }
 
+  /**
+   * The form as the map request's own fields (`api::EnvelopeRequest`, the
+   * workspace's "envelope" section without the branch form's qr term,
+   * gravity and alpha range): the third control under its own name, left
+   * out at 0.
+   */
   settings() {
-    return {
-      pair: $("map-pair").value,
+    const pair = $("map-pair").value;
+    const [, , fixed] = PAIRS[pair] ?? PAIRS.da_de;
+    const s = {
+      pair,
       c1: { from_deg: num("map-c1-from"), to_deg: num("map-c1-to"), step_deg: num("map-c1-step") },
       c2: { from_deg: num("map-c2-from"), to_deg: num("map-c2-to"), step_deg: num("map-c2-step") },
-      fixed_deg: num("map-fixed", 0),
       grid_counts: $("map-counts").checked,
     };
+    const f = num("map-fixed", 0);
+    if (f !== 0) s[`${fixed}_deg`] = f;
+    return s;
   }
 
+  /** Set the form from a map request (a workspace's section): an absent third control is 0. */
   applySettings(s) {
     const set = (id, v) => {
       if (v !== undefined && v !== null) $(id).value = String(v);
@@ -82,7 +93,8 @@ export class MapPanel {
       set(`map-${k}-to`, s[k].to_deg);
       set(`map-${k}-step`, s[k].step_deg);
     }
-    set("map-fixed", s.fixed_deg);
+    const [, , fixed] = PAIRS[$("map-pair").value] ?? PAIRS.da_de;
+    set("map-fixed", s[`${fixed}_deg`] ?? 0);
     if (typeof s.grid_counts === "boolean") $("map-counts").checked = s.grid_counts;
     this.names();
   }
@@ -90,17 +102,8 @@ export class MapPanel {
   async run() {
     if (!this.app.hasAircraft()) return;
     const s = this.settings();
-    const [, , fixed] = PAIRS[s.pair] ?? PAIRS.da_de;
     const b = this.app.branch.sweepArgs();
-    const args = {
-      pair: s.pair,
-      c1: s.c1,
-      c2: s.c2,
-      grid_counts: s.grid_counts,
-      qr_term: b.qr_term,
-      alpha_range_deg: b.alpha_range_deg,
-      [`${fixed}_deg`]: s.fixed_deg,
-    };
+    const args = { ...s, qr_term: b.qr_term, alpha_range_deg: b.alpha_range_deg };
     if (b.gravity) args.gravity = b.gravity; // sweepArgs() leaves out the file default
     const bar = $("map-progress");
     bar.hidden = false;

@@ -66,17 +66,24 @@ export class HistoryPanel {
     this.run();
   }
 
+  /**
+   * The form as the time-history request (`api::SimulateRequest`; the
+   * workspace's "sim" section but for `verify`): gravity left out for the
+   * aircraft file's.
+   */
   settings() {
-    return {
+    const s = {
       de_deg: num("sim-de"),
       schedule: $("sim-schedule").value,
       t_end_s: num("sim-end"),
-      gravity: $("sim-gravity").value,
       qr_term: $("sim-qr").checked,
       verify: $("sim-verify").checked,
     };
+    if ($("sim-gravity").value !== "file") s.gravity = $("sim-gravity").value;
+    return s;
   }
 
+  /** Set the form from a request (a scenario, a paper case, a workspace's section): absent fields keep their inputs. */
   applySettings(s) {
     if (s.de_deg !== undefined) $("sim-de").value = String(s.de_deg);
     if (typeof s.schedule === "string") $("sim-schedule").value = s.schedule;
@@ -89,8 +96,7 @@ export class HistoryPanel {
   async run() {
     if (!this.app.hasAircraft()) return;
     const s = this.settings();
-    const args = { de_deg: s.de_deg, schedule: s.schedule, t_end_s: s.t_end_s, qr_term: s.qr_term, verify: s.verify };
-    if (s.gravity !== "file") args.gravity = s.gravity;
+    const args = s;
     setStatus("history-status", "busy", [s.verify ? "Simulating and comparing with the PSS\u2026" : "Simulating\u2026"]);
     $("sim-cancel").disabled = false;
     const t0 = performance.now();

@@ -111,14 +111,20 @@ export class Workspace {
     if (!src || src.preset) aircraft = { kind: "preset", name: src ? src.preset : jc.defaultPreset() };
     else if (typeof src.csv === "string") aircraft = { kind: "csv", text: src.csv, meta: src.meta, file_name: src.file_name || "table.csv" };
     else aircraft = { kind: "inline", text: src.text, file_name: src.file_name || "aircraft.json" };
+    // The sections are the analysis requests the panels run (src/workspace:
+    // format version 2); what is the default (the aircraft's own alpha range,
+    // the file's gravity, a third control of 0) is left out.
     const b = this.app.branch.settings();
-    const h = this.app.history.settings();
-    const m = this.app.map.settings();
+    const sweep = { ...b, cycles: cyclesOn() }; // the branch diagram's "limit cycles" switch
+    if (this.app.branch.ownAlphaRange() || !b.alpha_range_deg.every(Number.isFinite)) delete sweep.alpha_range_deg;
+    const { verify: _, ...sim } = this.app.history.settings(); // a workspace keeps no verify switch
+    const envelope = { ...this.app.map.settings(), qr_term: b.qr_term };
+    if (b.gravity) envelope.gravity = b.gravity;
     return finite({
       aircraft,
-      sweep: { ...b, cycles: cyclesOn() }, // the branch diagram's "limit cycles" switch
-      sim: { de_deg: h.de_deg, schedule: h.schedule, t_end_s: h.t_end_s, qr_term: h.qr_term, gravity: h.gravity },
-      envelope: { pair: m.pair, c1: finite(m.c1), c2: finite(m.c2), fixed_deg: m.fixed_deg, grid_counts: m.grid_counts, qr_term: b.qr_term, gravity: b.gravity },
+      sweep,
+      sim,
+      envelope,
       compare: this.app.compare.settings(),
       view: { panel: this.panel, embed: this.embed },
     });
@@ -244,9 +250,11 @@ export class Workspace {
     const app = this.app;
     if (!(await app.load(src, what, { run: false }))) return false;
     $("preset").value = src.preset || "";
+    // The sections are the panels' requests; an absent gravity is the file's
+    // and an absent alpha range the aircraft's own (load() has set it).
     app.branch.applySettings(w.sweep);
     $("sw-cycles").checked = w.sweep.cycles === true; // runViews then draws the diagram with (or without) them
-    app.history.applySettings(w.sim); // the same fields (units in their names)
+    app.history.applySettings({ gravity: "file", ...w.sim });
     app.map.applySettings(w.envelope);
     app.compare.applySettings(w.compare);
     this.panel = w.view.panel;

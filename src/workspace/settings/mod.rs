@@ -1,5 +1,6 @@
 //! The sections of the page's state: one file per analysis (`sweep`, `sim`,
-//! `envelope`, `compare`), the shared enums, and [`Named`], the spelling of
+//! `envelope`: each an analysis request of [`crate::api`] with the page's
+//! defaults and limits; `compare`), the view, and [`Named`], the spelling of
 //! every enum in JSON and in the query.
 
 mod compare;
@@ -8,48 +9,65 @@ mod sim;
 mod sweep;
 
 pub use compare::{CompareKind, CompareSettings};
-pub use envelope::EnvelopeSettings;
-pub use sim::SimSettings;
-pub use sweep::SweepSettings;
+pub(crate) use envelope::fixed_field;
+pub(crate) use {envelope::FIELDS as ENVELOPE, sim::FIELDS as SIM, sweep::FIELDS as SWEEP};
+
+/// The page's default requests.
+pub mod defaults {
+    pub use super::envelope::default_request as envelope;
+    pub use super::sim::default_request as sim;
+    pub use super::sweep::default_request as sweep;
+}
+pub use sim::parsed_schedule;
+pub(crate) use {
+    envelope::validate as validate_envelope, sim::validate as validate_sim,
+    sweep::validate as validate_sweep,
+};
 
 use serde::{Deserialize, Serialize};
+use serde_json::Value;
+
+use crate::{Error, Result};
+
+/// What a workspace keeps of an analysis request: the fields of the page's
+/// form, and which of them may be absent (the aircraft's or the request's
+/// own default); every other field is always given (the page's default when
+/// a file leaves it out).
+pub(crate) struct Fields {
+    pub fields: &'static [&'static str],
+    pub optional: &'static [&'static str],
+}
+
+impl Fields {
+    /// A hand-built section holds only these fields and every one that is
+    /// not optional (a file's reader makes sure of both with its own messages).
+    pub(crate) fn check<T: Serialize>(&self, path: &str, value: &T, default: &T) -> Result<()> {
+        let (Ok(Value::Object(v)), Ok(Value::Object(d))) =
+            (serde_json::to_value(value), serde_json::to_value(default))
+        else {
+            return Ok(()); // not reached: requests serialize as objects
+        };
+        if let Some(k) = v.keys().find(|k| !self.fields.contains(&k.as_str())) {
+            return Err(Error::UnknownField {
+                field: format!("{path}.{k}"),
+                expected: self.fields.join(", "),
+            });
+        }
+        if let Some(k) = d
+            .keys()
+            .find(|k| !v.contains_key(*k) && !self.optional.contains(&k.as_str()))
+        {
+            return Err(Error::MissingField {
+                field: format!("{path}.{k}"),
+            });
+        }
+        Ok(())
+    }
+}
 
 use crate::branch::Swept;
 use crate::envelope::ControlPair;
 use crate::model::Gravity;
-
-/// Gravity setting of an analysis: the aircraft file's default or an override.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "snake_case")]
-pub enum GravitySetting {
-    #[default]
-    File,
-    Varying,
-    Constant,
-    None,
-}
-
-impl GravitySetting {
-    /// The override of a request (`crate::api`): none for the file's default.
-    pub fn request(self) -> Option<Gravity> {
-        match self {
-            GravitySetting::File => None,
-            GravitySetting::Varying => Some(Gravity::Varying),
-            GravitySetting::Constant => Some(Gravity::Constant),
-            GravitySetting::None => Some(Gravity::None),
-        }
-    }
-
-    /// The gravity to use given the aircraft file's default.
-    pub fn resolve(self, file: Gravity) -> Gravity {
-        match self {
-            GravitySetting::File => file,
-            GravitySetting::Varying => Gravity::Varying,
-            GravitySetting::Constant => Gravity::Constant,
-            GravitySetting::None => Gravity::None,
-        }
-    }
-}
 
 /// Which view of the page is open.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
@@ -80,6 +98,12 @@ pub struct ViewSettings {
 /// Enums spelled the same way in JSON and in the query.
 pub(crate) trait Named: Sized + Copy + PartialEq + 'static {
     const ALL: &'static [(&'static str, Self)];
+    fn name(self) -> &'static str {
+        Self::ALL
+            .iter()
+            .find(|(_, v)| *v == self)
+            .map_or("", |(n, _)| *n)
+    }
     fn from_name(s: &str) -> Option<Self> {
         Self::ALL.iter().find(|(n, _)| *n == s).map(|(_, v)| *v)
     }
@@ -108,12 +132,11 @@ impl Named for ControlPair {
     ];
 }
 
-impl Named for GravitySetting {
+impl Named for Gravity {
     const ALL: &'static [(&'static str, Self)] = &[
-        ("file", GravitySetting::File),
-        ("varying", GravitySetting::Varying),
-        ("constant", GravitySetting::Constant),
-        ("none", GravitySetting::None),
+        ("varying", Gravity::Varying),
+        ("constant", Gravity::Constant),
+        ("none", Gravity::None),
     ];
 }
 

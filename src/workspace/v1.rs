@@ -11,34 +11,15 @@
 use serde_json::{Map, Value};
 
 use super::json::Obj;
-use super::settings::{fixed_field, Named};
+use super::settings::{fixed_field, Fields, Named, ENVELOPE, SIM, SWEEP};
 use crate::envelope::ControlPair;
 use crate::Result;
 
-const SWEEP: &[&str] = &[
-    "swept",
-    "de_deg",
-    "da_deg",
-    "dr_deg",
-    "from_deg",
-    "to_deg",
-    "step_deg",
-    "qr_term",
-    "gravity",
-    "alpha_min_deg",
-    "alpha_max_deg",
-    "cycles",
-];
-const SIM: &[&str] = &["de_deg", "schedule", "t_end_s", "qr_term", "gravity"];
-const ENVELOPE: &[&str] = &[
-    "pair",
-    "c1",
-    "c2",
-    "fixed_deg",
-    "grid_counts",
-    "qr_term",
-    "gravity",
-];
+/// Version 1's fields of a section: version 2's without `new`, with `old`.
+fn fields(v2: &Fields, new: &[&str], old: &[&'static str]) -> Vec<&'static str> {
+    let kept = v2.fields.iter().filter(|f| !new.contains(f));
+    kept.chain(old).copied().collect()
+}
 
 /// The version 2 tree of a version 1 file (its header already checked).
 pub(super) fn upgrade(v: &Value) -> Result<Value> {
@@ -47,7 +28,12 @@ pub(super) fn upgrade(v: &Value) -> Result<Value> {
     };
     let mut top = top.clone();
     if let Some(s) = top.get_mut("sweep") {
-        let o = Obj::new(s, "sweep", SWEEP)?;
+        let v1 = fields(
+            &SWEEP,
+            &["alpha_range_deg"],
+            &["alpha_min_deg", "alpha_max_deg"],
+        );
+        let o = Obj::new(s, "sweep", &v1)?;
         let given = o.get("alpha_min_deg").is_some() || o.get("alpha_max_deg").is_some();
         let (lo, hi) = (
             o.num("alpha_min_deg", -30.0)?,
@@ -62,11 +48,12 @@ pub(super) fn upgrade(v: &Value) -> Result<Value> {
         *s = Value::Object(m);
     }
     if let Some(s) = top.get_mut("sim") {
-        let o = Obj::new(s, "sim", SIM)?;
+        let o = Obj::new(s, "sim", SIM.fields)?;
         *s = Value::Object(renamed(o.map));
     }
     if let Some(s) = top.get_mut("envelope") {
-        let o = Obj::new(s, "envelope", ENVELOPE)?;
+        let v1 = fields(&ENVELOPE, &["de_deg", "da_deg", "dr_deg"], &["fixed_deg"]);
+        let o = Obj::new(s, "envelope", &v1)?;
         let pair = o
             .string("pair")
             .ok()

@@ -23,6 +23,7 @@ pub mod model;
 pub mod plot;
 pub mod presets;
 pub mod pss;
+pub mod range;
 pub mod report;
 pub mod sim;
 mod sort;

@@ -613,3 +613,56 @@ fn native_reference_for_the_wasm_check() {
         );
     }
 }
+
+#[test]
+fn the_core_checks_its_options_with_the_requests_messages() {
+    // `SweepOptions::validate` and `PssOptions::validate` use the crate's one set of range
+    // checks (`jumpcalc::range`): the same kind and message as a bad request field.
+    let msg = |so: SweepOptions| {
+        let e = so.validate().unwrap_err();
+        format!("{}: {e}", e.kind())
+    };
+    let d = SweepOptions::default();
+    assert_eq!(
+        msg(SweepOptions { to_deg: 95.0, ..d }),
+        "InvalidValue: `to_deg` = 95: must be finite and within +-90 deg"
+    );
+    assert_eq!(
+        msg(SweepOptions {
+            from_deg: 5.0,
+            to_deg: 5.0,
+            ..d
+        }),
+        "InvalidValue: `to_deg` = 5: must be greater than from_deg (5)"
+    );
+    assert_eq!(
+        msg(SweepOptions {
+            step_deg: 1e-4,
+            ..d
+        }),
+        "LimitExceeded: sweep points: 300001 requested, the limit is 20000"
+    );
+    let pss = |p: PssOptions| msg(SweepOptions { pss: p, ..d });
+    let po = PssOptions::default();
+    assert_eq!(
+        pss(PssOptions {
+            alpha_range_deg: (10.0, -10.0),
+            ..po
+        }),
+        "InvalidValue: `alpha_range_deg[1]` = -10: must be greater than alpha_range_deg[0] (10)"
+    );
+    assert_eq!(
+        pss(PssOptions {
+            alpha_step_deg: 0.0,
+            ..po
+        }),
+        "InvalidValue: `alpha_step_deg` = 0: must be positive and finite"
+    );
+    assert_eq!(
+        msg(SweepOptions {
+            beta_scale_deg: f64::NAN,
+            ..d
+        }),
+        "InvalidValue: `beta_scale_deg` = NaN: must be positive and finite"
+    );
+}

@@ -375,10 +375,13 @@ fn huge_grids_and_bad_ranges_are_refused() {
     assert!(matches!(e, Error::LimitExceeded { .. }), "{e:?}");
     let mut eo2 = eo;
     eo2.c1 = Range::new(5.0, 1.0, 1.0);
-    assert!(matches!(
-        envelope(&ac.model, &mo, &Controls::default(), &eo2),
-        Err(Error::InvalidOption { .. })
-    ));
+    // the crate's one range check and message (`jumpcalc::range`), as the request's
+    let e = envelope(&ac.model, &mo, &Controls::default(), &eo2).unwrap_err();
+    assert!(matches!(e, Error::InvalidValue { .. }), "{e:?}");
+    assert_eq!(
+        e.to_string(),
+        "`c1.to_deg` = 1: must be greater than from_deg (5)"
+    );
     eo2.c1 = Range::new(0.0, 1.0, f64::NAN);
     assert!(envelope(&ac.model, &mo, &Controls::default(), &eo2).is_err());
 }

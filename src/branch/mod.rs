@@ -15,7 +15,7 @@ pub use critical::{
 
 use crate::model::{Controls, Model, ModelOptions, State5, DEG};
 use crate::pss::{self, PssOptions, Stability};
-use crate::{Error, Result};
+use crate::{range, Result};
 use continuation::{scale, Bounds, Path, Problem, SCALE};
 use nalgebra::Vector6;
 use serde::{Deserialize, Serialize};
@@ -116,43 +116,21 @@ pub struct SweepResult {
 }
 
 impl SweepOptions {
+    /// The PSS options' checks, then the crate's range checks ([`crate::range`])
+    /// of the swept range (`from_deg` < `to_deg`, both angles, `step_deg` > 0,
+    /// at most [`MAX_SWEEP_POINTS`] seed sets) and of the positive scales.
+    /// Returns the number of seed sets on the grid from, from + step, ...
     pub fn validate(&self) -> Result<usize> {
         self.pss.validate()?;
-        let (a, b, h) = (self.from_deg, self.to_deg, self.step_deg);
-        if !(a.is_finite() && b.is_finite() && a < b) {
-            return Err(Error::option(
-                "sweep range",
-                format!("need FROM < TO, got {a}..{b}"),
-            ));
-        }
-        if a < -90.0 || b > 90.0 {
-            return Err(Error::option(
-                "sweep range",
-                format!("{a}..{b} deg goes beyond +-90 deg"),
-            ));
-        }
-        if !(h.is_finite() && h > 0.0) {
-            return Err(Error::option(
-                "sweep step",
-                format!("must be positive, got {h}"),
-            ));
-        }
-        let n = ((b - a) / h).floor() + 1.0;
-        if n > MAX_SWEEP_POINTS as f64 {
-            return Err(Error::LimitExceeded {
-                what: "sweep points",
-                limit: MAX_SWEEP_POINTS,
-                requested: n.min(1e15) as usize,
-            });
-        }
+        let steps = range::range_deg("", self.from_deg, self.to_deg, self.step_deg)?;
+        let n = steps.floor() + 1.0;
+        range::at_most("sweep points", n, MAX_SWEEP_POINTS)?;
         for (name, v) in [
             ("p_scale_radps", self.p_scale_radps),
             ("alpha_scale_deg", self.alpha_scale_deg),
             ("beta_scale_deg", self.beta_scale_deg),
         ] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(Error::option(name, "must be positive"));
-            }
+            range::positive(name, v)?;
         }
         Ok(n as usize)
     }

@@ -33,7 +33,7 @@ use crate::branch::{FoldKind, Swept};
 use crate::model::{Controls, Model, ModelOptions, DEG};
 use crate::pss::{self, PssOptions, Stability};
 use crate::report::ControlsReport;
-use crate::{Error, Result};
+use crate::{range, Error, Result};
 use serde::{Deserialize, Serialize};
 use system::{Hold, Mode, Solved, Sys, Vector7};
 
@@ -85,35 +85,14 @@ impl Range {
         }
     }
 
-    /// The grid values (radians), after validation.
+    /// The grid values (radians) of the control `name` ("c1", "c2"), after
+    /// the crate's range checks ([`crate::range::range_deg`], fields
+    /// `{name}.from_deg` ...) and at most [`MAX_GRID_LINE`] values.
     pub fn values(&self, name: &str) -> Result<Vec<f64>> {
         let (a, b, h) = (self.from_deg, self.to_deg, self.step_deg);
-        if !(a.is_finite() && b.is_finite() && a < b) {
-            return Err(Error::option(
-                format!("{name} range"),
-                format!("need FROM < TO, got {a}..{b}"),
-            ));
-        }
-        if a < -90.0 || b > 90.0 {
-            return Err(Error::option(
-                format!("{name} range"),
-                format!("{a}..{b} deg goes beyond +-90 deg"),
-            ));
-        }
-        if !(h.is_finite() && h > 0.0) {
-            return Err(Error::option(
-                format!("{name} step"),
-                format!("must be positive, got {h}"),
-            ));
-        }
-        let n = ((b - a) / h).floor() + 1.0;
-        if n > MAX_GRID_LINE as f64 {
-            return Err(Error::LimitExceeded {
-                what: "grid values of one control",
-                limit: MAX_GRID_LINE,
-                requested: n.min(1e15) as usize,
-            });
-        }
+        let steps = range::range_deg(&format!("{name}."), a, b, h)?;
+        let n = steps.floor() + 1.0;
+        range::at_most("grid values of one control", n, MAX_GRID_LINE)?;
         let n = n as usize;
         let mut v: Vec<f64> = (0..n).map(|k| (a + h * k as f64).min(b) * DEG).collect();
         if v.last().map(|l| (l / DEG - b).abs() > 1e-9).unwrap_or(true) {
@@ -376,8 +355,8 @@ pub fn envelope(
 ) -> Result<Envelope> {
     opts.pss.validate()?;
     let (n1, n2) = opts.pair.names();
-    let c1v = opts.c1.values(n1)?;
-    let c2v = opts.c2.values(n2)?;
+    let c1v = opts.c1.values("c1")?;
+    let c2v = opts.c2.values("c2")?;
     let cells = c1v.len() * c2v.len();
     let limit = if opts.grid_counts {
         MAX_GRID_CELLS

@@ -8,7 +8,7 @@ use crate::model::equations::{jacobian_at, pss_residual_at, sin_cos, JacobianKin
 use crate::model::{
     CoeffSource, Coeffs, Controls, Curve, FastCoeffs, Model, ModelOptions, State5, DEG,
 };
-use crate::{Error, Result};
+use crate::{range, Error, Result};
 use nalgebra::{Matrix5, Vector5};
 use serde::{Deserialize, Serialize};
 
@@ -68,44 +68,17 @@ pub struct PssSet {
 }
 
 impl PssOptions {
+    /// The crate's range checks ([`crate::range`]): an alpha interval of two
+    /// increasing angles, a positive step (and at most [`MAX_ALPHA_SAMPLES`]
+    /// samples), a positive `p_max_radps` and `residual_tol`.
     pub fn validate(&self) -> Result<()> {
         let (lo, hi) = self.alpha_range_deg;
-        if !(lo.is_finite() && hi.is_finite() && lo < hi) {
-            return Err(Error::option(
-                "alpha_range_deg",
-                format!("need two finite increasing values, got [{lo}, {hi}]"),
-            ));
-        }
-        if lo < -90.0 || hi > 90.0 {
-            return Err(Error::option(
-                "alpha_range_deg",
-                format!("[{lo}, {hi}] goes beyond +-90 deg"),
-            ));
-        }
-        if !(self.alpha_step_deg.is_finite() && self.alpha_step_deg > 0.0) {
-            return Err(Error::option(
-                "alpha_step_deg",
-                format!("must be positive, got {}", self.alpha_step_deg),
-            ));
-        }
+        range::alpha_range_deg("alpha_range_deg", (lo, hi))?;
+        range::positive("alpha_step_deg", self.alpha_step_deg)?;
         let n = ((hi - lo) / self.alpha_step_deg).ceil();
-        if n > MAX_ALPHA_SAMPLES as f64 {
-            return Err(Error::LimitExceeded {
-                what: "alpha samples",
-                limit: MAX_ALPHA_SAMPLES,
-                requested: n.min(usize::MAX as f64) as usize,
-            });
-        }
-        if !(self.p_max_radps.is_finite() && self.p_max_radps > 0.0) {
-            return Err(Error::option(
-                "p_max_radps",
-                format!("must be positive, got {}", self.p_max_radps),
-            ));
-        }
-        if !(self.residual_tol.is_finite() && self.residual_tol > 0.0) {
-            return Err(Error::option("residual_tol", "must be positive"));
-        }
-        Ok(())
+        range::at_most("alpha samples", n, MAX_ALPHA_SAMPLES)?;
+        range::positive("p_max_radps", self.p_max_radps)?;
+        range::positive("residual_tol", self.residual_tol)
     }
 }
 

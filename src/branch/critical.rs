@@ -430,6 +430,10 @@ fn segments(pb: &Problem, paths: Vec<(Path, bool)>) -> (Vec<Seg>, Vec<(Y6, FoldK
     (segs, fold_pts)
 }
 
+/// The curves and critical inputs of a sweep from its traced paths: the paths cut at
+/// folds into segments inside the swept range `(lo, hi)` (rad), numbered (the basic
+/// solution first), their points with stability; then the folds, the stability
+/// changes, the jumps off the basic solution and its closest approach.
 #[inline(never)]
 pub(super) fn analyse(
     pb: &Problem,
@@ -441,7 +445,52 @@ pub(super) fn analyse(
 ) -> Result<(Vec<Branch>, Critical)> {
     let mut crit = Critical::default();
     let (mut segs, fold_pts) = segments(pb, paths);
-    // clip to the swept range
+    clip_and_orient(&mut segs, (lo, hi));
+    let basic_idx = basic_seed.and_then(|b| {
+        segs.iter().position(|s| {
+            s.basic_path && s.pts.iter().any(|y| (scale(y) - scale(&b)).norm() < 1e-6)
+        })
+    });
+    let (order, number_of) = numbering(&segs, basic_idx);
+
+    // points with stability, transitions refined
+    let mut branches = Vec::new();
+    for &i in &order {
+        let num = number_of[i];
+        let points = curve_points(pb, so, &segs[i], num, &mut crit.stability_changes);
+        branches.push(Branch {
+            number: num,
+            basic: Some(i) == basic_idx,
+            points,
+        });
+    }
+    crit.folds = folds_of(pb, so, &segs, &fold_pts, &number_of);
+    keep_stability_changes(&mut crit.stability_changes, &crit.folds);
+
+    // the jump: where the basic segment ends at a fold
+    if let Some(bi) = basic_idx {
+        let basic = Curves {
+            segs: &segs,
+            fold_pts: &fold_pts,
+            branches: &branches,
+        };
+        let partners = jumps_off_basic(pb, scan, so, &basic, bi, &mut crit.jumps)?;
+        crit.closest_approach = closest(
+            pb,
+            so,
+            &branches,
+            number_of[bi],
+            &partners.iter().map(|&j| number_of[j]).collect::<Vec<_>>(),
+        );
+    }
+    let _ = swept_name;
+    Ok((branches, crit))
+}
+
+/// The segments clipped to the swept range `(lo, hi)` (a clipped end is no fold), those
+/// of fewer than two points dropped, and every one run in increasing control (they are
+/// single-valued between folds).
+fn clip_and_orient(segs: &mut Vec<Seg>, (lo, hi): (f64, f64)) {
     for s in segs.iter_mut() {
         let keep: Vec<usize> = (0..s.pts.len())
             .filter(|&i| s.pts[i][5] >= lo - 1e-12 && s.pts[i][5] <= hi + 1e-12)
@@ -458,7 +507,6 @@ pub(super) fn analyse(
         }
     }
     segs.retain(|s| s.pts.len() >= 2);
-    // every curve runs in increasing control (they are single-valued between folds)
     for s in segs.iter_mut() {
         if s.pts[0][5] > s.pts[s.pts.len() - 1][5] {
             s.pts.reverse();
@@ -469,13 +517,11 @@ pub(super) fn analyse(
             std::mem::swap(&mut s.start_fold, &mut s.end_fold);
         }
     }
-    // which segment is the basic one
-    let basic_idx = basic_seed.and_then(|b| {
-        segs.iter().position(|s| {
-            s.basic_path && s.pts.iter().any(|y| (scale(y) - scale(&b)).norm() < 1e-6)
-        })
-    });
-    // numbering: basic first, then by start control value and p
+}
+
+/// The curve numbers: the basic segment first, then by start control value and p.
+/// Returns the segments in curve order and the number (from 1) of every segment.
+fn numbering(segs: &[Seg], basic_idx: Option<usize>) -> (Vec<usize>, Vec<usize>) {
     let mut order: Vec<usize> = (0..segs.len()).filter(|i| Some(*i) != basic_idx).collect();
     crate::sort::sort_by(&mut order, |&a, &b| {
         let ka = segs[a]
@@ -498,20 +544,19 @@ pub(super) fn analyse(
     for (k, &i) in order.iter().enumerate() {
         number_of[i] = k + 1;
     }
+    (order, number_of)
+}
 
-    // points with stability, transitions refined
-    let mut branches = Vec::new();
-    for &i in &order {
-        let num = number_of[i];
-        let points = curve_points(pb, so, &segs[i], num, &mut crit.stability_changes);
-        branches.push(Branch {
-            number: num,
-            basic: Some(i) == basic_idx,
-            points,
-        });
-    }
-
-    // folds with the curves that meet there
+/// The folds inside the swept range with the (numbers of the) curves that meet there,
+/// in increasing control.
+fn folds_of(
+    pb: &Problem,
+    so: &SweepOptions,
+    segs: &[Seg],
+    fold_pts: &[(Y6, FoldKind)],
+    number_of: &[usize],
+) -> Vec<FoldPoint> {
+    let mut folds = Vec::new();
     for (fi, (yf, kind)) in fold_pts.iter().enumerate() {
         let at = |s: &Seg| s.end_fold == Some(fi) || s.start_fold == Some(fi);
         let a = segs.iter().position(at);
@@ -520,7 +565,7 @@ pub(super) fn analyse(
             continue; // outside the swept range
         }
         let (rep, _) = report_of(pb, so, yf, &[]);
-        crit.folds.push(FoldPoint {
+        folds.push(FoldPoint {
             control_deg: yf[5] / DEG,
             kind: *kind,
             curves: (
@@ -530,75 +575,86 @@ pub(super) fn analyse(
             state: rep,
         });
     }
-    crate::sort::sort_by(&mut crit.folds, |a, b| {
-        a.control_deg.total_cmp(&b.control_deg)
-    });
-    // A real eigenvalue passes through zero at every fold: that is reported as the
-    // fold. Changes of the unstable count that leave the class unchanged (a second
-    // divergent mode) are not stability changes either.
-    let folds = &crit.folds;
-    crit.stability_changes.retain(|c| {
+    crate::sort::sort_by(&mut folds, |a, b| a.control_deg.total_cmp(&b.control_deg));
+    folds
+}
+
+/// The stability changes that are not folds, by curve and control. A real eigenvalue
+/// passes through zero at every fold: that is reported as the fold. Changes of the
+/// unstable count that leave the class unchanged (a second divergent mode) are not
+/// stability changes either.
+fn keep_stability_changes(changes: &mut Vec<StabilityChange>, folds: &[FoldPoint]) {
+    changes.retain(|c| {
         let at_fold = folds.iter().any(|f| {
             (f.curves.0 == c.curve || f.curves.1 == c.curve)
                 && (f.control_deg - c.control_deg).abs() < 1e-5
         });
         !(c.kind == StabilityChangeKind::RealEigenvalue && (at_fold || c.from == c.to))
     });
-    crate::sort::sort_by(&mut crit.stability_changes, |a, b| {
+    crate::sort::sort_by(changes, |a, b| {
         a.curve
             .cmp(&b.curve)
             .then(a.control_deg.total_cmp(&b.control_deg))
     });
+}
 
-    // the jump: where the basic segment ends at a fold
-    if let Some(bi) = basic_idx {
-        let s = &segs[bi];
-        let mut partners = Vec::new();
-        for (fold, end_is_start) in [(s.start_fold, true), (s.end_fold, false)] {
-            let Some(fi) = fold else { continue };
-            let (yf, _) = fold_pts[fi];
-            for (j, o) in segs.iter().enumerate() {
-                if j != bi && (o.start_fold == Some(fi) || o.end_fold == Some(fi)) {
-                    partners.push(j);
-                }
+/// The segments of a sweep, its folds and its curves (numbered), for the jumps.
+struct Curves<'a> {
+    segs: &'a [Seg],
+    fold_pts: &'a [(Y6, FoldKind)],
+    branches: &'a [Branch],
+}
+
+/// The jumps where the basic segment `bi` ends at a fold: the complete PSS set just
+/// beyond it (on the side where the basic solution is gone), its potential attractors
+/// with the curves they lie on. Pushed onto `jumps`; returns the segments that meet
+/// the basic one at those folds.
+fn jumps_off_basic(
+    pb: &Problem,
+    scan: &pss::AlphaScan,
+    so: &SweepOptions,
+    c: &Curves,
+    bi: usize,
+    jumps: &mut Vec<Jump>,
+) -> Result<Vec<usize>> {
+    let s = &c.segs[bi];
+    let mut partners = Vec::new();
+    for (fold, end_is_start) in [(s.start_fold, true), (s.end_fold, false)] {
+        let Some(fi) = fold else { continue };
+        let (yf, _) = c.fold_pts[fi];
+        for (j, o) in c.segs.iter().enumerate() {
+            if j != bi && (o.start_fold == Some(fi) || o.end_fold == Some(fi)) {
+                partners.push(j);
             }
-            // direction away from the curve: the side where the basic solution is gone
-            let inner = if end_is_start {
-                s.pts.get(1)
-            } else {
-                s.pts.iter().rev().nth(1)
-            };
-            let dir = inner.map(|y| (yf[5] - y[5]).signum()).unwrap_or(1.0);
-            let probe = yf[5] + dir * (0.02 * so.step_deg).max(1e-3) * DEG;
-            let set = pss::find_all_in(scan, pb.model, pb.opts, &pb.controls(probe), &so.pss)?;
-            let destinations = set
-                .states
-                .iter()
-                .filter(|p| p.potential_attractor)
-                .map(|p| {
-                    let y = Problem::pack(&p.state, probe);
-                    let curve = nearest_curve(&branches, &y).unwrap_or(0);
-                    (curve, p.clone())
-                })
-                .collect();
-            let (rep, _) = report_of(pb, so, &yf, &[]);
-            crit.jumps.push(Jump {
-                control_deg: yf[5] / DEG,
-                basic_at_fold: rep,
-                destinations,
-                probe_control_deg: probe / DEG,
-            });
         }
-        crit.closest_approach = closest(
-            pb,
-            so,
-            &branches,
-            number_of[bi],
-            &partners.iter().map(|&j| number_of[j]).collect::<Vec<_>>(),
-        );
+        // direction away from the curve: the side where the basic solution is gone
+        let inner = if end_is_start {
+            s.pts.get(1)
+        } else {
+            s.pts.iter().rev().nth(1)
+        };
+        let dir = inner.map(|y| (yf[5] - y[5]).signum()).unwrap_or(1.0);
+        let probe = yf[5] + dir * (0.02 * so.step_deg).max(1e-3) * DEG;
+        let set = pss::find_all_in(scan, pb.model, pb.opts, &pb.controls(probe), &so.pss)?;
+        let destinations = set
+            .states
+            .iter()
+            .filter(|p| p.potential_attractor)
+            .map(|p| {
+                let y = Problem::pack(&p.state, probe);
+                let curve = nearest_curve(c.branches, &y).unwrap_or(0);
+                (curve, p.clone())
+            })
+            .collect();
+        let (rep, _) = report_of(pb, so, &yf, &[]);
+        jumps.push(Jump {
+            control_deg: yf[5] / DEG,
+            basic_at_fold: rep,
+            destinations,
+            probe_control_deg: probe / DEG,
+        });
     }
-    let _ = swept_name;
-    Ok((branches, crit))
+    Ok(partners)
 }
 
 fn nearest_curve(branches: &[Branch], y: &Vector6<f64>) -> Option<usize> {

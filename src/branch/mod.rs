@@ -153,27 +153,9 @@ pub fn sweep(
         swept: so.swept,
         fast: src.fast,
     };
-    let lam: Vec<f64> = (0..n)
-        .map(|k| (so.from_deg + so.step_deg * k as f64).min(so.to_deg) * DEG)
-        .chain(
-            ((so.to_deg - so.from_deg) / so.step_deg)
-                .fract()
-                .abs()
-                .gt(&1e-9)
-                .then_some(so.to_deg * DEG),
-        )
-        .collect();
+    let lam = seed_grid(so, n);
     let mut warnings = Vec::new();
-    // complete PSS sets
-    let mut sets = Vec::with_capacity(lam.len());
-    // the scan function of every setting at once, interpolated in the swept control
-    let pre = pss::solve::presample_sweep(&scan, model, mopts, &lam, &|l| pb.controls(l));
-    for (&l, pre) in lam.iter().zip(pre) {
-        let u = pb.controls(l);
-        let prev: &[pss::Pss] = sets.last().map_or(&[], |s: &Vec<pss::Pss>| s.as_slice());
-        let set = pss::solve::find_all_presampled(&scan, model, mopts, &u, &so.pss, pre, prev)?;
-        sets.push(set.states);
-    }
+    let sets = seed_sets(&pb, &scan, so, &lam)?;
     let seeds: Vec<SeedSet> = lam
         .iter()
         .zip(&sets)
@@ -186,29 +168,73 @@ pub fn sweep(
                 .count(),
         })
         .collect();
-
     let lo = so.from_deg * DEG;
     let hi = so.to_deg * DEG;
-    let alpha = (
-        so.pss.alpha_range_deg.0 * DEG,
-        so.pss.alpha_range_deg.1 * DEG,
-    );
-    let h_max = so.step_deg.clamp(0.05, 1.0) * 2.0;
-    let bounds = |lam_range: (f64, f64)| Bounds {
-        lambda: lam_range,
-        alpha,
-        p_max: so.pss.p_max_radps,
-        h_max,
-        max_steps: so.max_steps_per_path,
-    };
+    let basic_seed = basic_seed(&pb, &scan, so, &lam, &sets, &mut warnings)?;
+    let paths = trace_all(&pb, so, &lam, &sets, basic_seed, (lo, hi), &mut warnings);
+    let (branches, critical) = critical::analyse(&pb, &scan, so, paths, basic_seed, (lo, hi))?;
+    Ok(SweepResult {
+        swept: so.swept,
+        branches,
+        critical,
+        seeds,
+        warnings,
+    })
+}
 
-    // the basic solution: at zero swept control, the smallest |p|, stable preferred
+/// The swept-control values of the complete PSS sets (rad): the `n` values from,
+/// from + step, ... and `to_deg` when the step does not divide the range.
+fn seed_grid(so: &SweepOptions, n: usize) -> Vec<f64> {
+    (0..n)
+        .map(|k| (so.from_deg + so.step_deg * k as f64).min(so.to_deg) * DEG)
+        .chain(
+            ((so.to_deg - so.from_deg) / so.step_deg)
+                .fract()
+                .abs()
+                .gt(&1e-9)
+                .then_some(so.to_deg * DEG),
+        )
+        .collect()
+}
+
+/// The complete PSS set at every value of `lam`, the scan function of every setting
+/// sampled at once (interpolated in the swept control), each search seeded by the
+/// previous set.
+fn seed_sets(
+    pb: &Problem,
+    scan: &pss::AlphaScan,
+    so: &SweepOptions,
+    lam: &[f64],
+) -> Result<Vec<Vec<pss::Pss>>> {
+    let (model, mopts) = (pb.model, pb.opts);
+    let mut sets = Vec::with_capacity(lam.len());
+    let pre = pss::solve::presample_sweep(scan, model, mopts, lam, &|l| pb.controls(l));
+    for (&l, pre) in lam.iter().zip(pre) {
+        let u = pb.controls(l);
+        let prev: &[pss::Pss] = sets.last().map_or(&[], |s: &Vec<pss::Pss>| s.as_slice());
+        let set = pss::solve::find_all_presampled(scan, model, mopts, &u, &so.pss, pre, prev)?;
+        sets.push(set.states);
+    }
+    Ok(sets)
+}
+
+/// The basic solution's start (packed, at zero swept control): the smallest |p|,
+/// stable preferred (`basic_of`). Warns when an aircraft with mirror-symmetric
+/// equations has no symmetric trim there, or an unstable one.
+fn basic_seed(
+    pb: &Problem,
+    scan: &pss::AlphaScan,
+    so: &SweepOptions,
+    lam: &[f64],
+    sets: &[Vec<pss::Pss>],
+    warnings: &mut Vec<String>,
+) -> Result<Option<Vector6<f64>>> {
     let zero_set = match lam.iter().position(|l| *l == 0.0) {
         Some(k) => sets[k].clone(),
-        None => pss::find_all_in(&scan, model, mopts, &pb.controls(0.0), &so.pss)?.states,
+        None => pss::find_all_in(scan, pb.model, pb.opts, &pb.controls(0.0), &so.pss)?.states,
     };
-    let basic = basic_of(&pb, &zero_set);
-    if pss::solve::is_mirror_symmetric(model, &pb.controls(0.0)) {
+    let basic = basic_of(pb, &zero_set);
+    if pss::solve::is_mirror_symmetric(pb.model, &pb.controls(0.0)) {
         let at = format!("{} = 0", swept_name(so.swept));
         match basic {
             None => warnings.push(format!(
@@ -225,52 +251,27 @@ pub fn sweep(
             Some(_) => {}
         }
     }
-    let basic_seed = basic.map(|p| Problem::pack(&p.state, 0.0));
+    Ok(basic.map(|p| Problem::pack(&p.state, 0.0)))
+}
 
+/// The traced paths (with "is the basic path"): first the basic solution's over the
+/// swept range widened to zero, then one from every seed PSS (the sets `sets` at the
+/// values `lam`) that no path has passed yet.
+fn trace_all(
+    pb: &Problem,
+    so: &SweepOptions,
+    lam: &[f64],
+    sets: &[Vec<pss::Pss>],
+    basic_seed: Option<Vector6<f64>>,
+    (lo, hi): (f64, f64),
+    warnings: &mut Vec<String>,
+) -> Vec<(Path, bool)> {
     let mut paths: Vec<(Path, bool)> = Vec::new();
     let mut covered: Vec<Vec<bool>> = sets.iter().map(|s| vec![false; s.len()]).collect();
-    let trace_both =
-        |y0: Vector6<f64>, lr: (f64, f64), warnings: &mut Vec<String>| -> Option<Path> {
-            let tp = pb.initial_tangent(&y0, 1.0)?;
-            let fwd = pb.trace(y0, tp, &bounds(lr));
-            let bwd = pb.trace(y0, -tp, &bounds(lr));
-            for (p, d) in [(&fwd, "forward"), (&bwd, "backward")] {
-                if matches!(
-                    p.end,
-                    continuation::PathEnd::StepTooSmall | continuation::PathEnd::MaxSteps
-                ) {
-                    warnings.push(format!(
-                        "a curve could not be continued {d} beyond {} = {:.4} deg ({:?})",
-                        swept_name(so.swept),
-                        p.points.last().map(|y| y[5] / DEG).unwrap_or(f64::NAN),
-                        p.end
-                    ));
-                }
-                if let Some(w) = limit_warning(so, p) {
-                    if !warnings.contains(&w) {
-                        warnings.push(w);
-                    }
-                }
-            }
-            if fwd.end == continuation::PathEnd::Closed {
-                return Some(fwd);
-            }
-            let mut points: Vec<_> = bwd.points.iter().rev().copied().collect();
-            let mut tangents: Vec<_> = bwd.tangents.iter().rev().map(|t| -t).collect();
-            points.pop();
-            tangents.pop();
-            points.extend(fwd.points.iter().copied());
-            tangents.extend(fwd.tangents.iter().copied());
-            Some(Path {
-                points,
-                tangents,
-                end: fwd.end,
-            })
-        };
     if let Some(y0) = basic_seed {
         let lr = (lo.min(0.0), hi.max(0.0));
-        if let Some(p) = trace_both(y0, lr, &mut warnings) {
-            mark_covered(&pb, &p, &lam, &sets, &mut covered);
+        if let Some(p) = trace_both(pb, so, y0, lr, warnings) {
+            mark_covered(pb, &p, lam, sets, &mut covered);
             paths.push((p, true));
         }
     }
@@ -281,20 +282,69 @@ pub fn sweep(
             }
             covered[k][j] = true;
             let y0 = Problem::pack(&sets[k][j].state, lam[k]);
-            if let Some(p) = trace_both(y0, (lo, hi), &mut warnings) {
-                mark_covered(&pb, &p, &lam, &sets, &mut covered);
+            if let Some(p) = trace_both(pb, so, y0, (lo, hi), warnings) {
+                mark_covered(pb, &p, lam, sets, &mut covered);
                 paths.push((p, false));
             }
         }
     }
+    paths
+}
 
-    let (branches, critical) = critical::analyse(&pb, &scan, so, paths, basic_seed, (lo, hi))?;
-    Ok(SweepResult {
-        swept: so.swept,
-        branches,
-        critical,
-        seeds,
-        warnings,
+/// The path through `y0` traced both ways within the swept-control interval `lr`
+/// (rad), joined into one (a closed forward path alone); warns where a direction
+/// could not be continued or left the roll-rate or alpha bound.
+fn trace_both(
+    pb: &Problem,
+    so: &SweepOptions,
+    y0: Vector6<f64>,
+    lr: (f64, f64),
+    warnings: &mut Vec<String>,
+) -> Option<Path> {
+    let bounds = Bounds {
+        lambda: lr,
+        alpha: (
+            so.pss.alpha_range_deg.0 * DEG,
+            so.pss.alpha_range_deg.1 * DEG,
+        ),
+        p_max: so.pss.p_max_radps,
+        h_max: so.step_deg.clamp(0.05, 1.0) * 2.0,
+        max_steps: so.max_steps_per_path,
+    };
+    let tp = pb.initial_tangent(&y0, 1.0)?;
+    let fwd = pb.trace(y0, tp, &bounds);
+    let bwd = pb.trace(y0, -tp, &bounds);
+    for (p, d) in [(&fwd, "forward"), (&bwd, "backward")] {
+        if matches!(
+            p.end,
+            continuation::PathEnd::StepTooSmall | continuation::PathEnd::MaxSteps
+        ) {
+            warnings.push(format!(
+                "a curve could not be continued {d} beyond {} = {:.4} deg ({:?})",
+                swept_name(so.swept),
+                p.points.last().map(|y| y[5] / DEG).unwrap_or(f64::NAN),
+                p.end
+            ));
+        }
+        if let Some(w) = limit_warning(so, p) {
+            if !warnings.contains(&w) {
+                warnings.push(w);
+            }
+        }
+    }
+    if fwd.end == continuation::PathEnd::Closed {
+        return Some(fwd);
+    }
+    let mut points: Vec<_> = bwd.points.iter().rev().copied().collect();
+    let mut tangents: Vec<_> = bwd.tangents.iter().rev().map(|t| -t).collect();
+    points.pop();
+    tangents.pop();
+    points.extend(fwd.points.iter().copied());
+    tangents.extend(fwd.tangents.iter().copied());
+    Some(Path {
+        points,
+        tangents,
+        end: fwd.end,
     })
 }
 

@@ -505,149 +505,178 @@ pub fn negative_g() -> Case {
         paper_trim_alpha_deg: -5.1,
         paper_load_factor_g: -0.65,
         sweep: SWEEP,
-        scenarios: vec![
-            CaseScenario {
-                id: "fig7",
-                figure: 7,
-                title: "da = 18 deg for 5 s, then 24 deg (varying gravity)",
-                schedule: "0:da=18;5:da=24",
-                t_end_s: 30.0,
-                gravity: Gravity::Varying,
-            },
-            CaseScenario {
-                id: "fig8",
-                figure: 8,
-                title: "da = 30 deg (varying gravity)",
-                schedule: "0:da=30",
-                t_end_s: 30.0,
-                gravity: Gravity::Varying,
-            },
-        ],
-        scans: vec![
-            ThresholdScan {
-                id: "constant-gravity",
-                title: "steady aileron 16..26 deg, constant gravity",
-                da_deg: grid(16.0, 26.0, 1.0),
-                t_end_s: 30.0,
-                gravity: Gravity::Constant,
-            },
-            ThresholdScan {
-                id: "varying-gravity",
-                title: "steady aileron 16..26 deg, varying gravity",
-                da_deg: grid(16.0, 26.0, 1.0),
-                t_end_s: 30.0,
-                gravity: Gravity::Varying,
-            },
-        ],
-        statements: vec![
-            trim_statement("Fig. 7", "initiated from negative-g condition (de = 4 deg, alpha0 = -5.1 deg)", -5.1),
-            Statement {
-                id: "counts",
-                figure: "Fig. 4",
-                paper: "For aileron levels less than about 15 deg, five PSS solutions exist ... At about da = 16 deg, two additional divergent PSS solutions appear.",
-                check: Check::Counts {
-                    spans: vec![
-                        CountSpan {
-                            from_da_deg: 0.0,
-                            to: Until::Deg(15.0),
-                            count: 5,
-                        },
-                        CountSpan {
-                            from_da_deg: 16.0,
-                            to: Until::Fold,
-                            count: 7,
-                        },
-                    ],
-                },
-                tolerance: "5 at every seed aileron below 15 deg and 7 from 16 deg to the fold; close: at least half of them",
-            },
-            Statement {
-                id: "only-basic-stable",
-                figure: "Fig. 4",
-                paper: "five PSS solutions exist with only the basic solution (curve 1) being stable ... for aileron levels greater than about 20 deg, the basic solution disappears, and curve 4 becomes stable",
-                check: Check::OnlyBasicStable {
-                    until: Until::Fold,
-                    tol_deg: FOLD_TOL_DEG,
-                    close_deg: 7.0,
-                },
-                tolerance: "no other stable PSS up to 1.5 deg before the fold; close: up to 7 deg before it (tests/paper.rs)",
-            },
-            Statement {
-                id: "fold",
-                figure: "Fig. 4",
-                paper: "for aileron levels greater than about 20 deg, the basic solution disappears ... we would expect a jump in roll rate for da greater than about 20 deg",
-                check: Check::Fold {
-                    da_deg: 20.0,
-                    tol_deg: FOLD_TOL_DEG,
-                },
-                tolerance: "fold within 1.5 deg of 20; close: a fold elsewhere in 0..30",
-            },
-            Statement {
-                id: "destination",
-                figure: "Fig. 4",
-                paper: "we would expect p to attain the levels shown on curve 4 (the positive-alpha PSS)",
-                check: Check::StableDestination,
-                tolerance: "a stable destination at alpha > 0 with |p| above the basic's at the fold",
-            },
-            Statement {
-                id: "one-stable-beyond",
-                figure: "Fig. 4",
-                paper: "curve 4 is the only stable PSS solution at large aileron deflections",
-                check: Check::OneStableBeyondFold,
-                tolerance: "exactly one stable PSS, at alpha > 0, at every seed aileron beyond the fold; close: at least half",
-            },
-            Statement {
-                id: "fig7-at-5s",
-                figure: "Fig. 7",
-                paper: "The p, alpha, and beta responses at 5 s are in good agreement with the PSS predictions on the basic curve of Fig. 4 for da = 18 deg.",
-                check: Check::OnBasicAt {
-                    scenario: "fig7",
-                    t_s: 5.0,
-                    da_deg: 18.0,
-                    within: NEAR,
-                    close_within: JUMP_DISTANCE,
-                },
-                tolerance: "within 0.3 (normalised p, alpha/10 deg, beta/10 deg); close: 0.75",
-            },
-            Statement {
-                id: "fig7-jump-time",
-                figure: "Fig. 7",
-                paper: "Finally, after around 12 s, alpha suddenly diverges toward the positive PSS solution of curve 4",
-                check: Check::JumpTime {
-                    scenario: "fig7",
-                    after_s: 5.0,
-                    t_s: 12.0,
-                    tol_s: 3.0,
-                },
-                tolerance: "jump (sim::verify) at 12 +- 3 s; close: any jump after the 5-s step",
-            },
-            Statement {
-                id: "fig7-destination",
-                figure: "Fig. 7",
-                paper: "all of the responses show violent oscillations in the vicinity of this PSS solution",
-                check: Check::LandsNearStable {
-                    scenario: "fig7",
-                    within: LANDS_WITHIN,
-                    close_within: JUMP_DISTANCE,
-                },
-                tolerance: "last-5-s mean within 0.4 of a stable PSS at alpha > 0 (tests/sim.rs); close: 0.75",
-            },
-            Statement {
-                id: "fig8",
-                figure: "Fig. 8",
-                paper: "Shown in Fig. 8 are p, alpha, and beta histories for an aileron of 30 deg. As shown, the postjump responses are close to the PSS predictions of Fig. 4.",
-                check: Check::LandsNearStable {
-                    scenario: "fig8",
-                    within: LANDS_WITHIN,
-                    close_within: JUMP_DISTANCE,
-                },
-                tolerance: "a jump, then the last-5-s mean within 0.4 of a stable PSS at alpha > 0; close: 0.75",
-            },
-            tc,
-            tv,
-            to,
-        ],
+        scenarios: negative_g_scenarios(),
+        scans: negative_g_scans(),
+        statements: [
+            vec![trim_statement(
+                "Fig. 7",
+                "initiated from negative-g condition (de = 4 deg, alpha0 = -5.1 deg)",
+                -5.1,
+            )],
+            negative_g_pss_statements(),
+            negative_g_history_statements(),
+            vec![tc, tv, to],
+        ]
+        .concat(),
     }
+}
+
+/// The time histories of the -0.65-g case: Figs. 7 and 8.
+fn negative_g_scenarios() -> Vec<CaseScenario> {
+    vec![
+        CaseScenario {
+            id: "fig7",
+            figure: 7,
+            title: "da = 18 deg for 5 s, then 24 deg (varying gravity)",
+            schedule: "0:da=18;5:da=24",
+            t_end_s: 30.0,
+            gravity: Gravity::Varying,
+        },
+        CaseScenario {
+            id: "fig8",
+            figure: 8,
+            title: "da = 30 deg (varying gravity)",
+            schedule: "0:da=30",
+            t_end_s: 30.0,
+            gravity: Gravity::Varying,
+        },
+    ]
+}
+
+/// The jump-threshold scans of the -0.65-g case, constant and varying gravity.
+fn negative_g_scans() -> Vec<ThresholdScan> {
+    vec![
+        ThresholdScan {
+            id: "constant-gravity",
+            title: "steady aileron 16..26 deg, constant gravity",
+            da_deg: grid(16.0, 26.0, 1.0),
+            t_end_s: 30.0,
+            gravity: Gravity::Constant,
+        },
+        ThresholdScan {
+            id: "varying-gravity",
+            title: "steady aileron 16..26 deg, varying gravity",
+            da_deg: grid(16.0, 26.0, 1.0),
+            t_end_s: 30.0,
+            gravity: Gravity::Varying,
+        },
+    ]
+}
+
+/// What the paper says of the -0.65-g branch diagram (Fig. 4): the counts, the
+/// stability, the fold near da = 20 deg and the destination of the jump.
+fn negative_g_pss_statements() -> Vec<Statement> {
+    vec![
+        Statement {
+            id: "counts",
+            figure: "Fig. 4",
+            paper: "For aileron levels less than about 15 deg, five PSS solutions exist ... At about da = 16 deg, two additional divergent PSS solutions appear.",
+            check: Check::Counts {
+                spans: vec![
+                    CountSpan {
+                        from_da_deg: 0.0,
+                        to: Until::Deg(15.0),
+                        count: 5,
+                    },
+                    CountSpan {
+                        from_da_deg: 16.0,
+                        to: Until::Fold,
+                        count: 7,
+                    },
+                ],
+            },
+            tolerance: "5 at every seed aileron below 15 deg and 7 from 16 deg to the fold; close: at least half of them",
+        },
+        Statement {
+            id: "only-basic-stable",
+            figure: "Fig. 4",
+            paper: "five PSS solutions exist with only the basic solution (curve 1) being stable ... for aileron levels greater than about 20 deg, the basic solution disappears, and curve 4 becomes stable",
+            check: Check::OnlyBasicStable {
+                until: Until::Fold,
+                tol_deg: FOLD_TOL_DEG,
+                close_deg: 7.0,
+            },
+            tolerance: "no other stable PSS up to 1.5 deg before the fold; close: up to 7 deg before it (tests/paper.rs)",
+        },
+        Statement {
+            id: "fold",
+            figure: "Fig. 4",
+            paper: "for aileron levels greater than about 20 deg, the basic solution disappears ... we would expect a jump in roll rate for da greater than about 20 deg",
+            check: Check::Fold {
+                da_deg: 20.0,
+                tol_deg: FOLD_TOL_DEG,
+            },
+            tolerance: "fold within 1.5 deg of 20; close: a fold elsewhere in 0..30",
+        },
+        Statement {
+            id: "destination",
+            figure: "Fig. 4",
+            paper: "we would expect p to attain the levels shown on curve 4 (the positive-alpha PSS)",
+            check: Check::StableDestination,
+            tolerance: "a stable destination at alpha > 0 with |p| above the basic's at the fold",
+        },
+        Statement {
+            id: "one-stable-beyond",
+            figure: "Fig. 4",
+            paper: "curve 4 is the only stable PSS solution at large aileron deflections",
+            check: Check::OneStableBeyondFold,
+            tolerance: "exactly one stable PSS, at alpha > 0, at every seed aileron beyond the fold; close: at least half",
+        },
+    ]
+}
+
+/// What the paper says of the -0.65-g time histories (Figs. 7 and 8): on the basic
+/// solution at 5 s, the jump after about 12 s, and where they land.
+fn negative_g_history_statements() -> Vec<Statement> {
+    vec![
+        Statement {
+            id: "fig7-at-5s",
+            figure: "Fig. 7",
+            paper: "The p, alpha, and beta responses at 5 s are in good agreement with the PSS predictions on the basic curve of Fig. 4 for da = 18 deg.",
+            check: Check::OnBasicAt {
+                scenario: "fig7",
+                t_s: 5.0,
+                da_deg: 18.0,
+                within: NEAR,
+                close_within: JUMP_DISTANCE,
+            },
+            tolerance: "within 0.3 (normalised p, alpha/10 deg, beta/10 deg); close: 0.75",
+        },
+        Statement {
+            id: "fig7-jump-time",
+            figure: "Fig. 7",
+            paper: "Finally, after around 12 s, alpha suddenly diverges toward the positive PSS solution of curve 4",
+            check: Check::JumpTime {
+                scenario: "fig7",
+                after_s: 5.0,
+                t_s: 12.0,
+                tol_s: 3.0,
+            },
+            tolerance: "jump (sim::verify) at 12 +- 3 s; close: any jump after the 5-s step",
+        },
+        Statement {
+            id: "fig7-destination",
+            figure: "Fig. 7",
+            paper: "all of the responses show violent oscillations in the vicinity of this PSS solution",
+            check: Check::LandsNearStable {
+                scenario: "fig7",
+                within: LANDS_WITHIN,
+                close_within: JUMP_DISTANCE,
+            },
+            tolerance: "last-5-s mean within 0.4 of a stable PSS at alpha > 0 (tests/sim.rs); close: 0.75",
+        },
+        Statement {
+            id: "fig8",
+            figure: "Fig. 8",
+            paper: "Shown in Fig. 8 are p, alpha, and beta histories for an aileron of 30 deg. As shown, the postjump responses are close to the PSS predictions of Fig. 4.",
+            check: Check::LandsNearStable {
+                scenario: "fig8",
+                within: LANDS_WITHIN,
+                close_within: JUMP_DISTANCE,
+            },
+            tolerance: "a jump, then the last-5-s mean within 0.4 of a stable PSS at alpha > 0; close: 0.75",
+        },
+    ]
 }
 
 /// 2.1-g pull-up, de = -10.8 deg (Figs. 5 and 9): roll reversal, the basic solution ends near

@@ -363,16 +363,8 @@ pub fn envelope(
     } else {
         MAX_GRID_CELLS_NO_COUNTS
     };
-    if cells > limit {
-        return Err(Error::LimitExceeded {
-            what: "map cells",
-            limit,
-            requested: cells,
-        });
-    }
-    if opts.max_steps == 0 || opts.max_steps > 1_000_000 {
-        return Err(Error::option("max_steps", "must be in 1..=1000000"));
-    }
+    range::at_most("map cells", cells as f64, limit)?;
+    range::count("max_steps", opts.max_steps, 1, 1_000_000)?;
     let (s1, s2) = opts.pair.controls();
     let sys = make_sys(model, mopts, base, s1, s2, &opts.pss);
     let c1_range = (opts.c1.from_deg * DEG, opts.c1.to_deg * DEG);
@@ -393,16 +385,66 @@ pub fn envelope(
             opts.max_steps,
         )?);
     }
+    let grid = grid_cells(&sys, opts, &rows, &c1v)?;
 
-    // the grid
-    let mut grid = Vec::with_capacity(cells);
-    for row in &rows {
-        for &c1 in &c1v {
+    let lim = trace::Limits {
+        c1: c1_range,
+        c2: c2_range,
+        alpha: (
+            opts.pss.alpha_range_deg.0 * DEG,
+            opts.pss.alpha_range_deg.1 * DEG,
+        ),
+        p_max: opts.pss.p_max_radps,
+        c2_grid: c2v.clone(),
+        h_max,
+        max_steps: opts.max_steps,
+    };
+    let mut fold_curves = Vec::new();
+    if opts.fold_curves {
+        fold_curves = fold_curves_of(&sys, &rows, &lim, (n1, n2), &mut warnings);
+    }
+    mark_basic_folds(&mut fold_curves, &rows);
+    let mut hopf_curves = Vec::new();
+    if opts.hopf_curves {
+        hopf_curves = hopf_curves_of(&sys, &rows, &lim, &mut warnings);
+    }
+    let rows: Vec<BasicRow> = rows.iter().map(basic_row_report).collect();
+    for r in &rows {
+        if r.lower_end.is_none() {
+            warnings.push(format!(
+                "no PSS at {n1} = 0, {n2} = {} deg: no basic solution",
+                r.c2_deg
+            ));
+        }
+    }
+    Ok(Envelope {
+        c1: n1,
+        c2: n2,
+        fixed_controls: base.into(),
+        grid,
+        rows,
+        fold_curves,
+        hopf_curves,
+        warnings,
+    })
+}
+
+/// The grid cells, row by row (c2) and c1 within a row: whether the basic solution
+/// reaches the cell and, with `grid_counts`, the complete PSS set's size there.
+fn grid_cells(
+    sys: &Sys,
+    opts: &EnvelopeOptions,
+    rows: &[rows::Row],
+    c1v: &[f64],
+) -> Result<Vec<GridCell>> {
+    let mut grid = Vec::with_capacity(rows.len() * c1v.len());
+    for row in rows {
+        for &c1 in c1v {
             let (count, stable) = if opts.grid_counts {
-                let mut u = *base;
-                system::set_control(&mut u, s1, c1);
-                system::set_control(&mut u, s2, row.c2);
-                let set = pss::find_all(model, mopts, &u, &opts.pss)?;
+                let mut u = sys.base;
+                system::set_control(&mut u, sys.c1, c1);
+                system::set_control(&mut u, sys.c2, row.c2);
+                let set = pss::find_all(sys.model, sys.opts, &u, &opts.pss)?;
                 let st = set
                     .states
                     .iter()
@@ -421,57 +463,62 @@ pub fn envelope(
             });
         }
     }
+    Ok(grid)
+}
 
-    let lim = trace::Limits {
-        c1: c1_range,
-        c2: c2_range,
-        alpha: (
-            opts.pss.alpha_range_deg.0 * DEG,
-            opts.pss.alpha_range_deg.1 * DEG,
-        ),
-        p_max: opts.pss.p_max_radps,
-        c2_grid: c2v.clone(),
-        h_max,
-        max_steps: opts.max_steps,
-    };
-    let in_map = |y: &Vector7| y[5] >= c1_range.0 - 1e-12 && y[5] <= c1_range.1 + 1e-12;
+/// A point of the rows' c1 range (a seed of a boundary curve inside the map).
+fn in_map(lim: &trace::Limits, y: &Vector7) -> bool {
+    y[5] >= lim.c1.0 - 1e-12 && y[5] <= lim.c1.1 + 1e-12
+}
 
-    // fold curves seeded by the rows' folds
+/// The fold curves in two controls, each seeded by a fold where a row's basic solution
+/// ends (not one already on a traced curve), at most [`MAX_CURVES`]. `names`: the
+/// controls' names for the warnings.
+fn fold_curves_of(
+    sys: &Sys,
+    rows: &[rows::Row],
+    lim: &trace::Limits,
+    (n1, n2): (&str, &str),
+    warnings: &mut Vec<String>,
+) -> Vec<BoundaryCurve> {
     let mut fold_curves: Vec<BoundaryCurve> = Vec::new();
-    if opts.fold_curves {
-        let fold_solve = |g: &Vector7, k: &Hold| sys.solve_fold(g, k, 1.5 * DEG);
-        for row in &rows {
-            for end in [&row.lower, &row.upper].into_iter().flatten() {
-                let Some(seed) = &end.fold else { continue };
-                if !in_map(&seed.y) {
-                    continue;
-                }
-                let (c1, c2) = (seed.y[5] / DEG, seed.y[6] / DEG);
-                if fold_curves
-                    .iter()
-                    .any(|c| distance_to_curve(c, c1, c2) < 1e-4)
-                {
-                    continue;
-                }
-                if fold_curves.len() >= MAX_CURVES {
-                    warnings.push(format!(
-                        "more than {MAX_CURVES} fold curves: the rest not traced"
-                    ));
-                    break;
-                }
-                let c = trace_both(&sys, &fold_solve, seed, &lim);
-                for e in [c.first_end, c.last_end] {
-                    if e == CurveEnd::MaxSteps {
-                        warnings.push(format!(
-                            "a fold curve through {n1} = {c1:.4}, {n2} = {c2:.4} deg ran out of steps"
-                        ));
-                    }
-                }
-                fold_curves.push(c);
+    let fold_solve = |g: &Vector7, k: &Hold| sys.solve_fold(g, k, 1.5 * DEG);
+    for row in rows {
+        for end in [&row.lower, &row.upper].into_iter().flatten() {
+            let Some(seed) = &end.fold else { continue };
+            if !in_map(lim, &seed.y) {
+                continue;
             }
+            let (c1, c2) = (seed.y[5] / DEG, seed.y[6] / DEG);
+            if fold_curves
+                .iter()
+                .any(|c| distance_to_curve(c, c1, c2) < 1e-4)
+            {
+                continue;
+            }
+            if fold_curves.len() >= MAX_CURVES {
+                warnings.push(format!(
+                    "more than {MAX_CURVES} fold curves: the rest not traced"
+                ));
+                break;
+            }
+            let c = trace_both(sys, &fold_solve, seed, lim);
+            for e in [c.first_end, c.last_end] {
+                if e == CurveEnd::MaxSteps {
+                    warnings.push(format!(
+                        "a fold curve through {n1} = {c1:.4}, {n2} = {c2:.4} deg ran out of steps"
+                    ));
+                }
+            }
+            fold_curves.push(c);
         }
     }
+    fold_curves
+}
 
+/// Marks the fold curves' points on grid rows: whether the row's basic solution ends
+/// (at a fold) there.
+fn mark_basic_folds(fold_curves: &mut [BoundaryCurve], rows: &[rows::Row]) {
     for c in fold_curves.iter_mut() {
         for p in c.points.iter_mut().filter(|p| p.at_grid) {
             let Some(row) = rows.iter().find(|r| (r.c2 / DEG - p.c2_deg).abs() < 1e-9) else {
@@ -484,88 +531,74 @@ pub fn envelope(
             p.basic = Some(hit);
         }
     }
+}
 
-    // Hopf curves seeded by the rows' Hopf points
+/// The Hopf curves in two controls, each seeded by an exact Hopf point of a row's
+/// basic solution (not one already on a traced curve), at most [`MAX_CURVES`].
+fn hopf_curves_of(
+    sys: &Sys,
+    rows: &[rows::Row],
+    lim: &trace::Limits,
+    warnings: &mut Vec<String>,
+) -> Vec<BoundaryCurve> {
     let mut hopf_curves: Vec<BoundaryCurve> = Vec::new();
-    if opts.hopf_curves {
-        let hopf_solve = |g: &Vector7, k: &Hold| sys.solve_hopf(g, k);
-        'rows: for row in &rows {
-            for h in row.hopf.iter().filter(|h| h.exact) {
-                if !in_map(&h.y) {
-                    continue;
-                }
-                let (c1, c2) = (h.y[5] / DEG, h.y[6] / DEG);
-                if hopf_curves
-                    .iter()
-                    .any(|c| distance_to_curve(c, c1, c2) < 1e-4)
-                {
-                    continue;
-                }
-                if hopf_curves.len() >= MAX_CURVES {
-                    warnings.push(format!(
-                        "more than {MAX_CURVES} Hopf curves: the rest not traced"
-                    ));
-                    break 'rows;
-                }
-                let seed = Solved {
-                    y: h.y,
-                    mode: Mode::Hopf,
-                    iterations: 0,
-                };
-                hopf_curves.push(trace_both(&sys, &hopf_solve, &seed, &lim));
+    let hopf_solve = |g: &Vector7, k: &Hold| sys.solve_hopf(g, k);
+    'rows: for row in rows {
+        for h in row.hopf.iter().filter(|h| h.exact) {
+            if !in_map(lim, &h.y) {
+                continue;
             }
-        }
-    }
-
-    let rows = rows
-        .iter()
-        .map(|r| {
-            let corner = |e: &Option<rows::RowEnd>| {
-                e.as_ref()
-                    .and_then(|e| e.fold.as_ref())
-                    .map(|f| matches!(f.mode, Mode::CornerFold(_)))
-                    .unwrap_or(false)
+            let (c1, c2) = (h.y[5] / DEG, h.y[6] / DEG);
+            if hopf_curves
+                .iter()
+                .any(|c| distance_to_curve(c, c1, c2) < 1e-4)
+            {
+                continue;
+            }
+            if hopf_curves.len() >= MAX_CURVES {
+                warnings.push(format!(
+                    "more than {MAX_CURVES} Hopf curves: the rest not traced"
+                ));
+                break 'rows;
+            }
+            let seed = Solved {
+                y: h.y,
+                mode: Mode::Hopf,
+                iterations: 0,
             };
-            BasicRow {
-                c2_deg: r.c2 / DEG,
-                lower_c1_deg: r.lower.as_ref().map(|e| e.c1 / DEG),
-                lower_end: r.lower.as_ref().map(|e| e.kind),
-                upper_c1_deg: r.upper.as_ref().map(|e| e.c1 / DEG),
-                upper_end: r.upper.as_ref().map(|e| e.kind),
-                lower_fold_at_breakpoint: corner(&r.lower),
-                upper_fold_at_breakpoint: corner(&r.upper),
-                hopf: r
-                    .hopf
-                    .iter()
-                    .map(|h| HopfPoint {
-                        c1_deg: h.y[5] / DEG,
-                        frequency_radps: h.frequency_radps,
-                        destabilising_with_increasing_c1: h.destabilising_up,
-                        exact: h.exact,
-                    })
-                    .collect(),
-            }
-        })
-        .collect();
-    for row in &rows {
-        let r: &BasicRow = row;
-        if r.lower_end.is_none() {
-            warnings.push(format!(
-                "no PSS at {n1} = 0, {n2} = {} deg: no basic solution",
-                r.c2_deg
-            ));
+            hopf_curves.push(trace_both(sys, &hopf_solve, &seed, lim));
         }
     }
-    Ok(Envelope {
-        c1: n1,
-        c2: n2,
-        fixed_controls: base.into(),
-        grid,
-        rows,
-        fold_curves,
-        hopf_curves,
-        warnings,
-    })
+    hopf_curves
+}
+
+/// The result's view of one row: where its basic solution ends and its Hopf points (deg).
+fn basic_row_report(r: &rows::Row) -> BasicRow {
+    let corner = |e: &Option<rows::RowEnd>| {
+        e.as_ref()
+            .and_then(|e| e.fold.as_ref())
+            .map(|f| matches!(f.mode, Mode::CornerFold(_)))
+            .unwrap_or(false)
+    };
+    BasicRow {
+        c2_deg: r.c2 / DEG,
+        lower_c1_deg: r.lower.as_ref().map(|e| e.c1 / DEG),
+        lower_end: r.lower.as_ref().map(|e| e.kind),
+        upper_c1_deg: r.upper.as_ref().map(|e| e.c1 / DEG),
+        upper_end: r.upper.as_ref().map(|e| e.kind),
+        lower_fold_at_breakpoint: corner(&r.lower),
+        upper_fold_at_breakpoint: corner(&r.upper),
+        hopf: r
+            .hopf
+            .iter()
+            .map(|h| HopfPoint {
+                c1_deg: h.y[5] / DEG,
+                frequency_radps: h.frequency_radps,
+                destabilising_with_increasing_c1: h.destabilising_up,
+                exact: h.exact,
+            })
+            .collect(),
+    }
 }
 
 /// The envelope as JSON with the generic names replaced by the controls'

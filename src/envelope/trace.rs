@@ -72,34 +72,18 @@ fn in_box(l: &Limits, y: &Vector7) -> bool {
     y[5] >= l.c1.0 - e && y[5] <= l.c1.1 + e && y[6] >= l.c2.0 - e && y[6] <= l.c2.1 + e
 }
 
+/// The condition solver of a curve: a guess and what is held -> the solved point.
+type Solve<'a> = &'a dyn Fn(&Vector7, &Hold) -> Option<Solved>;
+
 /// Trace from `start` in direction `dir` (+1 / -1: increasing or decreasing c2 first).
-pub fn trace(
-    sys: &Sys,
-    solve: &dyn Fn(&Vector7, &Hold) -> Option<Solved>,
-    start: &Solved,
-    dir: f64,
-    l: &Limits,
-) -> Traced {
+pub fn trace(sys: &Sys, solve: Solve, start: &Solved, dir: f64, l: &Limits) -> Traced {
     let _ = sys;
     let mut pts = vec![TracedPoint {
         y: start.y,
         mode: start.mode,
         at_grid: false,
     }];
-    // first step: hold c2 (then c1) slightly off the start
-    let d0 = 1e-2;
-    let mut second = None;
-    for fixed in [6usize, 5] {
-        let mut g = start.y;
-        g[fixed] += dir * d0 * super::system::SC7[fixed];
-        if let Some(s) = solve(&g, &Hold::Control(fixed)) {
-            if (scale7(&s.y) - scale7(&start.y)).norm() < 50.0 * d0 {
-                second = Some(s);
-                break;
-            }
-        }
-    }
-    let Some(second) = second else {
+    let Some(second) = first_step(solve, start, dir) else {
         return Traced {
             points: pts,
             end: CurveEnd::Terminated,
@@ -138,37 +122,7 @@ pub fn trace(
             break;
         }
         let d = sec / n;
-        let first = if d[5].abs() >= d[6].abs() { 5 } else { 6 };
-        let zp = z + d * h;
-        let guess = unscale7(&zp);
-        // Accept a point no farther than 2h (8h for small steps) that goes forward: a positive
-        // projection on the secant in the full space (smooth pieces, cusps of
-        // the curve in the control plane) or in the control plane (a kink
-        // where a smooth fold meets a corner fold: the state's direction
-        // changes by a finite angle there, the controls' much less). No bound
-        // on the deviation from the predictor: at a kink it is proportional to h.
-        let ok = |s: &Solved| {
-            let zn = scale7(&s.y);
-            let st = zn - z;
-            let ctl = st[5] * d[5] + st[6] * d[6];
-            let reach = if h < 0.05 { 8.0 } else { 2.0 };
-            st.norm() < reach * h + 1e-9 && (st.dot(&d) > 0.0 || ctl > 0.0)
-        };
-        // the faster control held, then pseudo-arclength (passes cusps of the
-        // curve in the control plane), then the other control
-        let holds = [
-            Hold::Control(first),
-            Hold::Arclength(d),
-            Hold::Control(11 - first),
-        ];
-        let next = holds
-            .iter()
-            .filter(|hd| match hd {
-                Hold::Control(k) => d[*k].abs() > 1e-3,
-                Hold::Arclength(_) => true,
-            })
-            .find_map(|hd| solve(&guess, hd).filter(|s| ok(s)));
-        let Some(next) = next else {
+        let Some(next) = next_point(solve, &z, &d, h) else {
             h *= 0.5;
             if h < h_min {
                 end = CurveEnd::Terminated;
@@ -178,21 +132,7 @@ pub fn trace(
         };
         // the edge of the map: finish exactly on it
         if !in_box(l, &next.y) {
-            let (k, lo, hi) = if next.y[5] < l.c1.0 || next.y[5] > l.c1.1 {
-                (5, l.c1.0, l.c1.1)
-            } else {
-                (6, l.c2.0, l.c2.1)
-            };
-            let b = if next.y[k] < lo { lo } else { hi };
-            let w = (b - cur.y[k]) / (next.y[k] - cur.y[k]);
-            let mut g = cur.y + (next.y - cur.y) * w;
-            g[k] = b;
-            let edge = solve(&g, &Hold::Control(k)).filter(|s| {
-                in_box(l, &s.y)
-                    && inside(l, &s.y).is_ok()
-                    && (scale7(&s.y) - z).norm() <= (scale7(&next.y) - z).norm() + 1e-9
-            });
-            let Some(s) = edge else {
+            let Some((s, k)) = land_on_edge(solve, l, &cur, &next, &z) else {
                 // could not land on the edge: a shorter step
                 h *= 0.5;
                 if h < h_min {
@@ -239,14 +179,86 @@ pub fn trace(
     Traced { points: pts, end }
 }
 
-/// Insert the exact points at every grid value of c2 strictly between a and b.
-fn insert_grid(
-    solve: &dyn Fn(&Vector7, &Hold) -> Option<Solved>,
+/// The first step off `start`: c2 (then c1) held slightly off it, in direction `dir`.
+fn first_step(solve: Solve, start: &Solved, dir: f64) -> Option<Solved> {
+    let d0 = 1e-2;
+    for fixed in [6usize, 5] {
+        let mut g = start.y;
+        g[fixed] += dir * d0 * super::system::SC7[fixed];
+        if let Some(s) = solve(&g, &Hold::Control(fixed)) {
+            if (scale7(&s.y) - scale7(&start.y)).norm() < 50.0 * d0 {
+                return Some(s);
+            }
+        }
+    }
+    None
+}
+
+/// The next point from `z` (scaled) along the unit secant `d` with step `h`: the
+/// predictor `z + d h` corrected with the faster control held, then by
+/// pseudo-arclength (passes cusps of the curve in the control plane), then with the
+/// other control held; None when none is accepted.
+fn next_point(solve: Solve, z: &Vector7, d: &Vector7, h: f64) -> Option<Solved> {
+    let first = if d[5].abs() >= d[6].abs() { 5 } else { 6 };
+    let zp = z + d * h;
+    let guess = unscale7(&zp);
+    // Accept a point no farther than 2h (8h for small steps) that goes forward: a positive
+    // projection on the secant in the full space (smooth pieces, cusps of
+    // the curve in the control plane) or in the control plane (a kink
+    // where a smooth fold meets a corner fold: the state's direction
+    // changes by a finite angle there, the controls' much less). No bound
+    // on the deviation from the predictor: at a kink it is proportional to h.
+    let ok = |s: &Solved| {
+        let zn = scale7(&s.y);
+        let st = zn - z;
+        let ctl = st[5] * d[5] + st[6] * d[6];
+        let reach = if h < 0.05 { 8.0 } else { 2.0 };
+        st.norm() < reach * h + 1e-9 && (st.dot(d) > 0.0 || ctl > 0.0)
+    };
+    let holds = [
+        Hold::Control(first),
+        Hold::Arclength(*d),
+        Hold::Control(11 - first),
+    ];
+    holds
+        .iter()
+        .filter(|hd| match hd {
+            Hold::Control(k) => d[*k].abs() > 1e-3,
+            Hold::Arclength(_) => true,
+        })
+        .find_map(|hd| solve(&guess, hd).filter(|s| ok(s)))
+}
+
+/// The point where the step from `cur` to `next` (outside the map) crosses the map's
+/// edge, solved with that control (index `k`, returned with it) held on the edge;
+/// None when it does not land inside or lies farther from `z` (`cur` scaled) than `next`.
+fn land_on_edge(
+    solve: Solve,
     l: &Limits,
-    a: &Vector7,
-    b: &Vector7,
-    pts: &mut Vec<TracedPoint>,
-) {
+    cur: &Solved,
+    next: &Solved,
+    z: &Vector7,
+) -> Option<(Solved, usize)> {
+    let (k, lo, hi) = if next.y[5] < l.c1.0 || next.y[5] > l.c1.1 {
+        (5, l.c1.0, l.c1.1)
+    } else {
+        (6, l.c2.0, l.c2.1)
+    };
+    let b = if next.y[k] < lo { lo } else { hi };
+    let w = (b - cur.y[k]) / (next.y[k] - cur.y[k]);
+    let mut g = cur.y + (next.y - cur.y) * w;
+    g[k] = b;
+    solve(&g, &Hold::Control(k))
+        .filter(|s| {
+            in_box(l, &s.y)
+                && inside(l, &s.y).is_ok()
+                && (scale7(&s.y) - z).norm() <= (scale7(&next.y) - z).norm() + 1e-9
+        })
+        .map(|s| (s, k))
+}
+
+/// Insert the exact points at every grid value of c2 strictly between a and b.
+fn insert_grid(solve: Solve, l: &Limits, a: &Vector7, b: &Vector7, pts: &mut Vec<TracedPoint>) {
     let (lo, hi) = if a[6] < b[6] {
         (a[6], b[6])
     } else {

@@ -466,9 +466,27 @@ fn grid_cells(
     Ok(grid)
 }
 
-/// A point of the rows' c1 range (a seed of a boundary curve inside the map).
-fn in_map(lim: &trace::Limits, y: &Vector7) -> bool {
-    y[5] >= lim.c1.0 - 1e-12 && y[5] <= lim.c1.1 + 1e-12
+/// A seed of a boundary curve at `y`: its (c1, c2), deg; None when it lies outside the
+/// rows' c1 range or on a curve already traced.
+fn new_seed(curves: &[BoundaryCurve], lim: &trace::Limits, y: &Vector7) -> Option<(f64, f64)> {
+    if !(y[5] >= lim.c1.0 - 1e-12 && y[5] <= lim.c1.1 + 1e-12) {
+        return None;
+    }
+    let (c1, c2) = (y[5] / DEG, y[6] / DEG);
+    let traced = curves.iter().any(|c| distance_to_curve(c, c1, c2) < 1e-4);
+    (!traced).then_some((c1, c2))
+}
+
+/// Room for one more curve of a kind (`what`: "fold", "Hopf"): false, with a warning,
+/// when there are [`MAX_CURVES`].
+fn room_for(curves: &[BoundaryCurve], what: &str, warnings: &mut Vec<String>) -> bool {
+    if curves.len() >= MAX_CURVES {
+        warnings.push(format!(
+            "more than {MAX_CURVES} {what} curves: the rest not traced"
+        ));
+        return false;
+    }
+    true
 }
 
 /// The fold curves in two controls, each seeded by a fold where a row's basic solution
@@ -486,20 +504,10 @@ fn fold_curves_of(
     for row in rows {
         for end in [&row.lower, &row.upper].into_iter().flatten() {
             let Some(seed) = &end.fold else { continue };
-            if !in_map(lim, &seed.y) {
+            let Some((c1, c2)) = new_seed(&fold_curves, lim, &seed.y) else {
                 continue;
-            }
-            let (c1, c2) = (seed.y[5] / DEG, seed.y[6] / DEG);
-            if fold_curves
-                .iter()
-                .any(|c| distance_to_curve(c, c1, c2) < 1e-4)
-            {
-                continue;
-            }
-            if fold_curves.len() >= MAX_CURVES {
-                warnings.push(format!(
-                    "more than {MAX_CURVES} fold curves: the rest not traced"
-                ));
+            };
+            if !room_for(&fold_curves, "fold", warnings) {
                 break;
             }
             let c = trace_both(sys, &fold_solve, seed, lim);
@@ -545,20 +553,10 @@ fn hopf_curves_of(
     let hopf_solve = |g: &Vector7, k: &Hold| sys.solve_hopf(g, k);
     'rows: for row in rows {
         for h in row.hopf.iter().filter(|h| h.exact) {
-            if !in_map(lim, &h.y) {
+            if new_seed(&hopf_curves, lim, &h.y).is_none() {
                 continue;
             }
-            let (c1, c2) = (h.y[5] / DEG, h.y[6] / DEG);
-            if hopf_curves
-                .iter()
-                .any(|c| distance_to_curve(c, c1, c2) < 1e-4)
-            {
-                continue;
-            }
-            if hopf_curves.len() >= MAX_CURVES {
-                warnings.push(format!(
-                    "more than {MAX_CURVES} Hopf curves: the rest not traced"
-                ));
+            if !room_for(&hopf_curves, "Hopf", warnings) {
                 break 'rows;
             }
             let seed = Solved {

@@ -384,6 +384,21 @@ fn huge_grids_and_bad_ranges_are_refused() {
     );
     eo2.c1 = Range::new(0.0, 1.0, f64::NAN);
     assert!(envelope(&ac.model, &mo, &Controls::default(), &eo2).is_err());
+    // the sensitivity's step: the request's check (0..0.1), before the sweep
+    let e = sensitivity(
+        &ac.model,
+        &mo,
+        &Controls::default(),
+        &SensitivityOptions {
+            fd_relative_step: 0.5,
+            ..Default::default()
+        },
+    )
+    .unwrap_err();
+    assert_eq!(
+        format!("{}: {e}", e.kind()),
+        "InvalidValue: `fd_relative_step` = 0.5: must be finite and within 0..0.1"
+    );
 }
 
 #[test]

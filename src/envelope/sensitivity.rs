@@ -13,7 +13,7 @@ use super::system::{pack7, set_control, Hold, Mode, Solved, Sys};
 use crate::branch::{sweep, SweepOptions, Swept};
 use crate::model::{Controls, Curve, Model, ModelOptions, State5, DEG};
 use crate::report::ControlsReport;
-use crate::{Error, Result};
+use crate::{range, Error, Result};
 use nalgebra::{Matrix5, Vector5};
 use serde::{Deserialize, Serialize};
 
@@ -275,6 +275,8 @@ pub fn sensitivity(
     base: &Controls,
     opts: &SensitivityOptions,
 ) -> Result<Sensitivity> {
+    // the request's check (crate::range), before the sweep
+    range::within("fd_relative_step", opts.fd_relative_step, 0.0, 0.1)?;
     let so = &opts.sweep;
     let r = sweep(model, mopts, base, so)?;
     let name = crate::branch::swept_name(so.swept);
@@ -302,9 +304,6 @@ pub fn sensitivity(
             alpha_deg: Some(x.alpha / DEG),
         })?;
     let eps = opts.fd_relative_step;
-    if !(eps.is_finite() && (0.0..0.1).contains(&eps)) {
-        return Err(Error::option("fd_relative_step", "must be in [0, 0.1)"));
-    }
     let mut entries = Vec::new();
     for &p in parameter_names() {
         let Some(d) = implicit(&sys, &fold, p) else {

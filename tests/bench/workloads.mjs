@@ -31,14 +31,19 @@ function time(reps, f, batch = 1) {
 /**
  * The workloads on aircraft `a` (a wasm Aircraft): { W1: () => ..., ... }.
  * Shared by runWorkloads, the alternating rounds (interleaved.mjs, bench.html)
- * and scripts/ab-wasm.mjs.
+ * and scripts/ab-wasm.mjs. With `keep`, W2, W3 and W5 return all their results
+ * (the sweeps, the sets) for comparing builds (ab-wasm --check); timed runs
+ * leave it off, so that no result outlives its call.
  */
-export function workloads(a) {
+export function workloads(a, { keep = false } = {}) {
   // per the brief: the full aileron diagram for each of the paper's three elevators
   const diagram = (qr) => () => {
+    const out = [];
     for (const de of [-2.8, 4, -10.8]) {
-      a.sweep({ de_deg: de, swept: "aileron", from_deg: 0, to_deg: 30, step_deg: 0.5, qr_term: qr });
+      const r = a.sweep({ de_deg: de, swept: "aileron", from_deg: 0, to_deg: 30, step_deg: 0.5, qr_term: qr });
+      if (keep) out.push(r);
     }
+    return keep ? out : undefined;
   };
   return {
     W1: () => a.findAll({ de_deg: 4, da_deg: 18 }),
@@ -47,13 +52,15 @@ export function workloads(a) {
     W4: () => a.simulate({ de_deg: 4, schedule: "0:da=18;5:da=24", t_end_s: 30, dt_s: 0.05 }),
     W5: () => {
       let stable = 0;
+      const sets = [];
       for (let i = 0; i < 40; i++) {
         for (let j = 0; j < 40; j++) {
           const r = a.findAll({ de_deg: -12 + (18 * j) / 39, da_deg: (30 * i) / 39 });
           stable += r.stable_count;
+          if (keep) sets.push(r);
         }
       }
-      return stable;
+      return keep ? sets : stable;
     },
     // W6 (issue "beyond the paper"): the page's default da-de map, grid counts plus the
     // fold and Hopf boundaries continued exactly.

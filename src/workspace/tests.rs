@@ -158,28 +158,20 @@ fn json_rejects_duplicates_unknown_fields_and_bad_headers() {
     ));
     assert_eq!(k, "SyntaxError");
     assert!(m.contains("duplicate field `de_deg`"), "{m}");
-    let (k, m) = kind(Workspace::from_json(
-        r#"{"format":"jumpcalc-workspace","version":2,"sweep":{"de":4}}"#,
-    ));
-    assert_eq!(k, "UnknownField");
-    assert!(m.contains("sweep.de"), "{m}");
-    // a request field the page has no setting for is not kept
-    let (k, m) = kind(Workspace::from_json(
-        r#"{"format":"jumpcalc-workspace","version":2,"sweep":{"alpha_step_deg":0.1}}"#,
-    ));
-    assert_eq!(k, "UnknownField");
-    assert!(m.contains("sweep.alpha_step_deg"), "{m}");
-    // version 1's names are version 1's
-    let (k, m) = kind(Workspace::from_json(
-        r#"{"format":"jumpcalc-workspace","version":2,"sweep":{"alpha_min_deg":0}}"#,
-    ));
-    assert_eq!(k, "UnknownField");
-    assert!(m.contains("sweep.alpha_min_deg"), "{m}");
-    let (k, m) = kind(Workspace::from_json(
-        r#"{"format":"jumpcalc-workspace","version":1,"sweep":{"alpha_range_deg":[0, 1]}}"#,
-    ));
-    assert_eq!(k, "UnknownField");
-    assert!(m.contains("sweep.alpha_range_deg"), "{m}");
+    // (version, sweep section, the unknown field): a typo, a request field
+    // the page has no setting for (not kept), and each version's own names
+    for (version, sweep, field) in [
+        (2, r#"{"de":4}"#, "sweep.de"),
+        (2, r#"{"alpha_step_deg":0.1}"#, "sweep.alpha_step_deg"),
+        (2, r#"{"alpha_min_deg":0}"#, "sweep.alpha_min_deg"),
+        (1, r#"{"alpha_range_deg":[0, 1]}"#, "sweep.alpha_range_deg"),
+    ] {
+        let text =
+            format!(r#"{{"format":"jumpcalc-workspace","version":{version},"sweep":{sweep}}}"#);
+        let (k, m) = kind(Workspace::from_json(&text));
+        assert_eq!(k, "UnknownField", "{text}");
+        assert!(m.contains(field), "{m}");
+    }
     let (k, _) = kind(Workspace::from_json(r#"{"version":1}"#));
     assert_eq!(k, "MissingField");
     let (_, m) = kind(Workspace::from_json(

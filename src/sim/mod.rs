@@ -468,64 +468,28 @@ fn run_from(
     let sched = &sc.schedule;
     let base = sc.base;
     let t_end = so.t_end;
-    let mut bps: Vec<f64> = sched
-        .breakpoints()
-        .into_iter()
-        .filter(|&t| t > 0.0 && t < t_end)
-        .collect();
-    bps.push(t_end);
-    let restarts = bps[..bps.len() - 1].to_vec();
-
-    let alim = so.alpha_limit_deg * DEG;
-    let blim = so.beta_limit_deg * DEG;
-    let table = ac.table_limits_deg.map(|(a, b)| (a * DEG, b * DEG));
-    // Event function: positive means "stop". Returns (value, status) of the worst.
-    let event = |y: &State7| -> (f64, SimStatus) {
-        let mut worst = (y[2].abs() - alim, SimStatus::AlphaLimit);
-        let b = (y[3].abs() - blim, SimStatus::BetaLimit);
-        if b.0 > worst.0 {
-            worst = b;
-        }
-        if let Some((lo, hi)) = table {
-            let v = (lo - y[2]).max(y[2] - hi);
-            if v > worst.0 {
-                worst = (v, SimStatus::AlphaOutsideTable);
-            }
-        }
-        worst
+    let (bps, restarts) = segment_ends(sched, t_end);
+    let limits = StopLimits::new(ac, so);
+    let mut rec = Recorder::new(&src, sched, base, so, &y0);
+    let result = |rec: Recorder, status, t_stop, stats| SimResult {
+        samples: rec.samples,
+        raw: rec.raw,
+        status,
+        t_stop,
+        stats,
+        initial: y0,
+        model_options: *mo,
+        trim,
+        restarts,
+        base_controls: base,
     };
-
-    let mut samples = Samples::default();
-    let mut raw = if so.raw {
-        Some(Samples::default())
-    } else {
-        None
-    };
-    let u0 = sched.at(&base, 0.0);
-    samples.push(&src, 0.0, &y0, &u0);
-    if let Some(r) = raw.as_mut() {
-        r.push(&src, 0.0, &y0, &u0);
+    let ev0 = limits.event(&y0);
+    if ev0.0 > 0.0 {
+        return Ok(result(rec, ev0.1, 0.0, Stats::default()));
     }
+
     let mut status = SimStatus::Finished;
     let mut t_stop = 0.0;
-    let ev0 = event(&y0);
-    if ev0.0 > 0.0 {
-        return Ok(SimResult {
-            samples,
-            raw,
-            status: ev0.1,
-            t_stop,
-            stats: Stats::default(),
-            initial: y0,
-            model_options: *mo,
-            trim,
-            restarts,
-            base_controls: base,
-        });
-    }
-
-    let dt = so.dt;
-    let mut k: u64 = 1; // next sample index
     let mut seg_start = 0.0;
     let mut stepper: Option<Dopri5<7>> = None;
     let mut y = y0;
@@ -534,21 +498,14 @@ fn run_from(
         // the schedule's pieces for this segment, resolved once (not per evaluation)
         let seg = sched.segment(&base, seg_start);
         let mut f = |t: f64, x: &State7| rates7_from(&src, mo, x, &seg.at(t));
-        let st = match stepper.as_mut() {
-            None => match Dopri5::new(&mut f, seg_start, y, so.integrator) {
-                Ok(s) => stepper.insert(s),
-                Err(e) => {
-                    status = map_status(e);
-                    break 'segments;
+        let st = match start_segment(&mut stepper, &mut f, seg_start, y, so) {
+            Ok(st) => st,
+            Err((why, st_stats)) => {
+                status = why;
+                if let Some(s) = st_stats {
+                    stats = s;
                 }
-            },
-            Some(s) => {
-                if let Err(e) = s.restart(&mut f, seg_start, y, None) {
-                    status = map_status(e);
-                    stats = s.stats();
-                    break 'segments;
-                }
-                s
+                break 'segments;
             }
         };
         let mut guard = 0usize;
@@ -570,47 +527,20 @@ fn run_from(
             };
             let yn = *st.y();
             // event inside this step: bisect on the dense output
-            let (g, why) = event(&yn);
+            let (g, why) = limits.event(&yn);
             let (t_last, y_last) = if g > 0.0 {
-                let (mut a, mut b) = (t_old, tn);
-                for _ in 0..60 {
-                    let m = 0.5 * (a + b);
-                    if event(&st.dense(m)).0 > 0.0 {
-                        b = m;
-                    } else {
-                        a = m;
-                    }
-                }
+                let b = limits.bisect(st, t_old, tn);
                 status = why;
                 (b, st.dense(b))
             } else {
                 (tn, yn)
             };
-            // samples in (t_old, t_last]
-            loop {
-                let tk = k as f64 * dt;
-                let snap = (tk - t_last).abs() <= 1e-9 * (1.0 + t_last.abs());
-                if !(tk < t_last || snap) {
-                    break;
-                }
-                let (tt, yy) = if snap {
-                    (t_last, y_last)
-                } else {
-                    (tk, st.dense(tk))
-                };
-                samples.push(&src, tt, &yy, &sched.at(&base, tt));
-                k += 1;
-            }
-            if let Some(r) = raw.as_mut() {
-                r.push(&src, t_last, &y_last, &sched.at(&base, t_last));
-            }
+            rec.record_step(st, t_last, &y_last);
             y = y_last;
             t_stop = t_last;
             if status != SimStatus::Finished {
                 // final state sample at the event time
-                if samples.t_s.last().is_some_and(|&l| l < t_last) {
-                    samples.push(&src, t_last, &y_last, &sched.at(&base, t_last));
-                }
+                rec.push_final(t_last, &y_last);
                 stats = st.stats();
                 break 'segments;
             }
@@ -618,21 +548,174 @@ fn run_from(
         stats = st.stats();
         seg_start = seg_end;
     }
-    if status == SimStatus::Finished && samples.t_s.last().is_some_and(|&l| l < t_end) {
-        samples.push(&src, t_end, &y, &sched.at(&base, t_end));
+    if status == SimStatus::Finished {
+        rec.push_final(t_end, &y);
     }
-    Ok(SimResult {
-        samples,
-        raw,
-        status,
-        t_stop,
-        stats,
-        initial: y0,
-        model_options: *mo,
-        trim,
-        restarts,
-        base_controls: base,
-    })
+    Ok(result(rec, status, t_stop, stats))
+}
+
+/// The ends of the integration segments (the schedule's breakpoints inside
+/// (0, t_end), then t_end) and the restart times (every end but the last).
+fn segment_ends(sched: &Schedule, t_end: f64) -> (Vec<f64>, Vec<f64>) {
+    let mut bps: Vec<f64> = sched
+        .breakpoints()
+        .into_iter()
+        .filter(|&t| t > 0.0 && t < t_end)
+        .collect();
+    bps.push(t_end);
+    let restarts = bps[..bps.len() - 1].to_vec();
+    (bps, restarts)
+}
+
+/// Start (first segment) or restart (later ones) the integrator at
+/// `(t0, y)`. On failure: the stop status, and the integrator's statistics
+/// when it already existed.
+fn start_segment<'s, F>(
+    stepper: &'s mut Option<Dopri5<7>>,
+    f: &mut F,
+    t0: f64,
+    y: State7,
+    so: &SimOptions,
+) -> std::result::Result<&'s mut Dopri5<7>, (SimStatus, Option<Stats>)>
+where
+    F: FnMut(f64, &State7) -> State7,
+{
+    match stepper {
+        None => match Dopri5::new(f, t0, y, so.integrator) {
+            Ok(s) => Ok(stepper.insert(s)),
+            Err(e) => Err((map_status(e), None)),
+        },
+        Some(s) => match s.restart(f, t0, y, None) {
+            Ok(()) => Ok(s),
+            Err(e) => Err((map_status(e), Some(s.stats()))),
+        },
+    }
+}
+
+/// The limits that stop a run, in radians.
+struct StopLimits {
+    alpha: f64,
+    beta: f64,
+    /// The aircraft's table range of alpha, when it has one.
+    table: Option<(f64, f64)>,
+}
+
+impl StopLimits {
+    fn new(ac: &Aircraft, so: &SimOptions) -> Self {
+        StopLimits {
+            alpha: so.alpha_limit_deg * DEG,
+            beta: so.beta_limit_deg * DEG,
+            table: ac.table_limits_deg.map(|(a, b)| (a * DEG, b * DEG)),
+        }
+    }
+
+    /// Event function: positive means "stop". Returns (value, status) of the worst.
+    fn event(&self, y: &State7) -> (f64, SimStatus) {
+        let mut worst = (y[2].abs() - self.alpha, SimStatus::AlphaLimit);
+        let b = (y[3].abs() - self.beta, SimStatus::BetaLimit);
+        if b.0 > worst.0 {
+            worst = b;
+        }
+        if let Some((lo, hi)) = self.table {
+            let v = (lo - y[2]).max(y[2] - hi);
+            if v > worst.0 {
+                worst = (v, SimStatus::AlphaOutsideTable);
+            }
+        }
+        worst
+    }
+
+    /// The event time inside the step `(t_old, tn]` (whose end is past a
+    /// limit): 60 bisections on the dense output; the end of the final
+    /// bracket, where the event has fired.
+    fn bisect(&self, st: &Dopri5<7>, t_old: f64, tn: f64) -> f64 {
+        let (mut a, mut b) = (t_old, tn);
+        for _ in 0..60 {
+            let m = 0.5 * (a + b);
+            if self.event(&st.dense(m)).0 > 0.0 {
+                b = m;
+            } else {
+                a = m;
+            }
+        }
+        b
+    }
+}
+
+/// The sampled output of a run: the fixed-`dt` grid, and with
+/// `SimOptions::raw` every accepted step.
+struct Recorder<'a> {
+    src: &'a CoeffSource<'a>,
+    sched: &'a Schedule,
+    base: Controls,
+    dt: f64,
+    /// Index of the next grid sample.
+    k: u64,
+    samples: Samples,
+    raw: Option<Samples>,
+}
+
+impl<'a> Recorder<'a> {
+    /// Starts with the initial state at t = 0.
+    fn new(
+        src: &'a CoeffSource<'a>,
+        sched: &'a Schedule,
+        base: Controls,
+        so: &SimOptions,
+        y0: &State7,
+    ) -> Self {
+        let mut rec = Recorder {
+            src,
+            sched,
+            base,
+            dt: so.dt,
+            k: 1,
+            samples: Samples::default(),
+            raw: if so.raw {
+                Some(Samples::default())
+            } else {
+                None
+            },
+        };
+        let u0 = sched.at(&base, 0.0);
+        rec.samples.push(src, 0.0, y0, &u0);
+        if let Some(r) = rec.raw.as_mut() {
+            r.push(src, 0.0, y0, &u0);
+        }
+        rec
+    }
+
+    /// After a step ending at `(t_last, y_last)`: the grid samples in
+    /// `(t_old, t_last]` from the dense output (a grid time within 1e-9
+    /// relative of `t_last` snaps to it), and the raw step end.
+    fn record_step(&mut self, st: &Dopri5<7>, t_last: f64, y_last: &State7) {
+        loop {
+            let tk = self.k as f64 * self.dt;
+            let snap = (tk - t_last).abs() <= 1e-9 * (1.0 + t_last.abs());
+            if !(tk < t_last || snap) {
+                break;
+            }
+            let (tt, yy) = if snap {
+                (t_last, *y_last)
+            } else {
+                (tk, st.dense(tk))
+            };
+            let u = self.sched.at(&self.base, tt);
+            self.samples.push(self.src, tt, &yy, &u);
+            self.k += 1;
+        }
+        if let Some(r) = self.raw.as_mut() {
+            r.push(self.src, t_last, y_last, &self.sched.at(&self.base, t_last));
+        }
+    }
+
+    /// A last grid sample at `t` unless the grid already reached it.
+    fn push_final(&mut self, t: f64, y: &State7) {
+        if self.samples.t_s.last().is_some_and(|&l| l < t) {
+            let u = self.sched.at(&self.base, t);
+            self.samples.push(self.src, t, y, &u);
+        }
+    }
 }
 
 fn map_status(e: DopriStatus) -> SimStatus {

@@ -263,7 +263,6 @@ impl Follower<'_> {
 /// Compare a run with the PSS predictions (see the module documentation).
 /// `po` is the PSS search used for the final controls (normally the
 /// aircraft's alpha range).
-#[allow(clippy::needless_range_loop)] // i indexes the state, its tolerance and the PSS together
 pub fn verify(
     ac: &Aircraft,
     po: &PssOptions,
@@ -273,10 +272,9 @@ pub fn verify(
     let s = &res.samples;
     let mo = res.model_options;
     let n = s.len();
-    let ctrl = |i: usize| Controls::from_deg(s.de_deg[i], s.da_deg[i], s.dr_deg[i]);
     let last = n.saturating_sub(1);
     let u_fin = if n > 0 {
-        ctrl(last)
+        sample_controls(s, last)
     } else {
         Controls::default()
     };
@@ -288,7 +286,80 @@ pub fn verify(
         })
         .collect();
 
-    // --- settling window
+    let st = settling(res, &pts, &pss, vo);
+
+    // --- starting branch
+    let mut fol = Follower {
+        ac,
+        mo,
+        tol: po.residual_tol,
+        vo: *vo,
+        solves: 0,
+    };
+    let start = starting_state(&fol, res, po, vo)?;
+    let tr = match start {
+        Some(xs) => fol.track(xs, res, &pts),
+        None => Tracking::default(),
+    };
+    let settled_on_starting_branch = match (
+        st.settled_index.and_then(|i| pss.states.get(i)),
+        tr.branch_final,
+    ) {
+        (Some(p), Some(b)) => dist(&fol.p3(&p.state), &fol.p3(&b)) < 1e-6,
+        _ => false,
+    };
+    let settled_stable = st
+        .settled_index
+        .and_then(|i| pss.states.get(i))
+        .is_some_and(|p| p.stability == crate::pss::Stability::Stable);
+    let cycle = if res.status == super::SimStatus::Finished && !settled_stable {
+        super::periodic::check(&ac.model, &mo, s)
+    } else {
+        None
+    };
+    Ok(Verification {
+        cycle,
+        final_controls: u_fin,
+        pss,
+        outcome: st.outcome,
+        settled_index: st.settled_index,
+        nearest_index: st.nearest.map(|x| x.0),
+        nearest_distance: st.nearest.map(|x| x.1),
+        window_mean: st.window_mean,
+        window_rms: st.rms,
+        start,
+        branch_final: tr.branch_final,
+        branch_lost: tr.branch_lost,
+        branch_points: tr.branch_points,
+        jump_time_s: tr.jump_time_s,
+        max_branch_distance: tr.max_d,
+        settled_on_starting_branch,
+    })
+}
+
+/// The controls of sample `i`.
+fn sample_controls(s: &super::Samples, i: usize) -> Controls {
+    Controls::from_deg(s.de_deg[i], s.da_deg[i], s.dr_deg[i])
+}
+
+/// How the run ends: the settling window and the PSS nearest its mean.
+struct Settling {
+    outcome: Outcome,
+    settled_index: Option<usize>,
+    /// Index and normalised distance of the PSS nearest the window mean.
+    nearest: Option<(usize, f64)>,
+    /// Window mean in user units.
+    window_mean: (f64, f64, f64),
+    rms: f64,
+}
+
+/// The last `vo.window_s` (at most half the run) of the normalised points
+/// `pts`: its mean and rms, the rms of its two halves, and the PSS of `pss`
+/// nearest the mean give the outcome.
+fn settling(res: &SimResult, pts: &[P3], pss: &PssSet, vo: &VerifyOptions) -> Settling {
+    let s = &res.samples;
+    let n = s.len();
+    let last = n.saturating_sub(1);
     let t_stop = s.t_s.last().copied().unwrap_or(0.0);
     let w = vo.window_s.min(0.5 * t_stop).max(0.0);
     let first = s.t_s.iter().position(|&t| t >= t_stop - w).unwrap_or(last);
@@ -335,15 +406,25 @@ pub fn verify(
         mean[1] * vo.scales.1,
         mean[2] * vo.scales.2,
     );
+    Settling {
+        outcome,
+        settled_index,
+        nearest,
+        window_mean,
+        rms,
+    }
+}
 
-    // --- starting branch
-    let mut fol = Follower {
-        ac,
-        mo,
-        tol: po.residual_tol,
-        vo: *vo,
-        solves: 0,
-    };
+/// The PSS the run starts on: the initial state is a PSS of the controls
+/// before the schedule starts; Newton from it, else the nearest PSS of a
+/// full search, within `vo.near`.
+fn starting_state(
+    fol: &Follower,
+    res: &SimResult,
+    po: &PssOptions,
+    vo: &VerifyOptions,
+) -> Result<Option<State5>> {
+    let (ac, mo) = (fol.ac, fol.mo);
     let y0 = res.initial;
     let x0 = State5 {
         r: y0[0],
@@ -352,7 +433,6 @@ pub fn verify(
         beta: y0[3],
         p: y0[4],
     };
-    // The initial state is a PSS of the controls before the schedule starts.
     let u0 = res.base_controls;
     let p0 = fol.p3(&x0);
     let mut start = crate::pss::solve::newton(&ac.model, &mo, &u0, x0, po.residual_tol)
@@ -368,24 +448,40 @@ pub fn verify(
             .min_by(|a, b| a.1.total_cmp(&b.1))
             .map(|(x, _)| x);
     }
-    let mut branch_final = None;
-    let mut branch_lost = None;
-    let mut jump_time_s = None;
-    let mut max_d = 0.0f64;
-    let mut branch_points = 0;
-    if let Some(xs) = start {
-        let mut poly: Vec<P3> = vec![fol.p3(&xs)];
+    Ok(start)
+}
+
+/// The starting branch followed along the run's controls.
+#[derive(Default)]
+struct Tracking {
+    branch_final: Option<State5>,
+    branch_lost: Option<BranchLoss>,
+    jump_time_s: Option<f64>,
+    /// Largest distance of a sample from the branch polyline.
+    max_d: f64,
+    branch_points: usize,
+}
+
+impl Follower<'_> {
+    /// Follow the branch from `xs` through every sample's controls; the
+    /// distance of each sample from the branch polyline so far gives the
+    /// jump time (first beyond `vo.jump_distance`).
+    #[allow(clippy::needless_range_loop)] // i indexes the samples and their points together
+    fn track(&mut self, xs: State5, res: &SimResult, pts: &[P3]) -> Tracking {
+        let s = &res.samples;
+        let mut tr = Tracking::default();
+        let mut poly: Vec<P3> = vec![self.p3(&xs)];
         let mut x = xs;
         let mut alive = true;
-        let mut u_prev = u0;
-        for i in 0..n {
-            let ui = ctrl(i);
+        let mut u_prev = res.base_controls;
+        for i in 0..s.len() {
+            let ui = sample_controls(s, i);
             if alive {
-                match fol.advance(x, u_prev, ui, &mut poly) {
+                match self.advance(x, u_prev, ui, &mut poly) {
                     Ok(xn) => x = xn,
                     Err((ul, xl)) => {
                         alive = false;
-                        branch_lost = Some(BranchLoss {
+                        tr.branch_lost = Some(BranchLoss {
                             t_s: s.t_s[i],
                             controls: ul,
                             state: xl,
@@ -401,47 +497,17 @@ pub fn verify(
                     .map(|w| seg_dist(&pts[i], &w[0], &w[1]))
                     .fold(f64::INFINITY, f64::min)
             };
-            max_d = max_d.max(d);
-            if jump_time_s.is_none() && d > vo.jump_distance {
-                jump_time_s = Some(s.t_s[i]);
+            tr.max_d = tr.max_d.max(d);
+            if tr.jump_time_s.is_none() && d > self.vo.jump_distance {
+                tr.jump_time_s = Some(s.t_s[i]);
             }
         }
         if alive {
-            branch_final = Some(x);
+            tr.branch_final = Some(x);
         }
-        branch_points = poly.len();
+        tr.branch_points = poly.len();
+        tr
     }
-    let settled_on_starting_branch =
-        match (settled_index.and_then(|i| pss.states.get(i)), branch_final) {
-            (Some(p), Some(b)) => dist(&fol.p3(&p.state), &fol.p3(&b)) < 1e-6,
-            _ => false,
-        };
-    let settled_stable = settled_index
-        .and_then(|i| pss.states.get(i))
-        .is_some_and(|p| p.stability == crate::pss::Stability::Stable);
-    let cycle = if res.status == super::SimStatus::Finished && !settled_stable {
-        super::periodic::check(&ac.model, &mo, s)
-    } else {
-        None
-    };
-    Ok(Verification {
-        cycle,
-        final_controls: u_fin,
-        pss,
-        outcome,
-        settled_index,
-        nearest_index: nearest.map(|x| x.0),
-        nearest_distance: nearest.map(|x| x.1),
-        window_mean,
-        window_rms: rms,
-        start,
-        branch_final,
-        branch_lost,
-        branch_points,
-        jump_time_s,
-        max_branch_distance: max_d,
-        settled_on_starting_branch,
-    })
 }
 
 fn mean3(v: &[P3]) -> P3 {

@@ -369,25 +369,7 @@ pub fn family_with_progress<F: Field>(
     let n = 5 * m + 2;
     let w = weights(o);
     let t0 = 2.0 * std::f64::consts::PI / hp.omega;
-    // The trivial orbit at the Hopf point and the eigen-orbit direction.
-    let mut xprev = DVector::zeros(n);
-    let mut tau = DVector::zeros(n);
-    for i in 0..m {
-        let (s, c) = (hp.omega * t0 * i as f64 / m as f64).sin_cos();
-        for k in 0..5 {
-            xprev[5 * i + k] = hp.x[k];
-            tau[5 * i + k] = hp.a[k] * c - hp.b[k] * s;
-        }
-    }
-    xprev[5 * m] = t0;
-    xprev[5 * m + 1] = hp.lambda;
-    let tn = tau
-        .iter()
-        .zip(w.iter())
-        .map(|(v, wk)| wk * v * v)
-        .sum::<f64>()
-        .sqrt();
-    tau /= tn;
+    let (mut xprev, mut tau) = hopf_start(&hp, m, &w);
     let mut phase = Phase {
         x_ref: hp.x,
         d_ref: hp.b.map(|v| -v),
@@ -448,31 +430,7 @@ pub fn family_with_progress<F: Field>(
             worst_trivial = worst_trivial.max(orb.floquet.trivial_error);
         }
         if let Some(prev) = orbits.last() {
-            let fold = prev.tangent_lambda * orb.tangent_lambda < 0.0;
-            let after = orbits.len() - 1;
-            if fold {
-                let (u, lam) = floquet::fold_location(
-                    prev.lambda,
-                    orb.lambda,
-                    prev.tangent_lambda,
-                    orb.tangent_lambda,
-                    ds,
-                );
-                events.push(Event {
-                    kind: EventKind::Fold,
-                    after,
-                    lambda: lam,
-                    period_s: prev.period_s + u * (orb.period_s - prev.period_s),
-                });
-            }
-            if let Some((kind, u)) = floquet::crossing(&prev.floquet, &orb.floquet, fold) {
-                events.push(Event {
-                    kind,
-                    after,
-                    lambda: prev.lambda + u * (orb.lambda - prev.lambda),
-                    period_s: prev.period_s + u * (orb.period_s - prev.period_s),
-                });
-            }
+            push_events(&mut events, prev, &orb, orbits.len() - 1, ds);
         }
         let amp = orb.amplitude();
         let period = orb.period_s;
@@ -509,7 +467,78 @@ pub fn family_with_progress<F: Field>(
              their multipliers and stability are unreliable (fixed-step integration across table breakpoints)"
         ));
     }
-    let criticality = match orbits.first() {
+    let criticality = criticality(&hp, orbits.first());
+    Ok(Family {
+        hopf: hp,
+        criticality,
+        orbits,
+        events,
+        end,
+        warnings,
+    })
+}
+
+/// The first point of the continuation: the trivial orbit at the Hopf point
+/// (period 2 pi / omega) and the eigen-orbit direction, normalised in the
+/// weights `w`.
+fn hopf_start(hp: &hopf::HopfPoint, m: usize, w: &DVector<f64>) -> (DVector<f64>, DVector<f64>) {
+    let n = 5 * m + 2;
+    let t0 = 2.0 * std::f64::consts::PI / hp.omega;
+    let mut xprev = DVector::zeros(n);
+    let mut tau = DVector::zeros(n);
+    for i in 0..m {
+        let (s, c) = (hp.omega * t0 * i as f64 / m as f64).sin_cos();
+        for k in 0..5 {
+            xprev[5 * i + k] = hp.x[k];
+            tau[5 * i + k] = hp.a[k] * c - hp.b[k] * s;
+        }
+    }
+    xprev[5 * m] = t0;
+    xprev[5 * m + 1] = hp.lambda;
+    let tn = tau
+        .iter()
+        .zip(w.iter())
+        .map(|(v, wk)| wk * v * v)
+        .sum::<f64>()
+        .sqrt();
+    tau /= tn;
+    (xprev, tau)
+}
+
+/// The events between two consecutive orbits of the family (`after` is the
+/// index of `prev`): a fold where the tangent's lambda component changes
+/// sign, and a Floquet multiplier crossing the unit circle.
+fn push_events(events: &mut Vec<Event>, prev: &Orbit, orb: &Orbit, after: usize, ds: f64) {
+    let fold = prev.tangent_lambda * orb.tangent_lambda < 0.0;
+    if fold {
+        let (u, lam) = floquet::fold_location(
+            prev.lambda,
+            orb.lambda,
+            prev.tangent_lambda,
+            orb.tangent_lambda,
+            ds,
+        );
+        events.push(Event {
+            kind: EventKind::Fold,
+            after,
+            lambda: lam,
+            period_s: prev.period_s + u * (orb.period_s - prev.period_s),
+        });
+    }
+    if let Some((kind, u)) = floquet::crossing(&prev.floquet, &orb.floquet, fold) {
+        events.push(Event {
+            kind,
+            after,
+            lambda: prev.lambda + u * (orb.lambda - prev.lambda),
+            period_s: prev.period_s + u * (orb.period_s - prev.period_s),
+        });
+    }
+}
+
+/// Super- or subcritical: the sign of the critical pair's real part at the
+/// first orbit's control, from its derivative at the Hopf point.
+fn criticality(hp: &hopf::HopfPoint, first: Option<&Orbit>) -> Criticality {
+    match first {
         Some(first) => {
             let sigma = hp.dsigma_dlambda * (first.lambda - hp.lambda);
             let dl = (first.lambda - hp.lambda).abs();
@@ -522,13 +551,5 @@ pub fn family_with_progress<F: Field>(
             }
         }
         None => Criticality::Undetermined,
-    };
-    Ok(Family {
-        hopf: hp,
-        criticality,
-        orbits,
-        events,
-        end,
-        warnings,
-    })
+    }
 }

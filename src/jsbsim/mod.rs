@@ -145,55 +145,12 @@ pub fn parse(text: &str, file: &str) -> Result<JsbsimFile> {
     }
     let mut notes = Vec::new();
     // Pass 1: every function's name and node, in JSBSim's order.
-    let mut nodes: Vec<(Node, Option<usize>)> = Vec::new(); // (function node, axis slot)
-    let mut shift_node = None;
-    let mut declared_nodes = Vec::new();
-    let mut force_axes: Option<ForceAxes> = None;
-    for c in elements(aero) {
-        match c.tag_name().name() {
-            "function" => nodes.push((c, None)),
-            "axis" => {
-                let an = c.attribute("name").unwrap_or("");
-                let (slot, sys) = axis_slot(an)
-                    .ok_or_else(|| err_at(&c, format!("axis name \"{an}\" is not a JSBSim axis")))?;
-                for attr in c.attributes() {
-                    if attr.name() != "name" {
-                        return Err(err_at(
-                            &c,
-                            format!("the axis attribute {}=\"{}\" is not supported", attr.name(), attr.value()),
-                        ));
-                    }
-                }
-                if let Some(s) = sys {
-                    match force_axes {
-                        Some(prev) if prev != s => {
-                            return Err(err_at(&c, format!("axis {an} mixes force axis systems ({prev:?} and {s:?})")))
-                        }
-                        _ => force_axes = Some(s),
-                    }
-                }
-                for f in elements(c) {
-                    match f.tag_name().name() {
-                        "function" => nodes.push((f, Some(slot))),
-                        "description" | "documentation" => {}
-                        other => return Err(err_at(&f, format!("<{other}> inside <axis> is not supported"))),
-                    }
-                }
-            }
-            "aero_ref_pt_shift_x" => {
-                let f = child(c, "function").ok_or_else(|| err_at(&c, "needs a <function>"))?;
-                shift_node = Some(f);
-            }
-            "alphalimits" | "hysteresis_limits" => notes.push(format!(
-                "<{}> (line {}) only drives the stall-hysteresis state `aero/stall-hyst-norm`, an input here",
-                c.tag_name().name(),
-                line_of(&c)
-            )),
-            "property" => declared_nodes.push(c),
-            "description" | "documentation" => {}
-            other => return Err(err_at(&c, format!("<{other}> in <aerodynamics> is not supported"))),
-        }
-    }
+    let AeroNodes {
+        nodes,
+        shift_node,
+        declared_nodes,
+        force_axes,
+    } = aero_nodes(aero, &mut notes)?;
     let force_axes = force_axes.unwrap_or(ForceAxes::Wind);
     if nodes.len() > MAX_FUNCTIONS {
         return Err(crate::Error::LimitExceeded {
@@ -263,6 +220,102 @@ pub fn parse(text: &str, file: &str) -> Result<JsbsimFile> {
         notes,
         declared,
     })
+}
+
+/// The nodes of `<aerodynamics>`, unparsed.
+struct AeroNodes<'a, 'input> {
+    /// Every function node, in JSBSim's order, with its axis slot.
+    nodes: Vec<(Node<'a, 'input>, Option<usize>)>,
+    /// The function of `<aero_ref_pt_shift_x>`.
+    shift_node: Option<Node<'a, 'input>>,
+    /// The `<property>` declarations.
+    declared_nodes: Vec<Node<'a, 'input>>,
+    force_axes: Option<ForceAxes>,
+}
+
+/// Pass 1 of [`parse`]: the children of `<aerodynamics>` sorted into
+/// functions (with their axes), the reference point shift and declared
+/// properties; notes for what is read but not modelled.
+fn aero_nodes<'a, 'input>(
+    aero: Node<'a, 'input>,
+    notes: &mut Vec<String>,
+) -> Result<AeroNodes<'a, 'input>> {
+    let mut nodes: Vec<(Node, Option<usize>)> = Vec::new(); // (function node, axis slot)
+    let mut shift_node = None;
+    let mut declared_nodes = Vec::new();
+    let mut force_axes: Option<ForceAxes> = None;
+    for c in elements(aero) {
+        match c.tag_name().name() {
+            "function" => nodes.push((c, None)),
+            "axis" => axis_nodes(c, &mut nodes, &mut force_axes)?,
+            "aero_ref_pt_shift_x" => {
+                let f = child(c, "function").ok_or_else(|| err_at(&c, "needs a <function>"))?;
+                shift_node = Some(f);
+            }
+            "alphalimits" | "hysteresis_limits" => notes.push(format!(
+                "<{}> (line {}) only drives the stall-hysteresis state `aero/stall-hyst-norm`, an input here",
+                c.tag_name().name(),
+                line_of(&c)
+            )),
+            "property" => declared_nodes.push(c),
+            "description" | "documentation" => {}
+            other => return Err(err_at(&c, format!("<{other}> in <aerodynamics> is not supported"))),
+        }
+    }
+    Ok(AeroNodes {
+        nodes,
+        shift_node,
+        declared_nodes,
+        force_axes,
+    })
+}
+
+/// One `<axis>`: its functions go to `nodes` with the axis slot; a force
+/// axis fixes the force axis system, which every force axis must share.
+fn axis_nodes<'a, 'input>(
+    c: Node<'a, 'input>,
+    nodes: &mut Vec<(Node<'a, 'input>, Option<usize>)>,
+    force_axes: &mut Option<ForceAxes>,
+) -> Result<()> {
+    let an = c.attribute("name").unwrap_or("");
+    let (slot, sys) = axis_slot(an)
+        .ok_or_else(|| err_at(&c, format!("axis name \"{an}\" is not a JSBSim axis")))?;
+    for attr in c.attributes() {
+        if attr.name() != "name" {
+            return Err(err_at(
+                &c,
+                format!(
+                    "the axis attribute {}=\"{}\" is not supported",
+                    attr.name(),
+                    attr.value()
+                ),
+            ));
+        }
+    }
+    if let Some(s) = sys {
+        match *force_axes {
+            Some(prev) if prev != s => {
+                return Err(err_at(
+                    &c,
+                    format!("axis {an} mixes force axis systems ({prev:?} and {s:?})"),
+                ))
+            }
+            _ => *force_axes = Some(s),
+        }
+    }
+    for f in elements(c) {
+        match f.tag_name().name() {
+            "function" => nodes.push((f, Some(slot))),
+            "description" | "documentation" => {}
+            other => {
+                return Err(err_at(
+                    &f,
+                    format!("<{other}> inside <axis> is not supported"),
+                ))
+            }
+        }
+    }
+    Ok(())
 }
 
 /// Depth-first topological order of the functions; a cycle is an error.

@@ -250,80 +250,8 @@ pub fn reduce(model: &dyn AeroModel, opts: &ReduceOptions) -> Result<Reduced> {
     let cond = opts.condition;
     let v = need(Some(cond.v_fps), "V_fps", "true airspeed")?;
     let mut notes: Vec<String> = Vec::new();
-    let atm = match cond.h_ft {
-        Some(h) => Some(crate::atmosphere::standard(h)?),
-        None => None,
-    };
-    let qbar = match (cond.qbar_psf, atm) {
-        (Some(q), _) => need(Some(q), "qbar_psf", "dynamic pressure")?,
-        (None, Some(atm)) => {
-            let rho = atm.rho_slugft3;
-            notes.push(format!(
-                "qbar = 0.5 rho V^2 = {:.6} psf from the 1976 standard atmosphere at {} ft (rho {:.6e} slug/ft^3)",
-                0.5 * rho * v * v,
-                cond.h_ft.unwrap_or(0.0),
-                rho
-            ));
-            0.5 * rho * v * v
-        }
-        (None, None) => {
-            return Err(Error::MissingField {
-                field: "h_ft or qbar_psf (flight condition: CLI --h-ft or --qbar-psf)".into(),
-            })
-        }
-    };
-    let mach = match (cond.mach, atm) {
-        (Some(m), _) => m,
-        (None, Some(atm)) => v / atm.sound_fps,
-        (None, None) => {
-            notes.push("Mach number taken as 0 (no altitude given)".into());
-            0.0
-        }
-    };
-    let grid_deg: Vec<f64> = match &opts.alpha_grid_deg {
-        Some(g) => {
-            notes.push("alpha rows given by the user".into());
-            g.clone()
-        }
-        None => {
-            // degrees back from radians: snapped to 9 decimals when that is
-            // within rounding (a file's 30 deg must stay 30, not 29.999999999999996)
-            let mut g: Vec<f64> = model
-                .alpha_breakpoints_rad()
-                .iter()
-                .map(|a| {
-                    let d = a / DEG;
-                    let r = (d * 1e9).round() / 1e9;
-                    if (r - d).abs() <= 1e-12 * d.abs().max(1.0) {
-                        r
-                    } else {
-                        d
-                    }
-                })
-                .collect();
-            g.sort_by(f64::total_cmp);
-            g.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
-            notes.push(format!(
-                "alpha rows: the model's {} alpha breakpoints",
-                g.len()
-            ));
-            g
-        }
-    };
-    if grid_deg.len() < 2 {
-        return Err(Error::invalid(
-            "alpha_deg",
-            None,
-            "the model has fewer than two alpha breakpoints: give the alpha rows (CLI --alpha-grid-deg FROM:TO:STEP)",
-        ));
-    }
-    if grid_deg.len() > MAX_GRID {
-        return Err(Error::LimitExceeded {
-            what: "alpha rows of a reduced aircraft",
-            limit: MAX_GRID,
-            requested: grid_deg.len(),
-        });
-    }
+    let (qbar, mach) = qbar_and_mach(&cond, v, &mut notes)?;
+    let grid_deg = alpha_rows(model, opts, &mut notes)?;
     let mut ctx = Ctx {
         model,
         base: AeroState {
@@ -367,88 +295,9 @@ pub fn reduce(model: &dyn AeroModel, opts: &ReduceOptions) -> Result<Reduced> {
         }
     };
     ctx.base.de_rad = de0;
-    let names = [
-        "CZ", "CX", "Cm", "CZde", "Cmde", "Cmq", "Cmadot", "CYb", "CYp", "CYr", "CYda", "CYdr",
-        "Clb", "Clp", "Clq", "Clr", "Clda", "Cldr", "Cnb", "Cnp", "Cnq", "Cnr", "Cnda", "Cndr",
-    ];
-    let mut cols: Vec<Vec<f64>> = vec![Vec::with_capacity(grid_deg.len()); names.len()];
-    let mut asym = (0.0f64, 0.0f64);
-    for &ad in &grid_deg {
-        let a = ad * DEG;
-        let c0 = ctx.at(a, None)?;
-        let lat = c0.cy.abs().max(c0.cl.abs()).max(c0.cn.abs());
-        if lat > asym.0 {
-            asym = (lat, ad);
-        }
-        let [_, _, czde, _, cmde, _] = ctx.slope(a, &c0, Var::De, "de")?;
-        let [_, _, _, clq, cmq, cnq] = ctx.slope(a, &c0, Var::Q, "q")?;
-        let [_, _, _, _, cmad, _] = ctx.slope(a, &c0, Var::AlphaDot, "adot")?;
-        let [_, cyb, _, clb, _, cnb] = ctx.slope(a, &c0, Var::Beta, "b")?;
-        let [_, cyp, _, clp, _, cnp] = ctx.slope(a, &c0, Var::P, "p")?;
-        let [_, cyr, _, clr, _, cnr] = ctx.slope(a, &c0, Var::R, "r")?;
-        let [_, cyda, _, clda, _, cnda] = ctx.slope(a, &c0, Var::Da, "da")?;
-        let [_, cydr, _, cldr, _, cndr] = ctx.slope(a, &c0, Var::Dr, "dr")?;
-        // form 1 adds CZde de and Cmde de to CZ(alpha), Cm(alpha) with the
-        // absolute elevator: the constant terms are the tangent lines at de0
-        // continued to de = 0
-        let row = [
-            c0.cz - czde * de0,
-            c0.cx,
-            c0.cm - cmde * de0,
-            czde,
-            cmde,
-            cmq,
-            cmad,
-            cyb,
-            cyp,
-            cyr,
-            cyda,
-            cydr,
-            clb,
-            clp,
-            clq,
-            clr,
-            clda,
-            cldr,
-            cnb,
-            cnp,
-            cnq,
-            cnr,
-            cnda,
-            cndr,
-        ];
-        for (col, x) in cols.iter_mut().zip(row) {
-            col.push(x);
-        }
-    }
-    let st = opts.steps;
-    notes.push(format!(
-        "derivatives by central differences at beta = 0, p = q = r = 0, da = dr = 0 on each alpha row: half steps beta {:.4} deg, controls {:.4} deg, nondimensional rates {:e}; per radian (angle_unit rad); rate derivatives per p b/2V, q cbar/2V, r b/2V, alphadot cbar/2V",
-        st.beta_rad / DEG,
-        st.control_rad / DEG,
-        st.rate_hat
-    ));
-    notes.push(format!(
-        "condition: V {v} ft/s, qbar {qbar:.6} psf, Mach {mach:.4}, altitude {} ft",
-        cond.h_ft.map_or("not given".to_string(), |h| h.to_string())
-    ));
-    notes.push("not in the PSS model, dropped: CX except for the Ixz rotation (constant speed), CZ and CX slopes other than CZde (CZq, CZalphadot, CXq, beta^2 terms), every nonlinearity in beta, rates and controls beyond the central-difference slopes".into());
-    if asym.0 > 1e-9 {
-        notes.push(format!(
-            "the model has lateral coefficients at beta = 0 and zero controls (largest |CY|, |Cl|, |Cn| = {:.3e} at alpha {} deg): form 1 has no constant lateral term, dropped",
-            asym.0, asym.1
-        ));
-    }
-    if !ctx.kinks.is_empty() {
-        let mut names_k: Vec<String> = ctx.kinks.iter().map(|(n, _)| n.clone()).collect();
-        names_k.sort();
-        names_k.dedup();
-        notes.push(format!(
-            "{} slopes have one-sided differences that disagree (a table breakpoint or kink at the evaluation point; the central difference averages the two sides): {}",
-            ctx.kinks.len(),
-            names_k.join(", ")
-        ));
-    }
+    let names = COEFFICIENTS;
+    let (cols, asym) = coefficient_rows(&mut ctx, &grid_deg, de0)?;
+    method_notes(&mut notes, &ctx, &cond, (qbar, mach), asym);
     notes.push(format!(
         "geometry and mass: S {s} ft^2, b {b} ft, cbar {c} ft, weight {w} lb, g {g} ft/s^2, Ix {ix}, Iy {iy}, Iz {iz}, Ixz {} slug ft^2 ({} from the model file, the rest given)",
         mg.ixz_slugft2.map_or("not given (0)".to_string(), |x| x.to_string()),
@@ -522,6 +371,209 @@ pub fn reduce(model: &dyn AeroModel, opts: &ReduceOptions) -> Result<Reduced> {
         warnings: info.warnings,
         trim_deg,
     })
+}
+
+/// Dynamic pressure and Mach number of the flight condition: given, or
+/// from the 1976 standard atmosphere at the altitude (Mach 0 without one).
+fn qbar_and_mach(cond: &Condition, v: f64, notes: &mut Vec<String>) -> Result<(f64, f64)> {
+    let atm = match cond.h_ft {
+        Some(h) => Some(crate::atmosphere::standard(h)?),
+        None => None,
+    };
+    let qbar = match (cond.qbar_psf, atm) {
+        (Some(q), _) => need(Some(q), "qbar_psf", "dynamic pressure")?,
+        (None, Some(atm)) => {
+            let rho = atm.rho_slugft3;
+            notes.push(format!(
+                "qbar = 0.5 rho V^2 = {:.6} psf from the 1976 standard atmosphere at {} ft (rho {:.6e} slug/ft^3)",
+                0.5 * rho * v * v,
+                cond.h_ft.unwrap_or(0.0),
+                rho
+            ));
+            0.5 * rho * v * v
+        }
+        (None, None) => {
+            return Err(Error::MissingField {
+                field: "h_ft or qbar_psf (flight condition: CLI --h-ft or --qbar-psf)".into(),
+            })
+        }
+    };
+    let mach = match (cond.mach, atm) {
+        (Some(m), _) => m,
+        (None, Some(atm)) => v / atm.sound_fps,
+        (None, None) => {
+            notes.push("Mach number taken as 0 (no altitude given)".into());
+            0.0
+        }
+    };
+    Ok((qbar, mach))
+}
+
+/// The alpha rows (deg): the user's, or the model's alpha breakpoints; at
+/// least two, at most `MAX_GRID`.
+fn alpha_rows(
+    model: &dyn AeroModel,
+    opts: &ReduceOptions,
+    notes: &mut Vec<String>,
+) -> Result<Vec<f64>> {
+    let grid_deg: Vec<f64> = match &opts.alpha_grid_deg {
+        Some(g) => {
+            notes.push("alpha rows given by the user".into());
+            g.clone()
+        }
+        None => {
+            // degrees back from radians: snapped to 9 decimals when that is
+            // within rounding (a file's 30 deg must stay 30, not 29.999999999999996)
+            let mut g: Vec<f64> = model
+                .alpha_breakpoints_rad()
+                .iter()
+                .map(|a| {
+                    let d = a / DEG;
+                    let r = (d * 1e9).round() / 1e9;
+                    if (r - d).abs() <= 1e-12 * d.abs().max(1.0) {
+                        r
+                    } else {
+                        d
+                    }
+                })
+                .collect();
+            g.sort_by(f64::total_cmp);
+            g.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
+            notes.push(format!(
+                "alpha rows: the model's {} alpha breakpoints",
+                g.len()
+            ));
+            g
+        }
+    };
+    if grid_deg.len() < 2 {
+        return Err(Error::invalid(
+            "alpha_deg",
+            None,
+            "the model has fewer than two alpha breakpoints: give the alpha rows (CLI --alpha-grid-deg FROM:TO:STEP)",
+        ));
+    }
+    if grid_deg.len() > MAX_GRID {
+        return Err(Error::LimitExceeded {
+            what: "alpha rows of a reduced aircraft",
+            limit: MAX_GRID,
+            requested: grid_deg.len(),
+        });
+    }
+    Ok(grid_deg)
+}
+
+/// The largest lateral coefficient at beta = 0 and zero controls, and the
+/// alpha (deg) where it occurs.
+type Asymmetry = (f64, f64);
+
+/// The columns of the reduced aircraft, in order.
+const COEFFICIENTS: [&str; 24] = [
+    "CZ", "CX", "Cm", "CZde", "Cmde", "Cmq", "Cmadot", "CYb", "CYp", "CYr", "CYda", "CYdr", "Clb",
+    "Clp", "Clq", "Clr", "Clda", "Cldr", "Cnb", "Cnp", "Cnq", "Cnr", "Cnda", "Cndr",
+];
+
+/// One row of [`COEFFICIENTS`] per alpha row (central-difference slopes at
+/// elevator `de0`), and the largest lateral coefficient at beta = 0 with
+/// the alpha (deg) where it occurs.
+fn coefficient_rows(
+    ctx: &mut Ctx,
+    grid_deg: &[f64],
+    de0: f64,
+) -> Result<(Vec<Vec<f64>>, Asymmetry)> {
+    let names = COEFFICIENTS;
+    let mut cols: Vec<Vec<f64>> = vec![Vec::with_capacity(grid_deg.len()); names.len()];
+    let mut asym = (0.0f64, 0.0f64);
+    for &ad in grid_deg {
+        let a = ad * DEG;
+        let c0 = ctx.at(a, None)?;
+        let lat = c0.cy.abs().max(c0.cl.abs()).max(c0.cn.abs());
+        if lat > asym.0 {
+            asym = (lat, ad);
+        }
+        let [_, _, czde, _, cmde, _] = ctx.slope(a, &c0, Var::De, "de")?;
+        let [_, _, _, clq, cmq, cnq] = ctx.slope(a, &c0, Var::Q, "q")?;
+        let [_, _, _, _, cmad, _] = ctx.slope(a, &c0, Var::AlphaDot, "adot")?;
+        let [_, cyb, _, clb, _, cnb] = ctx.slope(a, &c0, Var::Beta, "b")?;
+        let [_, cyp, _, clp, _, cnp] = ctx.slope(a, &c0, Var::P, "p")?;
+        let [_, cyr, _, clr, _, cnr] = ctx.slope(a, &c0, Var::R, "r")?;
+        let [_, cyda, _, clda, _, cnda] = ctx.slope(a, &c0, Var::Da, "da")?;
+        let [_, cydr, _, cldr, _, cndr] = ctx.slope(a, &c0, Var::Dr, "dr")?;
+        // form 1 adds CZde de and Cmde de to CZ(alpha), Cm(alpha) with the
+        // absolute elevator: the constant terms are the tangent lines at de0
+        // continued to de = 0
+        let row = [
+            c0.cz - czde * de0,
+            c0.cx,
+            c0.cm - cmde * de0,
+            czde,
+            cmde,
+            cmq,
+            cmad,
+            cyb,
+            cyp,
+            cyr,
+            cyda,
+            cydr,
+            clb,
+            clp,
+            clq,
+            clr,
+            clda,
+            cldr,
+            cnb,
+            cnp,
+            cnq,
+            cnr,
+            cnda,
+            cndr,
+        ];
+        for (col, x) in cols.iter_mut().zip(row) {
+            col.push(x);
+        }
+    }
+    Ok((cols, asym))
+}
+
+/// Notes on the reduction: the differences, the condition, what form 1
+/// drops (a lateral asymmetry among it) and the slopes at kinks.
+fn method_notes(
+    notes: &mut Vec<String>,
+    ctx: &Ctx,
+    cond: &Condition,
+    qbar_mach: (f64, f64),
+    asym: Asymmetry,
+) {
+    let st = ctx.steps;
+    let v = ctx.v;
+    let (qbar, mach) = qbar_mach;
+    notes.push(format!(
+        "derivatives by central differences at beta = 0, p = q = r = 0, da = dr = 0 on each alpha row: half steps beta {:.4} deg, controls {:.4} deg, nondimensional rates {:e}; per radian (angle_unit rad); rate derivatives per p b/2V, q cbar/2V, r b/2V, alphadot cbar/2V",
+        st.beta_rad / DEG,
+        st.control_rad / DEG,
+        st.rate_hat
+    ));
+    notes.push(format!(
+        "condition: V {v} ft/s, qbar {qbar:.6} psf, Mach {mach:.4}, altitude {} ft",
+        cond.h_ft.map_or("not given".to_string(), |h| h.to_string())
+    ));
+    notes.push("not in the PSS model, dropped: CX except for the Ixz rotation (constant speed), CZ and CX slopes other than CZde (CZq, CZalphadot, CXq, beta^2 terms), every nonlinearity in beta, rates and controls beyond the central-difference slopes".into());
+    if asym.0 > 1e-9 {
+        notes.push(format!(
+            "the model has lateral coefficients at beta = 0 and zero controls (largest |CY|, |Cl|, |Cn| = {:.3e} at alpha {} deg): form 1 has no constant lateral term, dropped",
+            asym.0, asym.1
+        ));
+    }
+    if !ctx.kinks.is_empty() {
+        let mut names_k: Vec<String> = ctx.kinks.iter().map(|(n, _)| n.clone()).collect();
+        names_k.sort();
+        names_k.dedup();
+        notes.push(format!(
+            "{} slopes have one-sided differences that disagree (a table breakpoint or kink at the evaluation point; the central difference averages the two sides): {}",
+            ctx.kinks.len(),
+            names_k.join(", ")
+        ));
+    }
 }
 
 fn known_list(known: &MassGeometry, user: &MassGeometry) -> String {

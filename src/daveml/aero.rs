@@ -174,287 +174,18 @@ impl DaveAero {
     }
 
     pub fn new(model: DaveModel, opts: &DaveOptions) -> Result<DaveAero> {
-        let mut notes: Vec<String> = model.notes.clone();
-        let mut warnings = Vec::new();
-        let rep = model.run_checks();
-        notes.push(format!("DAVE-ML self-check: {}", rep.summary()));
-        if !rep.all_passed() {
-            warnings.push(format!(
-                "the model does not reproduce its own check cases: {}",
-                rep.problems().join("; ")
-            ));
-        } else {
-            notes.extend(rep.problems());
-        }
-        for (role, _) in &opts.map {
-            if !INPUT_ROLES.contains(&role.as_str()) && !OUTPUT_ROLES.contains(&role.as_str()) {
-                return Err(Error::option(
-                    "map",
-                    format!(
-                        "unknown role `{role}` (use {} or {})",
-                        INPUT_ROLES.join(", "),
-                        OUTPUT_ROLES.join(", ")
-                    ),
-                ));
-            }
-        }
-        let find_role = |role: &str| -> Result<Option<(usize, f64, bool)>> {
-            if let Some((_, id)) = opts.map.iter().rev().find(|(r, _)| r == role) {
-                let (neg, id) = match id.trim().strip_prefix('-') {
-                    Some(rest) => (true, rest),
-                    None => (false, id.trim()),
-                };
-                let i = model.find(id).ok_or_else(|| {
-                    Error::option(
-                        "map",
-                        format!("{role}={id}: the model has no variable `{id}`"),
-                    )
-                })?;
-                return Ok(Some((i, if neg { -1.0 } else { 1.0 }, true)));
-            }
-            let stds = standard_names(role);
-            let hits: Vec<usize> = (0..model.vars.len())
-                .filter(|&i| stds.iter().any(|s| name_matches(&model.vars[i].name, s)))
-                .collect();
-            match hits.as_slice() {
-                [] => Ok(None),
-                [i] => Ok(Some((*i, 1.0, false))),
-                many => Err(Error::option(
-                    "map",
-                    format!(
-                        "{} variables have the standard name of `{role}` ({}): choose one with {role}=VARID",
-                        many.len(),
-                        many.iter().map(|&i| model.vars[i].id.clone()).collect::<Vec<_>>().join(", ")
-                    ),
-                )),
-            }
-        };
-        let mut inputs = Vec::new();
-        let mut absent = Vec::new();
-        let mut mapped_text = Vec::new();
-        for (k, role) in INPUT_ROLES.iter().enumerate() {
-            let Some((var, user_sign, by_user)) = find_role(role)? else {
-                absent.push(*role);
-                continue;
-            };
-            let v = &model.vars[var];
-            if !model.is_free(var) {
-                return Err(xml_err(format!(
-                    "`{}` ({}) is mapped to {role} but the model computes it (line {}): map an input",
-                    v.id, v.name, v.line
-                )));
-            }
-            let f = unit_factor(role, &v.units).ok_or_else(|| {
-                xml_err(format!(
-                    "input `{}` ({}, line {}) for {role} has units `{}` the importer does not know",
-                    v.id, v.name, v.line, v.units
-                ))
-            })?;
-            let sign = if by_user {
-                user_sign
-            } else if !matches!(*role, "de" | "da" | "dr") {
-                1.0
-            } else {
-                match control_sign(role, v.sign.as_deref()) {
-                    Some(s) => s,
-                    None => {
-                        notes.push(format!(
-                            "{role}: the sign of `{}` ({}) is not stated in a form the importer reads; taken as jumpcalc's (override with {role}=-{})",
-                            v.id,
-                            v.sign.as_deref().unwrap_or("no sign attribute"),
-                            v.id
-                        ));
-                        1.0
-                    }
-                }
-            };
-            mapped_text.push(format!(
-                "{role} = {}`{}` [{}]{}",
-                if sign < 0.0 { "-" } else { "" },
-                v.id,
-                v.units,
-                if by_user { " (given)" } else { "" }
-            ));
-            inputs.push(Input {
-                role: k,
-                var,
-                factor: f * sign,
-            });
-        }
-        notes.push(format!("DAVE-ML inputs: {}", mapped_text.join(", ")));
-        if !absent.is_empty() {
-            notes.push(format!(
-                "the model has no input for {}: they do not enter its coefficients",
-                absent.join(", ")
-            ));
-        }
-        let mut outputs = [None; 6];
-        let mut missing_out = Vec::new();
-        for (k, role) in OUTPUT_ROLES.iter().enumerate() {
-            match find_role(role)? {
-                Some((var, s, _)) => {
-                    if s < 0.0 {
-                        return Err(Error::option(
-                            "map",
-                            format!("{role}: outputs cannot be negated"),
-                        ));
-                    }
-                    let v = &model.vars[var];
-                    if unit_factor(role, &v.units).is_none() {
-                        return Err(xml_err(format!(
-                            "output `{}` ({}) has units `{}`, not nondimensional",
-                            v.id, v.name, v.units
-                        )));
-                    }
-                    outputs[k] = Some(var);
-                }
-                None => missing_out.push(*role),
-            }
-        }
-        if missing_out.len() == 6 {
-            return Err(xml_err(
-                "the model has none of the body-axis coefficients (aeroBodyForceCoefficient_X/_Y/_Z, aeroBodyMomentCoefficient_Roll/_Pitch/_Yaw): map them with cx=VARID, ..."
-                    .into(),
-            ));
-        }
-        if !missing_out.is_empty() {
-            notes.push(format!(
-                "the model has no output for {}: taken as zero",
-                missing_out.join(", ")
-            ));
-        }
-        // other free inputs: user values or initial values
-        let mut fixed = Vec::new();
-        for (key, val) in &opts.set {
-            let i = model.find(key).ok_or_else(|| {
-                Error::option("set", format!("{key}: the model has no variable `{key}`"))
-            })?;
-            if !model.is_free(i) {
-                return Err(Error::option(
-                    "set",
-                    format!("{key}: the model computes it"),
-                ));
-            }
-            if inputs.iter().any(|x| x.var == i) {
-                return Err(Error::option(
-                    "set",
-                    format!(
-                        "{key} is the model's {}: it is set by the flight condition",
-                        INPUT_ROLES[inputs.iter().find(|x| x.var == i).map_or(0, |x| x.role)]
-                    ),
-                ));
-            }
-            fixed.push((i, *val));
-            notes.push(format!("model input `{key}` = {val} (given)"));
-        }
-        for (i, v) in model.vars.iter().enumerate() {
-            if model.is_free(i)
-                && v.initial.is_none()
-                && !inputs.iter().any(|x| x.var == i)
-                && !fixed.iter().any(|(k, _)| *k == i)
-            {
-                return Err(Error::option(
-                    "set",
-                    format!(
-                        "the model's input `{}` ({}, units {}) has no value: give one (CLI --set {}=VALUE)",
-                        v.id, v.name, v.units, v.id
-                    ),
-                ));
-            }
-        }
-        let alpha_bp_rad = match inputs.iter().find(|x| x.role == 0) {
-            Some(a) => {
-                let mut bp: Vec<f64> = model
-                    .breakpoints_of(a.var)
-                    .iter()
-                    .map(|x| x / a.factor)
-                    .collect();
-                bp.sort_by(f64::total_cmp);
-                bp
-            }
-            None => Vec::new(),
-        };
-        let mut known = MassGeometry::default();
-        let probe = DaveAero {
-            model: model.clone(),
-            inputs: inputs.clone(),
-            fixed: fixed.clone(),
-            outputs,
-            alpha_bp_rad: Vec::new(),
-            info: ModelInfo::default(),
-        };
-        let geo = [
-            ("referenceWingChord", 0usize),
-            ("referenceWingSpan", 1),
-            ("referenceWingArea", 2),
-        ];
-        if let Ok(vals) = probe.values(&AeroState {
-            v_fps: 500.0,
-            ..AeroState::default()
-        }) {
-            for (std, slot) in geo {
-                if let Some(i) = model.vars.iter().position(|v| name_matches(&v.name, std)) {
-                    let v = &model.vars[i];
-                    let x = vals.get(i).copied().unwrap_or(f64::NAN);
-                    let f = match (slot, v.units.trim()) {
-                        (0 | 1, "f" | "ft" | "feet")
-                        | (2, "f2" | "ft2" | "ft_2" | "f_2" | "ft^2") => 1.0,
-                        (0 | 1, "m") => 1.0 / 0.3048,
-                        (2, "m2" | "m_2" | "m^2") => 1.0 / (0.3048 * 0.3048),
-                        _ => {
-                            notes.push(format!(
-                                "`{}` ({}) has units `{}`: not used",
-                                v.id, v.name, v.units
-                            ));
-                            continue;
-                        }
-                    };
-                    if x.is_finite() && x > 0.0 {
-                        let y = Some(x * f);
-                        match slot {
-                            0 => known.cbar_ft = y,
-                            1 => known.b_ft = y,
-                            _ => known.s_ft2 = y,
-                        }
-                        notes.push(format!(
-                            "{} = {} ft{} from the file (`{}`)",
-                            ["cbar", "b", "S"][slot],
-                            x * f,
-                            if slot == 2 { "^2" } else { "" },
-                            v.id
-                        ));
-                    }
-                }
-            }
-        }
+        let (mut notes, warnings) = self_check(&model);
+        check_roles(opts)?;
+        let inputs = map_inputs(&model, opts, &mut notes)?;
+        let outputs = map_outputs(&model, opts, &mut notes)?;
+        let fixed = fixed_inputs(&model, opts, &inputs, &mut notes)?;
+        let alpha_bp_rad = alpha_breakpoints(&model, &inputs);
+        let known = probe_geometry(&model, &inputs, &fixed, outputs, &mut notes);
         notes.push(
             "moments as the model gives them (about its moment reference, moved by the model's own cg input if it has one)"
                 .into(),
         );
-        let title = if model.title.is_empty() {
-            "DAVE-ML model".to_string()
-        } else {
-            model.title.clone()
-        };
-        let info = ModelInfo {
-            name: format!("{title} (DAVE-ML import)"),
-            source: format!(
-                "DAVE-ML file {}{}, reduced by jumpcalc import",
-                if opts.file_name.is_empty() {
-                    "(unnamed)".to_string()
-                } else {
-                    format!("`{}`", opts.file_name)
-                },
-                if model.title.is_empty() {
-                    String::new()
-                } else {
-                    format!(" ({})", model.title)
-                }
-            ),
-            known,
-            notes,
-            warnings,
-        };
+        let info = model_info(&model, opts, known, notes, warnings);
         Ok(DaveAero {
             model,
             inputs,
@@ -485,6 +216,358 @@ impl DaveAero {
             set.push((x.var, core.get(x.role).copied().unwrap_or(0.0) * x.factor));
         }
         self.model.evaluate(&set)
+    }
+}
+
+/// The model's own check cases run: their summary as a note, a failure as a
+/// warning naming the shots. Returns (notes, warnings).
+fn self_check(model: &DaveModel) -> (Vec<String>, Vec<String>) {
+    let mut notes: Vec<String> = model.notes.clone();
+    let mut warnings = Vec::new();
+    let rep = model.run_checks();
+    notes.push(format!("DAVE-ML self-check: {}", rep.summary()));
+    if !rep.all_passed() {
+        warnings.push(format!(
+            "the model does not reproduce its own check cases: {}",
+            rep.problems().join("; ")
+        ));
+    } else {
+        notes.extend(rep.problems());
+    }
+    (notes, warnings)
+}
+
+/// Every role of the user's map is one the importer knows.
+fn check_roles(opts: &DaveOptions) -> Result<()> {
+    for (role, _) in &opts.map {
+        if !INPUT_ROLES.contains(&role.as_str()) && !OUTPUT_ROLES.contains(&role.as_str()) {
+            return Err(Error::option(
+                "map",
+                format!(
+                    "unknown role `{role}` (use {} or {})",
+                    INPUT_ROLES.join(", "),
+                    OUTPUT_ROLES.join(", ")
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The variable of a role: the user's mapping (`role=VARID`, `-VARID` negated)
+/// or the one variable with the role's standard AIAA name. (variable, sign,
+/// given by the user).
+fn find_role(
+    model: &DaveModel,
+    opts: &DaveOptions,
+    role: &str,
+) -> Result<Option<(usize, f64, bool)>> {
+    if let Some((_, id)) = opts.map.iter().rev().find(|(r, _)| r == role) {
+        let (neg, id) = match id.trim().strip_prefix('-') {
+            Some(rest) => (true, rest),
+            None => (false, id.trim()),
+        };
+        let i = model.find(id).ok_or_else(|| {
+            Error::option(
+                "map",
+                format!("{role}={id}: the model has no variable `{id}`"),
+            )
+        })?;
+        return Ok(Some((i, if neg { -1.0 } else { 1.0 }, true)));
+    }
+    let stds = standard_names(role);
+    let hits: Vec<usize> = (0..model.vars.len())
+        .filter(|&i| stds.iter().any(|s| name_matches(&model.vars[i].name, s)))
+        .collect();
+    match hits.as_slice() {
+        [] => Ok(None),
+        [i] => Ok(Some((*i, 1.0, false))),
+        many => Err(Error::option(
+            "map",
+            format!(
+                "{} variables have the standard name of `{role}` ({}): choose one with {role}=VARID",
+                many.len(),
+                many.iter().map(|&i| model.vars[i].id.clone()).collect::<Vec<_>>().join(", ")
+            ),
+        )),
+    }
+}
+
+/// The model's inputs for the core's state and controls (their unit factors
+/// and signs), with a note of the mapping and of the roles it has no input for.
+fn map_inputs(
+    model: &DaveModel,
+    opts: &DaveOptions,
+    notes: &mut Vec<String>,
+) -> Result<Vec<Input>> {
+    let mut inputs = Vec::new();
+    let mut absent = Vec::new();
+    let mut mapped_text = Vec::new();
+    for (k, role) in INPUT_ROLES.iter().enumerate() {
+        let Some((var, user_sign, by_user)) = find_role(model, opts, role)? else {
+            absent.push(*role);
+            continue;
+        };
+        let v = &model.vars[var];
+        if !model.is_free(var) {
+            return Err(xml_err(format!(
+                "`{}` ({}) is mapped to {role} but the model computes it (line {}): map an input",
+                v.id, v.name, v.line
+            )));
+        }
+        let f = unit_factor(role, &v.units).ok_or_else(|| {
+            xml_err(format!(
+                "input `{}` ({}, line {}) for {role} has units `{}` the importer does not know",
+                v.id, v.name, v.line, v.units
+            ))
+        })?;
+        let sign = if by_user {
+            user_sign
+        } else if !matches!(*role, "de" | "da" | "dr") {
+            1.0
+        } else {
+            match control_sign(role, v.sign.as_deref()) {
+                Some(s) => s,
+                None => {
+                    notes.push(format!(
+                        "{role}: the sign of `{}` ({}) is not stated in a form the importer reads; taken as jumpcalc's (override with {role}=-{})",
+                        v.id,
+                        v.sign.as_deref().unwrap_or("no sign attribute"),
+                        v.id
+                    ));
+                    1.0
+                }
+            }
+        };
+        mapped_text.push(format!(
+            "{role} = {}`{}` [{}]{}",
+            if sign < 0.0 { "-" } else { "" },
+            v.id,
+            v.units,
+            if by_user { " (given)" } else { "" }
+        ));
+        inputs.push(Input {
+            role: k,
+            var,
+            factor: f * sign,
+        });
+    }
+    notes.push(format!("DAVE-ML inputs: {}", mapped_text.join(", ")));
+    if !absent.is_empty() {
+        notes.push(format!(
+            "the model has no input for {}: they do not enter its coefficients",
+            absent.join(", ")
+        ));
+    }
+    Ok(inputs)
+}
+
+/// The model's body-axis coefficient outputs (absent ones: zero, noted).
+fn map_outputs(
+    model: &DaveModel,
+    opts: &DaveOptions,
+    notes: &mut Vec<String>,
+) -> Result<[Option<usize>; 6]> {
+    let mut outputs = [None; 6];
+    let mut missing_out = Vec::new();
+    for (k, role) in OUTPUT_ROLES.iter().enumerate() {
+        match find_role(model, opts, role)? {
+            Some((var, s, _)) => {
+                if s < 0.0 {
+                    return Err(Error::option(
+                        "map",
+                        format!("{role}: outputs cannot be negated"),
+                    ));
+                }
+                let v = &model.vars[var];
+                if unit_factor(role, &v.units).is_none() {
+                    return Err(xml_err(format!(
+                        "output `{}` ({}) has units `{}`, not nondimensional",
+                        v.id, v.name, v.units
+                    )));
+                }
+                outputs[k] = Some(var);
+            }
+            None => missing_out.push(*role),
+        }
+    }
+    if missing_out.len() == 6 {
+        return Err(xml_err(
+            "the model has none of the body-axis coefficients (aeroBodyForceCoefficient_X/_Y/_Z, aeroBodyMomentCoefficient_Roll/_Pitch/_Yaw): map them with cx=VARID, ..."
+                .into(),
+        ));
+    }
+    if !missing_out.is_empty() {
+        notes.push(format!(
+            "the model has no output for {}: taken as zero",
+            missing_out.join(", ")
+        ));
+    }
+    Ok(outputs)
+}
+
+/// The model's other free inputs: the user's values (`--set`); every free
+/// input without one must have an initial value.
+fn fixed_inputs(
+    model: &DaveModel,
+    opts: &DaveOptions,
+    inputs: &[Input],
+    notes: &mut Vec<String>,
+) -> Result<Vec<(usize, f64)>> {
+    let mut fixed = Vec::new();
+    for (key, val) in &opts.set {
+        let i = model.find(key).ok_or_else(|| {
+            Error::option("set", format!("{key}: the model has no variable `{key}`"))
+        })?;
+        if !model.is_free(i) {
+            return Err(Error::option(
+                "set",
+                format!("{key}: the model computes it"),
+            ));
+        }
+        if inputs.iter().any(|x| x.var == i) {
+            return Err(Error::option(
+                "set",
+                format!(
+                    "{key} is the model's {}: it is set by the flight condition",
+                    INPUT_ROLES[inputs.iter().find(|x| x.var == i).map_or(0, |x| x.role)]
+                ),
+            ));
+        }
+        fixed.push((i, *val));
+        notes.push(format!("model input `{key}` = {val} (given)"));
+    }
+    for (i, v) in model.vars.iter().enumerate() {
+        if model.is_free(i)
+            && v.initial.is_none()
+            && !inputs.iter().any(|x| x.var == i)
+            && !fixed.iter().any(|(k, _)| *k == i)
+        {
+            return Err(Error::option(
+                "set",
+                format!(
+                    "the model's input `{}` ({}, units {}) has no value: give one (CLI --set {}=VALUE)",
+                    v.id, v.name, v.units, v.id
+                ),
+            ));
+        }
+    }
+    Ok(fixed)
+}
+
+/// The alpha input's breakpoints in radians, sorted (none without an alpha input).
+fn alpha_breakpoints(model: &DaveModel, inputs: &[Input]) -> Vec<f64> {
+    match inputs.iter().find(|x| x.role == 0) {
+        Some(a) => {
+            let mut bp: Vec<f64> = model
+                .breakpoints_of(a.var)
+                .iter()
+                .map(|x| x / a.factor)
+                .collect();
+            bp.sort_by(f64::total_cmp);
+            bp
+        }
+        None => Vec::new(),
+    }
+}
+
+/// Reference chord, span and area where the model has them (evaluated once
+/// at 500 ft/s), converted to feet, with a note of each.
+fn probe_geometry(
+    model: &DaveModel,
+    inputs: &[Input],
+    fixed: &[(usize, f64)],
+    outputs: [Option<usize>; 6],
+    notes: &mut Vec<String>,
+) -> MassGeometry {
+    let mut known = MassGeometry::default();
+    let probe = DaveAero {
+        model: model.clone(),
+        inputs: inputs.to_vec(),
+        fixed: fixed.to_vec(),
+        outputs,
+        alpha_bp_rad: Vec::new(),
+        info: ModelInfo::default(),
+    };
+    let geo = [
+        ("referenceWingChord", 0usize),
+        ("referenceWingSpan", 1),
+        ("referenceWingArea", 2),
+    ];
+    if let Ok(vals) = probe.values(&AeroState {
+        v_fps: 500.0,
+        ..AeroState::default()
+    }) {
+        for (std, slot) in geo {
+            if let Some(i) = model.vars.iter().position(|v| name_matches(&v.name, std)) {
+                let v = &model.vars[i];
+                let x = vals.get(i).copied().unwrap_or(f64::NAN);
+                let f = match (slot, v.units.trim()) {
+                    (0 | 1, "f" | "ft" | "feet") | (2, "f2" | "ft2" | "ft_2" | "f_2" | "ft^2") => {
+                        1.0
+                    }
+                    (0 | 1, "m") => 1.0 / 0.3048,
+                    (2, "m2" | "m_2" | "m^2") => 1.0 / (0.3048 * 0.3048),
+                    _ => {
+                        notes.push(format!(
+                            "`{}` ({}) has units `{}`: not used",
+                            v.id, v.name, v.units
+                        ));
+                        continue;
+                    }
+                };
+                if x.is_finite() && x > 0.0 {
+                    let y = Some(x * f);
+                    match slot {
+                        0 => known.cbar_ft = y,
+                        1 => known.b_ft = y,
+                        _ => known.s_ft2 = y,
+                    }
+                    notes.push(format!(
+                        "{} = {} ft{} from the file (`{}`)",
+                        ["cbar", "b", "S"][slot],
+                        x * f,
+                        if slot == 2 { "^2" } else { "" },
+                        v.id
+                    ));
+                }
+            }
+        }
+    }
+    known
+}
+
+/// The reduced aircraft's name, source, known geometry, notes and warnings.
+fn model_info(
+    model: &DaveModel,
+    opts: &DaveOptions,
+    known: MassGeometry,
+    notes: Vec<String>,
+    warnings: Vec<String>,
+) -> ModelInfo {
+    let title = if model.title.is_empty() {
+        "DAVE-ML model".to_string()
+    } else {
+        model.title.clone()
+    };
+    ModelInfo {
+        name: format!("{title} (DAVE-ML import)"),
+        source: format!(
+            "DAVE-ML file {}{}, reduced by jumpcalc import",
+            if opts.file_name.is_empty() {
+                "(unnamed)".to_string()
+            } else {
+                format!("`{}`", opts.file_name)
+            },
+            if model.title.is_empty() {
+                String::new()
+            } else {
+                format!(" ({})", model.title)
+            }
+        ),
+        known,
+        notes,
+        warnings,
     }
 }
 

@@ -194,14 +194,7 @@ pub(super) fn common_checks(c: &Common) -> Result<(f64, Option<(f64, f64)>)> {
         Some(v) => match v.as_slice() {
             [lo, hi] => {
                 for (i, x) in [lo, hi].iter().enumerate() {
-                    if !(-90.0..=90.0).contains(*x) {
-                        return Err(Error::InvalidValue {
-                            field: field.clone(),
-                            row: Some(i),
-                            value: Some(**x),
-                            reason: "must lie within -90..90 deg".into(),
-                        });
-                    }
+                    crate::range::angle_deg(&format!("{field}[{i}]"), **x)?;
                 }
                 if lo >= hi {
                     return Err(Error::invalid(

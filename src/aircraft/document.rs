@@ -211,13 +211,7 @@ pub(crate) fn read_options(obj: &Obj, o: &mut ModelOptions) -> Result<()> {
 }
 
 pub(crate) fn check_theta0(t: f64, field: &str) -> Result<f64> {
-    if !(-90.0..=90.0).contains(&t) {
-        return Err(Error::invalid(
-            field,
-            Some(t),
-            "must lie within -90..90 deg",
-        ));
-    }
+    crate::range::angle_deg(field, t)?;
     Ok(t)
 }
 

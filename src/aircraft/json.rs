@@ -206,6 +206,32 @@ pub(crate) fn parse(text: &str) -> Result<Json> {
     from_str_seed(text, JsonSeed(&nums)).map_err(|e| json_syntax(text, &e))
 }
 
+/// JSON text as a serde_json value by the strict reader of [`parse`]
+/// (duplicate keys refused, every number exactly as written; whole numbers
+/// as integers, as serde_json reads them): the workspace files' reader.
+pub(crate) fn parse_value(text: &str) -> Result<serde_json::Value> {
+    fn to_value(j: Json) -> serde_json::Value {
+        use serde_json::Value;
+        match j {
+            Json::Null => Value::Null,
+            Json::Bool(b) => Value::Bool(b),
+            // |x| < 2^53: the integer serde_json would have read
+            Json::Num(x) if x.fract() == 0.0 && x.abs() < 9.007_199_254_740_992e15 => {
+                if x == 0.0 && x.is_sign_negative() {
+                    Value::from(x)
+                } else {
+                    Value::from(x as i64)
+                }
+            }
+            Json::Num(x) => Value::from(x),
+            Json::Str(s) => Value::String(s),
+            Json::Arr(a) => Value::Array(a.into_iter().map(to_value).collect()),
+            Json::Obj(m) => Value::Object(m.into_iter().map(|(k, x)| (k, to_value(x))).collect()),
+        }
+    }
+    parse(text).map(to_value)
+}
+
 /// A serde_json value as a tree (what parsing its text would give, without
 /// printing and re-reading it: keys in the map's order, numbers as `as_f64`).
 pub(crate) fn from_value(v: &serde_json::Value) -> Json {

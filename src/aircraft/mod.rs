@@ -19,7 +19,7 @@ mod csv;
 mod document;
 mod form1;
 mod json;
-pub(crate) use json::{from_str_seed, json_syntax, ExactNumbers};
+pub(crate) use json::{join, parse_value, shorten};
 mod principal;
 
 pub use convert::{AngleUnit, ALPHA_RANGE_DEFAULT, COEFFICIENT_NAMES, G_DEFAULT};

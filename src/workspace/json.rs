@@ -2,10 +2,7 @@
 //! reader (duplicate keys refused, numbers exact, unknown fields named with
 //! their path, missing ones defaulted).
 
-use std::fmt;
-
 use serde::de::DeserializeOwned;
-use serde::de::{self, Deserializer, MapAccess, SeqAccess, Visitor};
 use serde::ser::{SerializeStruct, Serializer};
 use serde::Serialize;
 use serde_json::{Map, Value};
@@ -15,7 +12,7 @@ use super::{
     shorten, AircraftRef, CompareSettings, ViewSettings, Workspace, DEFAULT_FILE_NAME, FORMAT,
     MAX_JSON_BYTES, VERSION,
 };
-use crate::aircraft::{from_str_seed, ExactNumbers};
+use crate::aircraft::{join, parse_value};
 use crate::envelope::Range;
 use crate::{Error, Result};
 
@@ -34,71 +31,6 @@ impl Serialize for Workspace {
     }
 }
 
-/// A serde_json value that refuses duplicate object keys (`{"de_deg": 4,
-/// "de_deg": 5}` must not silently mean 5), with every number exactly as
-/// written (see [`ExactNumbers`]).
-#[derive(Clone, Copy)]
-struct Strict<'n, 'a>(&'n ExactNumbers<'a>);
-
-impl<'de> de::DeserializeSeed<'de> for Strict<'_, '_> {
-    type Value = Value;
-    fn deserialize<D: Deserializer<'de>>(self, d: D) -> std::result::Result<Value, D::Error> {
-        d.deserialize_any(self)
-    }
-}
-
-impl<'de> Visitor<'de> for Strict<'_, '_> {
-    type Value = Value;
-
-    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
-        f.write_str("a JSON value")
-    }
-    fn visit_bool<E>(self, v: bool) -> std::result::Result<Value, E> {
-        Ok(Value::Bool(v))
-    }
-    fn visit_i64<E>(self, v: i64) -> std::result::Result<Value, E> {
-        self.0.int();
-        Ok(Value::from(v))
-    }
-    fn visit_u64<E>(self, v: u64) -> std::result::Result<Value, E> {
-        self.0.int();
-        Ok(Value::from(v))
-    }
-    fn visit_f64<E>(self, v: f64) -> std::result::Result<Value, E> {
-        Ok(Value::from(self.0.float(v)))
-    }
-    fn visit_str<E>(self, v: &str) -> std::result::Result<Value, E> {
-        Ok(Value::String(v.to_owned()))
-    }
-    fn visit_string<E>(self, v: String) -> std::result::Result<Value, E> {
-        Ok(Value::String(v))
-    }
-    fn visit_unit<E>(self) -> std::result::Result<Value, E> {
-        Ok(Value::Null)
-    }
-    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> std::result::Result<Value, A::Error> {
-        let mut v = Vec::new();
-        while let Some(x) = seq.next_element_seed(self)? {
-            v.push(x);
-        }
-        Ok(Value::Array(v))
-    }
-    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> std::result::Result<Value, A::Error> {
-        let mut m = Map::new();
-        while let Some(k) = map.next_key::<String>()? {
-            if m.contains_key(&k) {
-                return Err(de::Error::custom(format!(
-                    "duplicate field `{}`",
-                    shorten(&k)
-                )));
-            }
-            let x = map.next_value_seed(self)?;
-            m.insert(k, x);
-        }
-        Ok(Value::Object(m))
-    }
-}
-
 fn describe(v: &Value) -> String {
     match v {
         Value::Null => "null".into(),
@@ -107,14 +39,6 @@ fn describe(v: &Value) -> String {
         Value::String(s) => format!("the string {:?}", shorten(s)),
         Value::Array(_) => "an array".into(),
         Value::Object(_) => "an object".into(),
-    }
-}
-
-fn join(path: &str, name: &str) -> String {
-    if path.is_empty() {
-        name.to_string()
-    } else {
-        format!("{path}.{name}")
     }
 }
 
@@ -415,9 +339,7 @@ impl Workspace {
                 message: "the workspace file is empty".into(),
             });
         }
-        let nums = ExactNumbers::new(text);
-        let v = from_str_seed(text, Strict(&nums))
-            .map_err(|e| crate::aircraft::json_syntax(text, &e))?;
+        let v = parse_value(text)?;
         from_tree(&v, true)
     }
 

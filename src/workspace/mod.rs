@@ -106,13 +106,7 @@ impl Workspace {
 }
 
 /// First 40 characters of user text, for messages (never echo a megabyte).
-pub(crate) fn shorten(s: &str) -> String {
-    let mut out: String = s.chars().take(40).collect();
-    if s.chars().nth(40).is_some() {
-        out.push_str("...");
-    }
-    out
-}
+pub(crate) use crate::aircraft::shorten;
 
 #[cfg(test)]
 mod tests;

@@ -360,7 +360,7 @@ impl Workspace {
             let Some(text) = text else { continue };
             let values = QVal { key, text }.values()?;
             if let Kind::Third = key.kind {
-                let path = third_path(&Value::Object(root.clone()));
+                let path = third_path(root.get("envelope"));
                 values.into_iter().for_each(|v| insert(&mut root, path, v));
                 continue;
             }
@@ -395,7 +395,7 @@ impl Workspace {
         }
         let (w, d) = (tree(self)?, tree(&Workspace::default())?);
         let mut kv: Vec<String> = Vec::new();
-        let third = [third_path(&w)];
+        let third = [third_path(w.get("envelope"))];
         for k in KEYS {
             let paths = match k.kind {
                 Kind::Third => &third[..],
@@ -430,11 +430,12 @@ fn tree(w: &Workspace) -> Result<Value> {
     serde_json::to_value(w).map_err(|e| Error::option("workspace", e.to_string()))
 }
 
-/// The path of the map's third control in a workspace's JSON form (or the
-/// tree a query makes): the one its pair does not sweep.
-fn third_path(tree: &Value) -> &'static str {
-    let pair = tree
-        .pointer("/envelope/pair")
+/// The path of the map's third control, given the envelope section of a
+/// workspace's JSON form (or of the tree a query makes): the control its
+/// pair does not map.
+fn third_path(envelope: Option<&Value>) -> &'static str {
+    let pair = envelope
+        .and_then(|e| e.get("pair"))
         .and_then(Value::as_str)
         .and_then(ControlPair::from_name)
         .unwrap_or_default();
